@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.20)
+project(bilayer VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+option(BILAYER_WERROR "warnings are errors" OFF)
+option(BILAYER_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+add_compile_definitions(_XOPEN_SOURCE=700)
+if(BILAYER_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(BILAYER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+find_library(READLINE readline REQUIRED)
+
+# The engine: no Lua, no HDF5.
+add_library(bilayer_engine STATIC
+  src/sim.c src/species.c src/particles.c src/cells.c src/contact.c src/integrate.c
+  src/plate.c src/lattice.c src/observer.c src/obs_energy.c)
+target_include_directories(bilayer_engine PUBLIC src)
+target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL m)
+set_target_properties(bilayer_engine PROPERTIES OUTPUT_NAME bilayer)
+
+# The Lua library of lua/bilayer/, compiled into the binding.
+file(GLOB LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lua/bilayer/*.lua)
+list(SORT LUA_LIBRARY)
+string(REPLACE ";" "|" LUA_LIBRARY_ARG "${LUA_LIBRARY}")
+set(EMBEDDED ${CMAKE_BINARY_DIR}/embedded_lua.c)
+add_custom_command(OUTPUT ${EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${LUA_LIBRARY_ARG}" -DOUT=${EMBEDDED}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_lua.cmake
+  VERBATIM DEPENDS ${LUA_LIBRARY} ${CMAKE_SOURCE_DIR}/cmake/embed_lua.cmake)
+
+set(BINDING_SOURCES src/lua_util.c src/lua_sim.c src/lua_run.c src/lua_plate.c
+  src/lua_species.c src/lua_particle.c src/lua_observer.c src/lua_bilayer.c ${EMBEDDED})
+add_library(bilayer_lua STATIC ${BINDING_SOURCES})
+target_link_libraries(bilayer_lua PUBLIC bilayer_engine PkgConfig::LUA)
+
+add_executable(bilayer src/main.c)
+target_compile_definitions(bilayer PRIVATE BL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
+target_link_libraries(bilayer PRIVATE bilayer_lua ${READLINE})
+
+# `require "bilayer"` from stock lua5.4: LUA_CPATH=build/?.so
+add_library(bilayer_module MODULE ${BINDING_SOURCES})
+target_include_directories(bilayer_module PRIVATE src ${LUA_INCLUDE_DIRS})
+target_link_libraries(bilayer_module PRIVATE bilayer_engine)
+set_target_properties(bilayer_module PROPERTIES OUTPUT_NAME bilayer PREFIX "")
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,76 @@
+-- paper.lua: the baseline system of Burdeau & Viot (PHYSICS.md section 1) as one function,
+-- and small helpers that scenarios share.
+local bilayer = ...
+
+bilayer.paper = {
+  radius = 1.5e-3,          -- m, both species
+  heavy_mass = 92.5e-6,     -- kg
+  light_mass = 22.9e-6,     -- kg
+  nx = 50, ny = 50,         -- heavy triangular lattice
+  packing = 0.9,            -- 2D packing fraction of the heavy layer
+  gamma = 2, frequency = 50,
+  tn = 1e-3,                -- s, every collision type
+  dt = 1e-5,                -- s = tn / 100
+  e_heavy_heavy = 0.5, e = 0.7, -- restitution: heavy-heavy, and every other type
+  mu = 0.5, kt_kn = 2 / 7,
+  coverage = 0.2,
+}
+
+--- sim, heavy, light, plate = bilayer.baseline{c=, gamma=, frequency=, mu=, e=, e_hh=,
+---   mass_ratio=, nx=, ny=, dt=, seed=, clamp=}: the paper's baseline with overrides.
+function bilayer.baseline(o)
+  o = o or {}
+  local P = bilayer.paper
+  local sim = bilayer.new{dt = o.dt or P.dt, seed = o.seed or 1, gravity = 9.81}
+  local heavy = sim:species{name = "heavy", mass = P.heavy_mass, radius = P.radius}
+  local light_mass = o.mass_ratio and o.mass_ratio * P.heavy_mass or P.light_mass
+  local light = sim:species{name = "light", mass = light_mass, radius = P.radius}
+  local law = function(e)
+    return {e = e, tn = o.tn or P.tn, mu = o.mu or P.mu, kt_kn = P.kt_kn, clamp = o.clamp}
+  end
+  sim:contact(heavy, heavy, law(o.e_hh or P.e_heavy_heavy))
+  for _, pair in ipairs{{heavy, light}, {light, light}, {heavy, "plate"}, {light, "plate"}} do
+    sim:contact(pair[1], pair[2], law(o.e or P.e))
+  end
+  local plate = sim:plate{gamma = o.gamma or P.gamma, frequency = o.frequency or P.frequency}
+  sim:lattice(heavy, {nx = o.nx or P.nx, ny = o.ny or P.ny, packing = P.packing})
+  sim:scatter(light, {coverage = o.c or P.coverage})
+  return sim, heavy, light, plate
+end
+
+--- Mean height of a species' centres.
+function bilayer.mean_height(sim, species)
+  local _, _, z = sim:state(species)
+  local sum = 0
+  for i = 1, #z do sum = sum + z[i] end
+  return #z > 0 and sum / #z or 0
+end
+
+--- Mixing order parameter: the fraction of `light` centres below the mean height of `heavy`
+--- plus one radius (PHYSICS.md section 3).
+function bilayer.mixing(sim, heavy, light)
+  local level = bilayer.mean_height(sim, heavy) + heavy.radius
+  local _, _, z = sim:state(light)
+  local below = 0
+  for i = 1, #z do if z[i] < level then below = below + 1 end end
+  return #z > 0 and below / #z or 0
+end
+
+--- Running moments of horizontal velocity components (vx and vy pooled) of a species:
+--- returns add(sim) and a summary() giving n, <v^2>, flatness F = <v^4>/<v^2>^2, T = M<v^2>.
+--- A stand-in until the velocity observer: it keeps sums only.
+function bilayer.horizontal_moments(species)
+  local n, s2, s4 = 0, 0, 0
+  local function add(sim)
+    local _, _, _, vx, vy = sim:state(species)
+    for i = 1, #vx do
+      local a, b = vx[i] * vx[i], vy[i] * vy[i]
+      s2, s4, n = s2 + a + b, s4 + a * a + b * b, n + 2
+    end
+  end
+  local function summary()
+    local m2, m4 = s2 / n, s4 / n
+    return {n = n, v2 = m2, flatness = m4 / (m2 * m2), temperature = species.mass * m2}
+  end
+  return add, summary
+end

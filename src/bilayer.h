@@ -1,0 +1,163 @@
+/* bilayer.h: the one public header of the bilayer DEM engine (libbilayer).
+ *
+ * Units are SI throughout: metres, kilograms, seconds, radians. z points up; the plate is the
+ * plane z = z_p(t); x and y are periodic with box lengths lx, ly; the top is open.
+ *
+ * Every function that can fail returns a bl_status and leaves one sentence in the simulation's
+ * error buffer (bl_sim_error). The engine never exits, aborts or calls Lua; callers decide. */
+#ifndef BILAYER_H
+#define BILAYER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define BL_VERSION "0.1.0"
+#define BL_PLATE (-1) /* the plate, where a species index is expected */
+
+typedef enum {
+  BL_OK = 0,
+  BL_EINVAL,       /* a bad argument: the message says which */
+  BL_ENOMEM,       /* out of memory */
+  BL_EOVERLAP,     /* a placement overlaps an existing particle */
+  BL_ENOCONTACT,   /* a pair of species that can touch has no contact law */
+  BL_EDT,          /* dt too large for a contact law */
+  BL_ENONFINITE,   /* a position or velocity became NaN or infinite */
+  BL_EMOTION,      /* a custom plate motion failed */
+  BL_INTERRUPTED   /* bl_interrupt() was called (SIGINT); the state is consistent */
+} bl_status;
+
+typedef struct bl_sim bl_sim;
+
+/* ---- simulation ---- */
+typedef struct {
+  double lx, ly;      /* periodic box; 0 means "not yet set" (bl_sim_lattice sets it) */
+  double dt;          /* time step */
+  double gravity;     /* magnitude, along -z */
+  unsigned long seed; /* GSL mt19937 seed; 0 is rejected (GSL maps it to 4357) */
+  double skin;        /* Verlet-list skin; 0 picks the default */
+} bl_config;
+
+bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errlen);
+void bl_sim_free(bl_sim *sim);
+const char *bl_sim_error(const bl_sim *sim);
+
+double bl_sim_time(const bl_sim *sim);
+uint64_t bl_sim_step(const bl_sim *sim);
+double bl_sim_dt(const bl_sim *sim);
+double bl_sim_gravity(const bl_sim *sim);
+void bl_sim_box(const bl_sim *sim, double *lx, double *ly);
+bl_status bl_sim_set_box(bl_sim *sim, double lx, double ly);
+double bl_sim_skin(const bl_sim *sim);
+
+/* Advances nsteps velocity-Verlet steps, stopping early (BL_INTERRUPTED) if bl_interrupt was
+ * called. Observers are sampled inside. *done receives the steps taken (may be NULL). */
+bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done);
+
+/* Async-signal-safe: asks the running bl_sim_run to stop after the current step. */
+void bl_interrupt(void);
+void bl_interrupt_clear(void);
+
+/* ---- species ---- */
+bl_status bl_species_add(bl_sim *sim, const char *name, double mass, double radius, int *index);
+int bl_species_count(const bl_sim *sim);
+int bl_species_find(const bl_sim *sim, const char *name); /* -1 if unknown */
+const char *bl_species_name(const bl_sim *sim, int s);
+double bl_species_mass(const bl_sim *sim, int s);
+double bl_species_radius(const bl_sim *sim, int s);
+
+/* ---- contact laws (a, b species indices; b may be BL_PLATE) ---- */
+typedef struct {
+  double kn, gamma_n; /* normal spring (N/m) and dashpot (kg/s) */
+  double kt;          /* tangential spring (N/m) */
+  double mu;          /* Coulomb friction coefficient */
+  int clamp;          /* 1: F_n = max(0, k xi + gamma xi'), else unclamped (the paper's) */
+} bl_contact_law;
+
+/* From restitution e_n in (0, 1], duration t_n and the pair's reduced mass (PHYSICS.md 2). */
+bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, double t_n,
+                                      double mu, double kt_kn, int clamp);
+bl_status bl_contact_set(bl_sim *sim, int a, int b, const bl_contact_law *law);
+int bl_contact_get(const bl_sim *sim, int a, int b, bl_contact_law *law); /* 0 if unset */
+/* Duration of a binary collision of this law for the pair (a, b); 0 if it does not rebound. */
+double bl_contact_duration(const bl_sim *sim, int a, int b);
+
+/* ---- the plate ---- */
+typedef int (*bl_motion_fn)(void *user, double t, double *z, double *vz);
+/* Sinusoid z = A(t) sin(phi(t)), phi' = 2 pi f. Changing A or f ramps linearly over `ramp`
+ * seconds (0: at once, which may make the plate jump), so position stays continuous. */
+bl_status bl_plate_sine(bl_sim *sim, double amplitude, double frequency, double ramp);
+bl_status bl_plate_gamma(bl_sim *sim, double gamma, double frequency, double ramp);
+void bl_plate_custom(bl_sim *sim, bl_motion_fn fn, void *user); /* fn NULL: a fixed plate */
+double bl_plate_height(const bl_sim *sim);
+double bl_plate_velocity(const bl_sim *sim);
+double bl_plate_amplitude(const bl_sim *sim);  /* the target amplitude */
+double bl_plate_frequency(const bl_sim *sim);  /* the target frequency */
+double bl_plate_phase(const bl_sim *sim);
+int bl_plate_is_custom(const bl_sim *sim);
+
+/* ---- particles (indices 0 .. n-1, stable for the life of the simulation) ---- */
+size_t bl_particle_count(const bl_sim *sim);
+bl_status bl_particle_add(bl_sim *sim, int species, const double r[3], const double v[3],
+                          size_t *index);
+void bl_particle_get(const bl_sim *sim, size_t i, double r[3], double v[3], double w[3]);
+bl_status bl_particle_set_position(bl_sim *sim, size_t i, const double r[3]);
+bl_status bl_particle_set_velocity(bl_sim *sim, size_t i, const double v[3]);
+bl_status bl_particle_set_spin(bl_sim *sim, size_t i, const double w[3]);
+int bl_particle_species(const bl_sim *sim, size_t i);
+int bl_particle_glued(const bl_sim *sim, size_t i);
+/* A glued particle moves rigidly with the plate; it is not integrated and glued pairs are
+ * never examined. */
+bl_status bl_particle_glue(bl_sim *sim, size_t i, int glued);
+bl_status bl_species_glue(bl_sim *sim, int s, int glued);
+/* Checks a placement: BL_EOVERLAP if a sphere of radius R at r overlaps a particle. */
+bl_status bl_particle_check_free(bl_sim *sim, const double r[3], double radius);
+
+/* ---- initial states ---- */
+/* Triangular lattice of nx x ny (ny even) at 2D packing fraction eta, resting on the plate.
+ * Sets the box to nx a by ny a sqrt(3)/2 when it is unset or no particle exists yet. */
+bl_status bl_sim_lattice(bl_sim *sim, int species, int nx, int ny, double eta);
+/* count particles at random non-overlapping positions, one diameter above the highest
+ * particle top (or the plate), in as many planes as needed. */
+bl_status bl_sim_scatter(bl_sim *sim, int species, size_t count);
+/* Close-packed count of a species over the box: lx ly / (sqrt(3)/2 d^2). */
+double bl_sim_close_packed(const bl_sim *sim, int species);
+
+/* ---- energies ---- */
+typedef struct {
+  double kinetic, rotational, potential, elastic;
+} bl_energy;
+/* Energies of the mobile particles (glued ones move with the plate, an external body);
+ * elastic counts every contact, potential is m g z. species < 0: all. */
+void bl_sim_energy(bl_sim *sim, int species, bl_energy *e);
+
+/* ---- neighbour search, exposed for tests ---- */
+/* Pairs (i < j) with |r_i - r_j| < R_i + R_j + margin by the Verlet list (rebuilt now) and by
+ * brute force; both sorted; returns the count written to pairs[2k], pairs[2k+1]. */
+size_t bl_sim_pairs_list(bl_sim *sim, double margin, size_t *pairs, size_t cap);
+size_t bl_sim_pairs_brute(bl_sim *sim, double margin, size_t *pairs, size_t cap);
+
+/* ---- statistics of the run ---- */
+typedef struct {
+  uint64_t rebuilds;       /* Verlet-list rebuilds */
+  uint64_t pair_checks;    /* candidate pairs visited in force loops */
+  size_t list_pairs;       /* pairs in the current list */
+} bl_stats;
+void bl_sim_stats(const bl_sim *sim, bl_stats *st);
+
+/* ---- observers ---- */
+typedef struct bl_observer bl_observer;
+typedef struct {
+  double interval; /* seconds between samples (> 0) */
+  double start;    /* first sample at or after this time */
+  int species;     /* -1: all */
+} bl_observer_opts;
+/* name: "energy". Returns NULL and sets the error for an unknown name or bad options. */
+bl_observer *bl_observe(bl_sim *sim, const char *name, const bl_observer_opts *opts);
+/* A neutral result: named columns of equal length. */
+size_t bl_observer_columns(const bl_observer *o);
+const char *bl_observer_column_name(const bl_observer *o, size_t c);
+size_t bl_observer_rows(const bl_observer *o);
+const double *bl_observer_column(const bl_observer *o, size_t c);
+const char *bl_observer_name(const bl_observer *o);
+
+#endif

@@ -1,0 +1,240 @@
+/* cells.c: the neighbour search. A cell grid over xy (the layers are thin, so columns suffice)
+ * builds a Verlet list with a skin; it is rebuilt only when a particle has moved half the skin.
+ * Spring histories are carried across rebuilds. A brute-force search is the reference. */
+#include "sim_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void bl_nlist_free(bl_nlist *nl) {
+  free(nl->first), free(nl->nbr), free(nl->zx), free(nl->zy), free(nl->zz), free(nl->touch);
+  free(nl->cell_start), free(nl->cell_items);
+  free(nl->old_first), free(nl->old_nbr), free(nl->ozx), free(nl->ozy), free(nl->ozz);
+  free(nl->otouch);
+  memset(nl, 0, sizeof *nl);
+}
+
+static int resize(void **p, size_t n, size_t size) {
+  void *q = realloc(*p, n ? n * size : size);
+  if (!q) return 0;
+  *p = q;
+  return 1;
+}
+
+static int pairs_reserve(bl_nlist *nl, size_t cap) {
+  if (cap <= nl->cap) return 1;
+  cap = cap < 2 * nl->cap ? 2 * nl->cap : cap;
+  int ok = resize((void **)&nl->nbr, cap, sizeof(size_t)) &&
+           resize((void **)&nl->zx, cap, sizeof(double)) &&
+           resize((void **)&nl->zy, cap, sizeof(double)) &&
+           resize((void **)&nl->zz, cap, sizeof(double)) &&
+           resize((void **)&nl->touch, cap, 1);
+  if (ok) nl->cap = cap;
+  return ok;
+}
+
+static double wrap(double x, double l) {
+  x = fmod(x, l);
+  return x < 0 ? x + l : (x >= l ? 0 : x);
+}
+
+static double min_image(double d, double l) {
+  return d - l * rint(d / l);
+}
+
+/* The pair (i, j) belongs in i's list: i mobile, and j glued or a mobile of higher index. */
+static int owns(const bl_particles *p, size_t i, size_t j) {
+  return i != j && !p->glued[i] && (p->glued[j] || j > i);
+}
+
+static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
+  const bl_particles *p = &sim->p;
+  double dx = min_image(p->x[j] - p->x[i], sim->cfg.lx);
+  double dy = min_image(p->y[j] - p->y[i], sim->cfg.ly);
+  double dz = p->z[j] - p->z[i], s = p->radius[i] + p->radius[j] + margin;
+  return dx * dx + dy * dy + dz * dz < s * s;
+}
+
+static int push(bl_nlist *nl, size_t j) {
+  if (nl->npairs == nl->cap && !pairs_reserve(nl, nl->cap ? 2 * nl->cap : 1024)) return 0;
+  nl->nbr[nl->npairs] = j;
+  nl->zx[nl->npairs] = nl->zy[nl->npairs] = nl->zz[nl->npairs] = 0;
+  nl->touch[nl->npairs] = 0;
+  nl->npairs++;
+  return 1;
+}
+
+static int cell_of(const bl_nlist *nl, double x, double y) {
+  int cx = (int)(x / nl->cw_x), cy = (int)(y / nl->cw_y);
+  if (cx >= nl->ncx) cx = nl->ncx - 1;
+  if (cy >= nl->ncy) cy = nl->ncy - 1;
+  return cy * nl->ncx + cx;
+}
+
+/* Counting sort of particles into cells: cell c holds cell_items[cell_start[c] ..
+ * cell_start[c+1]), in increasing particle index (filled from the back). */
+static int bin_particles(bl_sim *sim) {
+  bl_nlist *nl = &sim->nl;
+  const bl_particles *p = &sim->p;
+  size_t ncell = (size_t)nl->ncx * nl->ncy;
+  if (ncell + 1 > nl->cells_cap) {
+    if (!resize((void **)&nl->cell_start, ncell + 1, sizeof(size_t))) return 0;
+    nl->cells_cap = ncell + 1;
+  }
+  if (p->n > nl->items_cap) {
+    if (!resize((void **)&nl->cell_items, p->n, sizeof(size_t))) return 0;
+    nl->items_cap = p->n;
+  }
+  memset(nl->cell_start, 0, (ncell + 1) * sizeof(size_t));
+  for (size_t i = 0; i < p->n; i++) nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]++;
+  for (size_t c = 0; c < ncell; c++) nl->cell_start[c + 1] += nl->cell_start[c];
+  for (size_t i = p->n; i-- > 0;) /* cell_start[c+1] walks down from the end of cell c */
+    nl->cell_items[--nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]] = i;
+  for (size_t c = 0; c < ncell; c++) nl->cell_start[c] = nl->cell_start[c + 1];
+  nl->cell_start[ncell] = p->n;
+  return 1;
+}
+
+static int list_cells(bl_sim *sim, size_t i) {
+  bl_nlist *nl = &sim->nl;
+  const bl_particles *p = &sim->p;
+  int cx = (int)(p->x[i] / nl->cw_x), cy = (int)(p->y[i] / nl->cw_y);
+  if (cx >= nl->ncx) cx = nl->ncx - 1;
+  if (cy >= nl->ncy) cy = nl->ncy - 1;
+  for (int oy = -1; oy <= 1; oy++)
+    for (int ox = -1; ox <= 1; ox++) {
+      int c = ((cy + oy + nl->ncy) % nl->ncy) * nl->ncx + (cx + ox + nl->ncx) % nl->ncx;
+      for (size_t k = nl->cell_start[c]; k < nl->cell_start[c + 1]; k++) {
+        size_t j = nl->cell_items[k];
+        if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(nl, j)) return 0;
+      }
+    }
+  return 1;
+}
+
+static int list_brute(bl_sim *sim, size_t i) {
+  const bl_particles *p = &sim->p;
+  for (size_t j = 0; j < p->n; j++)
+    if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(&sim->nl, j)) return 0;
+  return 1;
+}
+
+/* Moves the current list into the "old" arrays, keeping both allocations. */
+static void swap_old(bl_nlist *nl) {
+  size_t *t = nl->old_first; nl->old_first = nl->first; nl->first = t;
+  t = nl->old_nbr; nl->old_nbr = nl->nbr; nl->nbr = t;
+  double *d = nl->ozx; nl->ozx = nl->zx; nl->zx = d;
+  d = nl->ozy; nl->ozy = nl->zy; nl->zy = d;
+  d = nl->ozz; nl->ozz = nl->zz; nl->zz = d;
+  unsigned char *u = nl->otouch; nl->otouch = nl->touch; nl->touch = u;
+  size_t c = nl->old_cap; nl->old_cap = nl->cap; nl->cap = c;
+  c = nl->old_first_cap; nl->old_first_cap = nl->first_cap; nl->first_cap = c;
+}
+
+/* Finds the old spring of pair (a, b) in a's old list; returns its slot or SIZE_MAX. */
+static size_t old_slot(const bl_nlist *nl, size_t old_n, size_t a, size_t b) {
+  if (a >= old_n) return SIZE_MAX;
+  for (size_t k = nl->old_first[a]; k < nl->old_first[a + 1]; k++)
+    if (nl->old_nbr[k] == b) return nl->otouch[k] ? k : SIZE_MAX;
+  return SIZE_MAX;
+}
+
+static void carry_history(bl_nlist *nl, size_t n, size_t old_n, int had_old) {
+  if (!had_old) return;
+  for (size_t i = 0; i < n; i++)
+    for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) {
+      size_t j = nl->nbr[k], s = old_slot(nl, old_n, i, j);
+      if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i);
+      if (s == SIZE_MAX) continue;
+      nl->zx[k] = nl->ozx[s], nl->zy[k] = nl->ozy[s], nl->zz[k] = nl->ozz[s];
+      nl->touch[k] = 1;
+    }
+}
+
+bl_status bl_nlist_build(bl_sim *sim) {
+  bl_nlist *nl = &sim->nl;
+  bl_particles *p = &sim->p;
+  double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  nl->cutoff = 2 * bl_max_radius(sim) + sim->cfg.skin;
+  if (p->n && (lx < 2 * nl->cutoff || ly < 2 * nl->cutoff))
+    return bl_fail(sim, BL_EINVAL,
+                   "the box (%g x %g m) must be at least twice the interaction range %g m",
+                   lx, ly, nl->cutoff);
+  for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
+  int had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
+  size_t old_n = nl->built_n;
+  swap_old(nl);
+  if (p->n + 1 > nl->first_cap) {
+    if (!resize((void **)&nl->first, p->n + 1, sizeof(size_t))) goto oom;
+    nl->first_cap = p->n + 1;
+  }
+  nl->ncx = (int)(lx / nl->cutoff), nl->ncy = (int)(ly / nl->cutoff);
+  int cells = nl->ncx >= 3 && nl->ncy >= 3;
+  if (cells) {
+    nl->cw_x = lx / nl->ncx, nl->cw_y = ly / nl->ncy;
+    if (!bin_particles(sim)) goto oom;
+  }
+  if (!pairs_reserve(nl, 8 * p->n + 16)) goto oom;
+  nl->npairs = 0;
+  for (size_t i = 0; i < p->n; i++) {
+    nl->first[i] = nl->npairs;
+    if (!p->glued[i] && !(cells ? list_cells(sim, i) : list_brute(sim, i))) goto oom;
+  }
+  nl->first[p->n] = nl->npairs;
+  carry_history(nl, p->n, old_n, had_old);
+  memcpy(p->x0, p->x, p->n * sizeof(double));
+  memcpy(p->y0, p->y, p->n * sizeof(double));
+  memcpy(p->z0, p->z, p->n * sizeof(double));
+  nl->plate_z0 = sim->plate.z;
+  nl->built_n = p->n;
+  nl->valid = 1;
+  sim->stats.rebuilds++;
+  return BL_OK;
+oom:
+  return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+}
+
+int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2) {
+  const bl_nlist *nl = &sim->nl;
+  if (!nl->valid) return 1;
+  double d = sqrt(max_disp2), half = 0.5 * sim->cfg.skin;
+  if (d > half) return 1;
+  /* glued particles all move with the plate: a mobile-glued pair closes by at most d + dp */
+  double dp = fabs(sim->plate.z - nl->plate_z0);
+  return dp > 0 && d + dp > sim->cfg.skin && sim->p.n > (size_t)bl_particles_mobile_count(&sim->p);
+}
+
+static int cmp_pair(const void *a, const void *b) {
+  const size_t *x = a, *y = b;
+  if (x[0] != y[0]) return x[0] < y[0] ? -1 : 1;
+  return x[1] < y[1] ? -1 : (x[1] > y[1]);
+}
+
+static size_t pair_out(size_t *pairs, size_t cap, size_t k, size_t i, size_t j) {
+  if (k < cap) {
+    pairs[2 * k] = i < j ? i : j;
+    pairs[2 * k + 1] = i < j ? j : i;
+  }
+  return k + 1;
+}
+
+size_t bl_sim_pairs_list(bl_sim *sim, double margin, size_t *pairs, size_t cap) {
+  if (bl_nlist_build(sim) != BL_OK) return 0;
+  size_t k = 0;
+  for (size_t i = 0; i < sim->p.n; i++)
+    for (size_t s = sim->nl.first[i]; s < sim->nl.first[i + 1]; s++)
+      if (near(sim, i, sim->nl.nbr[s], margin)) k = pair_out(pairs, cap, k, i, sim->nl.nbr[s]);
+  qsort(pairs, k < cap ? k : cap, 2 * sizeof(size_t), cmp_pair);
+  return k;
+}
+
+size_t bl_sim_pairs_brute(bl_sim *sim, double margin, size_t *pairs, size_t cap) {
+  size_t k = 0;
+  for (size_t i = 0; i < sim->p.n; i++)
+    for (size_t j = i + 1; j < sim->p.n; j++)
+      if ((!sim->p.glued[i] || !sim->p.glued[j]) && near(sim, i, j, margin))
+        k = pair_out(pairs, cap, k, i, j);
+  qsort(pairs, k < cap ? k : cap, 2 * sizeof(size_t), cmp_pair);
+  return k;
+}

@@ -1,0 +1,118 @@
+/* lua_run.c: sim:run{time= | steps=, every= | interval=, callback=, progress=}: runs the engine
+ * in chunks between callbacks, draws the progress line, and turns engine errors into Lua
+ * errors at the script's line. */
+#include "lua_util.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <time.h>
+#include <unistd.h>
+
+static double wall_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Asks the Lua library whether every command-line parameter has been declared. */
+static void check_params(lua_State *L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  if (lua_istable(L, -1) && lua_getfield(L, -1, "check_params") == LUA_TFUNCTION) {
+    lua_call(L, 0, 0); /* raises the error itself, at the caller's line */
+    lua_pop(L, 1);
+    return;
+  }
+  lua_pop(L, lua_istable(L, -1) ? 2 : 1);
+}
+
+typedef struct {
+  int on;
+  double start, last;
+  uint64_t step0, total;
+} progress;
+
+static void progress_draw(progress *p, bl_sim *sim, uint64_t done, int final) {
+  double now = wall_now();
+  if (!p->on || (!final && now - p->last < 0.5)) return;
+  p->last = now;
+  double rate = (now - p->start) > 0 ? done / (now - p->start) : 0;
+  double eta = rate > 0 ? (p->total - done) / rate : 0;
+  fprintf(stderr, "\r  t = %.4f s  step %llu/%llu  %.3g steps/s  ETA %02d:%02d:%02d  ",
+          bl_sim_time(sim), (unsigned long long)done, (unsigned long long)p->total, rate,
+          (int)(eta / 3600), (int)fmod(eta / 60, 60), (int)fmod(eta, 60));
+  if (final) fprintf(stderr, "\r%78s\r", "");
+  fflush(stderr);
+}
+
+static uint64_t steps_of(lua_State *L, bl_sim *sim, double t, const char *what) {
+  if (!(t >= 0)) luaL_error(L, "sim:run: %s must be >= 0 (got %f)", what, t);
+  double n = floor(t / bl_sim_dt(sim) + 0.5);
+  if (n > 1e15) luaL_error(L, "sim:run: %s = %f s is too many steps", what, t);
+  return (uint64_t)n;
+}
+
+/* Runs the callback; returns 0 when it asked to stop (returned false). */
+static int callback(lua_State *L, int fn) {
+  lua_pushvalue(L, fn);
+  lua_pushvalue(L, 1);
+  if (lua_pcall(L, 1, 1, 0) != LUA_OK) lua_error(L); /* keeps the callback's file:line */
+  int stop = lua_isboolean(L, -1) && !lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  return !stop;
+}
+
+int lsim_run(lua_State *L) {
+  lsim *s = lsim_check(L, 1);
+  bl_sim *sim = s->sim;
+  luaL_checktype(L, 2, LUA_TTABLE);
+  static const char *const keys[] = {"time", "steps", "every", "interval", "callback",
+                                     "progress", NULL};
+  opt_only(L, 2, "sim:run", keys);
+  check_params(L);
+  if (opt_has(L, 2, "time") == opt_has(L, 2, "steps"))
+    return luaL_error(L, "sim:run: give exactly one of time= (seconds) or steps=");
+  lua_Integer nst = opt_integer(L, 2, "steps", 0);
+  if (nst < 0) return luaL_error(L, "sim:run: steps must be >= 0");
+  uint64_t total = opt_has(L, 2, "steps") ? (uint64_t)nst
+                                          : steps_of(L, sim, opt_number(L, 2, "time", 0), "time");
+  uint64_t every = 0;
+  int fn = 0;
+  if (lua_getfield(L, 2, "callback") != LUA_TNIL) {
+    luaL_argexpected(L, lua_isfunction(L, -1), 2, "callback to be a function");
+    fn = lua_gettop(L);
+    if (opt_has(L, 2, "every")) {
+      lua_Integer e = opt_integer(L, 2, "every", 0);
+      if (e < 1) return luaL_error(L, "sim:run: every must be >= 1 step");
+      every = (uint64_t)e;
+    } else if (opt_has(L, 2, "interval")) {
+      every = steps_of(L, sim, opt_number(L, 2, "interval", 0), "interval");
+      if (every < 1) every = 1;
+    } else {
+      return luaL_error(L, "sim:run: a callback needs every= (steps) or interval= (seconds)");
+    }
+  }
+  progress pr = {isatty(2) && opt_boolean(L, 2, "progress", 1), wall_now(), 0,
+                 bl_sim_step(sim), total};
+  s->L = L;
+  s->motion_err[0] = 0;
+  bl_interrupt_clear();
+  uint64_t done = 0;
+  while (done < total) {
+    uint64_t chunk = total - done;
+    if (every && chunk > every - done % every) chunk = every - done % every;
+    if (pr.on && chunk > 1000) chunk = 1000;
+    uint64_t k = 0;
+    bl_status st = bl_sim_run(sim, chunk, &k);
+    done += k;
+    if (st != BL_OK) {
+      progress_draw(&pr, sim, done, 1);
+      if (st == BL_EMOTION && s->motion_err[0]) return luaL_error(L, "%s", s->motion_err);
+      return lsim_fail(L, sim);
+    }
+    if (every && done % every == 0 && !callback(L, fn)) break;
+    progress_draw(&pr, sim, done, 0);
+  }
+  progress_draw(&pr, sim, done, 1);
+  lua_pushinteger(L, (lua_Integer)done);
+  return 1;
+}

@@ -1,0 +1,301 @@
+/* lua_sim.c: the simulation seen from Lua: bilayer.new and the sim:... methods that build a
+ * scene (sim:run is in lua_run.c, the plate in lua_plate.c). */
+#include "lua_util.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int sim_new(lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  static const char *const keys[] = {"box", "dt", "gravity", "seed", "skin", NULL};
+  opt_only(L, 1, "bilayer.new", keys);
+  bl_config cfg = {0};
+  cfg.dt = req_number(L, 1, "dt", "bilayer.new");
+  cfg.gravity = opt_number(L, 1, "gravity", 9.81);
+  lua_Integer seed = opt_integer(L, 1, "seed", 1);
+  if (seed <= 0) return luaL_error(L, "bilayer.new: seed must be a positive integer (got %d)",
+                                   (int)seed);
+  cfg.seed = (unsigned long)seed;
+  cfg.skin = opt_number(L, 1, "skin", 0);
+  if (lua_getfield(L, 1, "box") != LUA_TNIL) {
+    if (!lua_istable(L, -1)) return luaL_error(L, "bilayer.new: box must be {lx, ly}");
+    lua_geti(L, -1, 1), lua_geti(L, -2, 2);
+    if (!lua_isnumber(L, -2) || !lua_isnumber(L, -1))
+      return luaL_error(L, "bilayer.new: box must be {lx, ly} in metres");
+    cfg.lx = lua_tonumber(L, -2), cfg.ly = lua_tonumber(L, -1);
+    if (!(cfg.lx > 0 && cfg.ly > 0))
+      return luaL_error(L, "bilayer.new: box lengths must be positive (got %f, %f)", cfg.lx,
+                        cfg.ly);
+    lua_pop(L, 2);
+  }
+  lua_pop(L, 1);
+  lsim *s = lua_newuserdatauv(L, sizeof *s, 1);
+  memset(s, 0, sizeof *s);
+  s->motion_ref = LUA_NOREF;
+  s->ramp_time = -1;
+  luaL_setmetatable(L, BL_SIM_MT);
+  char err[256];
+  if (bl_sim_new(&cfg, &s->sim, err, sizeof err) != BL_OK)
+    return luaL_error(L, "bilayer.new: %s", err);
+  return 1;
+}
+
+static int sim_gc(lua_State *L) {
+  lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
+  if (s->motion_ref != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, s->motion_ref);
+  s->motion_ref = LUA_NOREF;
+  bl_sim_free(s->sim);
+  s->sim = NULL;
+  return 0;
+}
+
+static int sim_species(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  static const char *const keys[] = {"name", "mass", "radius", NULL};
+  opt_only(L, 2, "sim:species", keys);
+  if (lua_getfield(L, 2, "name") != LUA_TSTRING)
+    return luaL_error(L, "sim:species: option 'name' must be a string");
+  const char *name = lua_tostring(L, -1);
+  double m = req_number(L, 2, "mass", "sim:species"), r = req_number(L, 2, "radius",
+                                                                     "sim:species");
+  int idx;
+  if (bl_species_add(sim, name, m, r, &idx) != BL_OK) return lsim_fail(L, sim);
+  return lspecies_push(L, 1, idx);
+}
+
+static int sim_contact(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int a = check_species(L, 2, sim, 1), b = check_species(L, 3, sim, 1);
+  luaL_checktype(L, 4, LUA_TTABLE);
+  static const char *const keys[] = {"e", "tn", "mu", "kt_kn", "kn", "gamma", "kt", "clamp",
+                                     NULL};
+  opt_only(L, 4, "sim:contact", keys);
+  double mu = opt_number(L, 4, "mu", 0.5);
+  int clamp = opt_boolean(L, 4, "clamp", 0);
+  bl_status st;
+  if (opt_has(L, 4, "kn")) {
+    if (opt_has(L, 4, "e") || opt_has(L, 4, "tn"))
+      return luaL_error(L, "sim:contact: give either (e, tn) or (kn, gamma), not both");
+    bl_contact_law law = {.kn = req_number(L, 4, "kn", "sim:contact"),
+                          .gamma_n = opt_number(L, 4, "gamma", 0), .mu = mu, .clamp = clamp};
+    law.kt = opt_has(L, 4, "kt") ? opt_number(L, 4, "kt", 0)
+                                 : opt_number(L, 4, "kt_kn", 2.0 / 7) * law.kn;
+    st = bl_contact_set(sim, a, b, &law);
+  } else {
+    double e = req_number(L, 4, "e", "sim:contact"), tn = req_number(L, 4, "tn", "sim:contact");
+    st = bl_contact_from_restitution(sim, a, b, e, tn, mu, opt_number(L, 4, "kt_kn", 2.0 / 7),
+                                     clamp);
+  }
+  if (st != BL_OK) return luaL_error(L, "sim:contact: %s", bl_sim_error(sim));
+  return 0;
+}
+
+static int sim_lattice(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int s = check_species(L, 2, sim, 0);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  static const char *const keys[] = {"nx", "ny", "packing", NULL};
+  opt_only(L, 3, "sim:lattice", keys);
+  lua_Integer nx = opt_integer(L, 3, "nx", 0), ny = opt_integer(L, 3, "ny", 0);
+  if (nx < 1 || ny < 1 || nx * ny > 100000000)
+    return luaL_error(L, "sim:lattice: nx and ny must be positive, nx*ny <= 1e8");
+  double eta = opt_number(L, 3, "packing", 0.9);
+  size_t before = bl_particle_count(sim);
+  if (bl_sim_lattice(sim, s, (int)nx, (int)ny, eta) != BL_OK) return lsim_fail(L, sim);
+  lua_pushinteger(L, (lua_Integer)(bl_particle_count(sim) - before));
+  return 1;
+}
+
+static int sim_scatter(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int s = check_species(L, 2, sim, 0);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  static const char *const keys[] = {"count", "coverage", NULL};
+  opt_only(L, 3, "sim:scatter", keys);
+  double lx, ly;
+  bl_sim_box(sim, &lx, &ly);
+  if (!(lx > 0)) return luaL_error(L, "sim:scatter: the box is not set (lattice first)");
+  lua_Integer count;
+  if (opt_has(L, 3, "coverage")) {
+    double c = opt_number(L, 3, "coverage", 0);
+    if (!(c >= 0 && c <= 10)) return luaL_error(L, "sim:scatter: coverage must be in [0, 10]");
+    count = (lua_Integer)floor(c * bl_sim_close_packed(sim, s) + 0.5);
+  } else {
+    count = opt_integer(L, 3, "count", -1);
+    if (count < 0) return luaL_error(L, "sim:scatter: give count= or coverage=");
+  }
+  if (count > 100000000) return luaL_error(L, "sim:scatter: count %d exceeds 1e8", (int)count);
+  if (bl_sim_scatter(sim, s, (size_t)count) != BL_OK) return lsim_fail(L, sim);
+  lua_pushinteger(L, count);
+  return 1;
+}
+
+static int sim_add(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int s = check_species(L, 2, sim, 0);
+  double r[3], v[3] = {0, 0, 0};
+  check_vec3(L, 3, r, "sim:add: position");
+  if (!lua_isnoneornil(L, 4)) check_vec3(L, 4, v, "sim:add: velocity");
+  size_t i;
+  if (bl_particle_add(sim, s, r, v, &i) != BL_OK) return lsim_fail(L, sim);
+  lua_pushinteger(L, (lua_Integer)i + 1);
+  return 1;
+}
+
+static size_t check_index(lua_State *L, int idx, bl_sim *sim) {
+  lua_Integer i = luaL_checkinteger(L, idx);
+  if (i < 1 || (size_t)i > bl_particle_count(sim))
+    luaL_error(L, "no particle %d (the simulation has %d)", (int)i,
+               (int)bl_particle_count(sim));
+  return (size_t)i - 1;
+}
+
+static int sim_particle(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  return lparticle_push(L, 1, check_index(L, 2, sim));
+}
+
+static int glue(lua_State *L, int on) {
+  bl_sim *sim = lsim_sim(L, 1);
+  if (bl_particle_glue(sim, check_index(L, 2, sim), on) != BL_OK) return lsim_fail(L, sim);
+  return 0;
+}
+static int sim_glue(lua_State *L) { return glue(L, 1); }
+static int sim_unglue(lua_State *L) { return glue(L, 0); }
+
+static void set_number(lua_State *L, const char *key, double v) {
+  lua_pushnumber(L, v);
+  lua_setfield(L, -2, key);
+}
+
+static int sim_energy(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int s = lua_isnoneornil(L, 2) ? -1 : check_species(L, 2, sim, 0);
+  bl_energy e;
+  bl_sim_energy(sim, s, &e);
+  lua_createtable(L, 0, 5);
+  set_number(L, "kinetic", e.kinetic);
+  set_number(L, "rotational", e.rotational);
+  set_number(L, "potential", e.potential);
+  set_number(L, "elastic", e.elastic);
+  set_number(L, "total", e.kinetic + e.rotational + e.potential + e.elastic);
+  return 1;
+}
+
+/* sim:positions([species]) -> x, y, z arrays (and vx, vy, vz with "velocities" as arg 3) */
+static int sim_state(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int s = lua_isnoneornil(L, 2) ? -1 : check_species(L, 2, sim, 0);
+  for (int c = 0; c < 6; c++) lua_newtable(L);
+  lua_Integer k = 0;
+  for (size_t i = 0; i < bl_particle_count(sim); i++) {
+    if (s >= 0 && bl_particle_species(sim, i) != s) continue;
+    double r[3], v[3];
+    bl_particle_get(sim, i, r, v, NULL);
+    k++;
+    for (int c = 0; c < 6; c++) {
+      lua_pushnumber(L, c < 3 ? r[c] : v[c - 3]);
+      lua_rawseti(L, -6 + c - 1, k);
+    }
+  }
+  return 6;
+}
+
+static int sim_observe(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  const char *name = luaL_checkstring(L, 2);
+  bl_observer_opts o = {.interval = 0, .start = 0, .species = -1};
+  if (!lua_isnoneornil(L, 3)) {
+    luaL_checktype(L, 3, LUA_TTABLE);
+    static const char *const keys[] = {"interval", "every", "start", "species", NULL};
+    opt_only(L, 3, "sim:observe", keys);
+    o.interval = opt_number(L, 3, "interval", 0);
+    if (opt_has(L, 3, "every")) o.interval = opt_integer(L, 3, "every", 1) * bl_sim_dt(sim);
+    o.start = opt_number(L, 3, "start", 0);
+    lua_getfield(L, 3, "species");
+    if (!lua_isnil(L, -1)) o.species = check_species(L, lua_gettop(L), sim, 0);
+    lua_pop(L, 1);
+  }
+  if (o.interval == 0) o.interval = 100 * bl_sim_dt(sim);
+  bl_observer *obs = bl_observe(sim, name, &o);
+  if (!obs) return lsim_fail(L, sim);
+  return lobserver_push(L, 1, obs);
+}
+
+static int sim_stats(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  bl_stats st;
+  bl_sim_stats(sim, &st);
+  lua_createtable(L, 0, 3);
+  set_number(L, "rebuilds", (double)st.rebuilds);
+  set_number(L, "pair_checks", (double)st.pair_checks);
+  set_number(L, "list_pairs", (double)st.list_pairs);
+  return 1;
+}
+
+static int sim_species_get(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  return lspecies_push(L, 1, check_species(L, 2, sim, 0));
+}
+
+static int sim_index(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  const char *key = luaL_checkstring(L, 2);
+  double lx, ly;
+  bl_sim_box(sim, &lx, &ly);
+  if (strcmp(key, "time") == 0) lua_pushnumber(L, bl_sim_time(sim));
+  else if (strcmp(key, "step") == 0) lua_pushinteger(L, (lua_Integer)bl_sim_step(sim));
+  else if (strcmp(key, "dt") == 0) lua_pushnumber(L, bl_sim_dt(sim));
+  else if (strcmp(key, "n") == 0) lua_pushinteger(L, (lua_Integer)bl_particle_count(sim));
+  else if (strcmp(key, "skin") == 0) lua_pushnumber(L, bl_sim_skin(sim));
+  else if (strcmp(key, "box") == 0) {
+    lua_createtable(L, 2, 0);
+    lua_pushnumber(L, lx), lua_rawseti(L, -2, 1);
+    lua_pushnumber(L, ly), lua_rawseti(L, -2, 2);
+  } else if (strcmp(key, "plate_object") == 0) return lplate_push(L, 1);
+  else {
+    luaL_getmetatable(L, BL_SIM_MT);
+    lua_getfield(L, -1, "methods");
+    lua_getfield(L, -1, key);
+  }
+  return 1;
+}
+
+static int sim_tostring(lua_State *L) {
+  lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
+  if (!s->sim) return lua_pushliteral(L, "bilayer.sim (closed)"), 1;
+  lua_pushfstring(L, "bilayer.sim (%d particles, t = %f s)", (int)bl_particle_count(s->sim),
+                  bl_sim_time(s->sim));
+  return 1;
+}
+
+static const luaL_Reg methods[] = {
+    {"species", sim_species}, {"contact", sim_contact},   {"lattice", sim_lattice},
+    {"scatter", sim_scatter}, {"add", sim_add},           {"particle", sim_particle},
+    {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
+    {"energy", sim_energy},   {"state", sim_state},       {"observe", sim_observe},
+    {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
+    {NULL, NULL}};
+
+static const luaL_Reg meta[] = {{"__index", sim_index}, {"__gc", sim_gc}, {"__close", sim_gc},
+                                {"__tostring", sim_tostring}, {NULL, NULL}};
+
+static const luaL_Reg module[] = {{"new", sim_new}, {NULL, NULL}};
+
+int luaopen_bilayer_core(lua_State *L) {
+  luaL_newmetatable(L, BL_SIM_MT);
+  luaL_setfuncs(L, meta, 0);
+  luaL_newlib(L, methods);
+  lua_setfield(L, -2, "methods");
+  lua_pop(L, 1);
+  lspecies_register(L);
+  lplate_register(L);
+  lparticle_register(L);
+  lobserver_register(L);
+  luaL_newlib(L, module);
+  lua_pushliteral(L, BL_VERSION);
+  lua_setfield(L, -2, "version");
+  return 1;
+}

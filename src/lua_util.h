@@ -1,0 +1,65 @@
+/* lua_util.h: helpers shared by the Lua bindings (argument checking, the sim handle). */
+#ifndef BL_LUA_UTIL_H
+#define BL_LUA_UTIL_H
+
+#include "bilayer.h"
+#include <lauxlib.h>
+#include <lua.h>
+
+#define BL_SIM_MT "bilayer.sim"
+#define BL_SPECIES_MT "bilayer.species"
+#define BL_PLATE_MT "bilayer.plate"
+#define BL_PARTICLE_MT "bilayer.particle"
+#define BL_OBSERVER_MT "bilayer.observer"
+#define BL_MODULE_KEY "bilayer.module"
+
+/* The simulation as Lua holds it. The motion function lives in the registry. */
+typedef struct {
+  bl_sim *sim;
+  lua_State *L;       /* the state running sim:run, for the plate-motion trampoline */
+  int motion_ref;     /* LUA_NOREF when the plate is not scripted */
+  char motion_err[256];
+  double ramp_time;   /* seconds over which plate changes act; < 0: one plate period */
+} lsim;
+
+/* A handle to something inside a simulation: the sim userdata is its user value. */
+typedef struct {
+  lsim *owner;
+  size_t index;
+} lhandle;
+
+lsim *lsim_check(lua_State *L, int idx);
+bl_sim *lsim_sim(lua_State *L, int idx);
+/* Raises the simulation's error message as a Lua error at the caller's line. */
+int lsim_fail(lua_State *L, bl_sim *sim);
+lhandle *lhandle_new(lua_State *L, int sim_idx, size_t index, const char *mt);
+
+/* Fields of an options table at idx. */
+int opt_has(lua_State *L, int idx, const char *key);
+double opt_number(lua_State *L, int idx, const char *key, double dflt);
+double req_number(lua_State *L, int idx, const char *key, const char *fn);
+lua_Integer opt_integer(lua_State *L, int idx, const char *key, lua_Integer dflt);
+int opt_boolean(lua_State *L, int idx, const char *key, int dflt);
+/* Rejects keys of an options table that are not in the NULL-terminated list. */
+void opt_only(lua_State *L, int idx, const char *fn, const char *const *keys);
+/* Reads {x, y, z} (or {x=, y=, z=}) at idx. */
+void check_vec3(lua_State *L, int idx, double v[3], const char *what);
+void push_vec3(lua_State *L, const double v[3]);
+/* A species argument: a species object, its name or "plate" (BL_PLATE when allow_plate). */
+int check_species(lua_State *L, int idx, bl_sim *sim, int allow_plate);
+
+void lplate_register(lua_State *L);
+void lspecies_register(lua_State *L);
+void lparticle_register(lua_State *L);
+void lobserver_register(lua_State *L);
+int lplate_push(lua_State *L, int sim_idx);
+int lplate_configure(lua_State *L);
+int lspecies_push(lua_State *L, int sim_idx, int s);
+int lparticle_push(lua_State *L, int sim_idx, size_t i);
+int lobserver_push(lua_State *L, int sim_idx, bl_observer *o);
+int lsim_run(lua_State *L);
+
+/* Called by the command: the signal handler's flag is the engine's interrupt. */
+int luaopen_bilayer(lua_State *L);
+
+#endif

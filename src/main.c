@@ -1,0 +1,201 @@
+/* main.c: the bilayer command: scenario runner, interactive prompt, help. Modelled on lua.c:
+ * everything runs under lua_pcall, and SIGINT only sets the engine's interrupt flag. */
+#include "bilayer.h"
+#include "lua_util.h"
+
+#include <lualib.h>
+#include <readline/history.h>
+#include <readline/readline.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#ifndef BL_SCENARIO_DIR
+#define BL_SCENARIO_DIR "scenarios"
+#endif
+
+enum { EXIT_ERROR = 1, EXIT_USAGE = 2, EXIT_INTERRUPTED = 130 };
+
+static volatile sig_atomic_t got_signal;
+
+static void on_signal(int sig) {
+  got_signal = sig;
+  bl_interrupt();
+}
+
+static void usage(FILE *out) {
+  fprintf(out,
+          "usage: bilayer scenario FILE.lua [name=value ...]   run a scenario\n"
+          "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
+          "       bilayer --help | --version\n"
+          "\n"
+          "A bare scenario name that is not a file here is looked up in %s.\n"
+          "name=value pairs set the scenario's parameters, declared in the script with\n"
+          "param(\"name\", default); an undeclared name is an error.\n"
+          "Exit status: 0 done, 1 error (one line on stderr), 2 usage, 130 interrupted.\n",
+          BL_SCENARIO_DIR);
+}
+
+static int file_exists(const char *path) {
+  struct stat st;
+  return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* FILE if it exists, else the shipped scenario of that name. */
+static const char *resolve(const char *name, char *buf, size_t len) {
+  if (file_exists(name) || strchr(name, '/')) return name;
+  snprintf(buf, len, "%s/%s", BL_SCENARIO_DIR, name);
+  if (file_exists(buf)) return buf;
+  return name;
+}
+
+/* Message handler: one line, the error as Lua reported it (file:line: message). */
+static int on_error(lua_State *L) {
+  if (!lua_isstring(L, 1)) {
+    luaL_tolstring(L, 1, NULL);
+  }
+  return 1;
+}
+
+static int pcall_report(lua_State *L, int nargs, int nres) {
+  int base = lua_gettop(L) - nargs;
+  lua_pushcfunction(L, on_error);
+  lua_insert(L, base);
+  int st = lua_pcall(L, nargs, nres, base);
+  lua_remove(L, base);
+  if (st != LUA_OK) {
+    fprintf(stderr, "bilayer: %s\n", lua_tostring(L, -1));
+    lua_pop(L, 1);
+  }
+  return st;
+}
+
+/* Puts name=value arguments into bilayer._params and the script's arg table. */
+static int set_params(lua_State *L, int argc, char **argv, const char *script) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_newtable(L);
+  for (int k = 0; k < argc; k++) {
+    char *eq = strchr(argv[k], '=');
+    if (!eq || eq == argv[k]) {
+      fprintf(stderr, "bilayer: argument '%s' is not name=value\n", argv[k]);
+      return 0;
+    }
+    lua_pushlstring(L, argv[k], (size_t)(eq - argv[k]));
+    lua_pushstring(L, eq + 1);
+    lua_settable(L, -3);
+  }
+  lua_setfield(L, -2, "_params");
+  lua_pushstring(L, script ? script : "");
+  lua_setfield(L, -2, "_script");
+  lua_pop(L, 1);
+  lua_createtable(L, argc, 1);
+  lua_pushstring(L, script ? script : "bilayer");
+  lua_rawseti(L, -2, 0);
+  for (int k = 0; k < argc; k++) lua_pushstring(L, argv[k]), lua_rawseti(L, -2, k + 1);
+  lua_setglobal(L, "arg");
+  return 1;
+}
+
+static int open_state(lua_State *L) {
+  luaL_openlibs(L);
+  luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_PRELOAD_TABLE);
+  lua_pushcfunction(L, luaopen_bilayer);
+  lua_setfield(L, -2, "bilayer");
+  lua_pop(L, 1);
+  lua_getglobal(L, "require");
+  lua_pushliteral(L, "bilayer");
+  if (pcall_report(L, 1, 1) != LUA_OK) return 0;
+  lua_getfield(L, -1, "param");
+  lua_setglobal(L, "param");
+  lua_setglobal(L, "bilayer");
+  return 1;
+}
+
+static int run_file(lua_State *L, const char *path) {
+  if (luaL_loadfilex(L, path, "t") != LUA_OK) { /* text only: bytecode can crash Lua */
+    fprintf(stderr, "bilayer: %s\n", lua_tostring(L, -1));
+    lua_pop(L, 1);
+    return 0;
+  }
+  if (pcall_report(L, 0, 0) != LUA_OK) return 0;
+  lua_getglobal(L, "bilayer");
+  lua_getfield(L, -1, "check_params");
+  lua_remove(L, -2);
+  return pcall_report(L, 0, 0) == LUA_OK;
+}
+
+static int exit_status(int ok) {
+  if (got_signal) {
+    fprintf(stderr, "bilayer: stopped by signal %d\n", (int)got_signal);
+    return EXIT_INTERRUPTED;
+  }
+  return ok ? EXIT_SUCCESS : EXIT_ERROR;
+}
+
+/* One line at the prompt: as an expression first (printing its values), then as a statement. */
+static void repl_line(lua_State *L, const char *line) {
+  int top = lua_gettop(L);
+  lua_pushfstring(L, "return %s", line);
+  int st = luaL_loadbufferx(L, lua_tostring(L, -1), lua_rawlen(L, -1), "=stdin", "t");
+  lua_remove(L, -2);
+  if (st != LUA_OK) {
+    lua_pop(L, 1);
+    st = luaL_loadbufferx(L, line, strlen(line), "=stdin", "t");
+  }
+  if (st != LUA_OK) {
+    fprintf(stderr, "%s\n", lua_tostring(L, -1));
+    lua_settop(L, top);
+    return;
+  }
+  if (pcall_report(L, 0, LUA_MULTRET) == LUA_OK && lua_gettop(L) > top) {
+    lua_getglobal(L, "print");
+    lua_insert(L, top + 1);
+    pcall_report(L, lua_gettop(L) - top - 1, 0);
+  }
+  lua_settop(L, top);
+  got_signal = 0;
+}
+
+static int repl(lua_State *L) {
+  printf("bilayer %s interactive (Lua 5.4). `sim = bilayer.new{dt=1e-5}` to start; Ctrl-C "
+         "stops a running sim:run, Ctrl-D quits.\n", BL_VERSION);
+  char *line;
+  while ((line = readline("bilayer> ")) != NULL) {
+    if (*line) add_history(line), repl_line(L, line);
+    free(line);
+  }
+  printf("\n");
+  return EXIT_SUCCESS;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) return usage(stderr), EXIT_USAGE;
+  if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) return usage(stdout), 0;
+  if (!strcmp(argv[1], "--version")) return printf("bilayer %s\n", BL_VERSION), 0;
+  int interactive = !strcmp(argv[1], "-i");
+  if (!interactive && strcmp(argv[1], "scenario"))
+    return fprintf(stderr, "bilayer: unknown command '%s' (try --help)\n", argv[1]), EXIT_USAGE;
+  const char *script = NULL;
+  char buf[4096];
+  int first_param = 2;
+  if (argc > 2 && !strchr(argv[2], '=')) script = resolve(argv[2], buf, sizeof buf), first_param = 3;
+  if (!script && !interactive)
+    return fprintf(stderr, "bilayer: scenario needs a FILE.lua\n"), EXIT_USAGE;
+  if (script && !file_exists(script))
+    return fprintf(stderr, "bilayer: cannot open scenario '%s': no such file here or in %s\n",
+                   argv[2], BL_SCENARIO_DIR), EXIT_ERROR;
+  struct sigaction sa = {0};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  lua_State *L = luaL_newstate();
+  if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;
+  int ok = open_state(L) && set_params(L, argc - first_param, argv + first_param, script);
+  if (ok && script) ok = run_file(L, script);
+  int status = exit_status(ok);
+  if (interactive && (ok || !script)) status = repl(L);
+  lua_close(L);
+  return status;
+}

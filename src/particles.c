@@ -1,0 +1,177 @@
+/* particles.c: the particle arrays (structure of arrays) and per-particle access. */
+#include "sim_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The double arrays, listed once so that growing and freeing cannot miss one. */
+#define BL_DOUBLE_FIELDS(X)                                                                    \
+  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz)      \
+  X(ex) X(ey) X(ez) X(radius) X(inv_mass) X(inv_inertia) X(glue_dz)    \
+  X(x0) X(y0) X(z0) X(px) X(py)
+
+static int grow(void **ptr, size_t cap, size_t size, size_t old) {
+  void *q = realloc(*ptr, cap * size);
+  if (!q) return 0;
+  memset((char *)q + old * size, 0, (cap - old) * size);
+  *ptr = q;
+  return 1;
+}
+
+bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
+  if (cap <= p->cap) return BL_OK;
+  int ok = 1;
+#define GROW(f) ok = ok && grow((void **)&p->f, cap, sizeof(double), p->cap);
+  BL_DOUBLE_FIELDS(GROW)
+#undef GROW
+  ok = ok && grow((void **)&p->species, cap, sizeof(int), p->cap);
+  ok = ok && grow((void **)&p->glued, cap, 1, p->cap);
+  ok = ok && grow((void **)&p->plate_touch, cap, 1, p->cap);
+  if (!ok) return BL_ENOMEM;
+  p->cap = cap;
+  return BL_OK;
+}
+
+void bl_particles_free(bl_particles *p) {
+#define FREE(f) free(p->f);
+  BL_DOUBLE_FIELDS(FREE)
+#undef FREE
+  free(p->species);
+  free(p->glued);
+  free(p->plate_touch);
+  memset(p, 0, sizeof *p);
+}
+
+size_t bl_particle_count(const bl_sim *sim) { return sim->p.n; }
+
+static int finite3(const double a[3]) {
+  return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]);
+}
+
+bl_status bl_particle_check_free(bl_sim *sim, const double r[3], double radius) {
+  const bl_particles *p = &sim->p;
+  double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  for (size_t j = 0; j < p->n; j++) {
+    double dx = r[0] - p->x[j], dy = r[1] - p->y[j], dz = r[2] - p->z[j];
+    if (lx > 0) dx -= lx * rint(dx / lx);
+    if (ly > 0) dy -= ly * rint(dy / ly);
+    double s = radius + p->radius[j];
+    if (dx * dx + dy * dy + dz * dz < s * s * (1 - 1e-9))
+      return bl_fail(sim, BL_EOVERLAP,
+                     "a particle at (%g, %g, %g) would overlap particle %zu at (%g, %g, %g)",
+                     r[0], r[1], r[2], j + 1, p->x[j], p->y[j], p->z[j]);
+  }
+  return BL_OK;
+}
+
+bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],
+                             size_t *index) {
+  const bl_species *s = &sim->species[species];
+  bl_particles *p = &sim->p;
+  if (p->n == p->cap && bl_particles_reserve(p, p->cap ? 2 * p->cap : 256) != BL_OK)
+    return bl_fail(sim, BL_ENOMEM, "out of memory");
+  size_t i = p->n++;
+  p->x[i] = r[0], p->y[i] = r[1], p->z[i] = r[2];
+  p->vx[i] = v[0], p->vy[i] = v[1], p->vz[i] = v[2];
+  p->wx[i] = p->wy[i] = p->wz[i] = 0;
+  p->fx[i] = p->fy[i] = p->fz[i] = p->tx[i] = p->ty[i] = p->tz[i] = 0;
+  p->radius[i] = s->radius;
+  p->inv_mass[i] = 1.0 / s->mass;
+  p->inv_inertia[i] = 1.0 / s->inertia;
+  p->species[i] = species;
+  p->glued[i] = 0;
+  p->px[i] = p->py[i] = 0;
+  p->plate_touch[i] = 0;
+  if (index) *index = i;
+  sim->nl.valid = 0;
+  sim->forces_valid = 0;
+  return BL_OK;
+}
+
+bl_status bl_particle_add(bl_sim *sim, int species, const double r[3], const double v[3],
+                          size_t *index) {
+  if (species < 0 || species >= sim->nspecies)
+    return bl_fail(sim, BL_EINVAL, "add: unknown species");
+  if (!finite3(r) || !finite3(v))
+    return bl_fail(sim, BL_EINVAL, "add: position and velocity must be finite numbers");
+  const bl_species *s = &sim->species[species];
+  if (r[2] < bl_plate_height(sim) + 0.8 * s->radius)
+    return bl_fail(sim, BL_EINVAL,
+                   "add: a '%s' particle at z = %g m would overlap the plate by more than 20%% "
+                   "of its radius", s->name, r[2]);
+  bl_status st = bl_particle_check_free(sim, r, s->radius);
+  if (st != BL_OK) return st;
+  return bl_particle_append(sim, species, r, v, index);
+}
+
+void bl_particle_get(const bl_sim *sim, size_t i, double r[3], double v[3], double w[3]) {
+  const bl_particles *p = &sim->p;
+  if (r) r[0] = p->x[i], r[1] = p->y[i], r[2] = p->z[i];
+  if (v) v[0] = p->vx[i], v[1] = p->vy[i], v[2] = p->vz[i];
+  if (w) w[0] = p->wx[i], w[1] = p->wy[i], w[2] = p->wz[i];
+}
+
+static bl_status set3(bl_sim *sim, size_t i, const double a[3], double *x, double *y,
+                      double *z, const char *what) {
+  if (i >= sim->p.n) return bl_fail(sim, BL_EINVAL, "no particle %zu", i + 1);
+  if (!finite3(a)) return bl_fail(sim, BL_EINVAL, "%s must be finite numbers", what);
+  x[i] = a[0], y[i] = a[1], z[i] = a[2];
+  sim->forces_valid = 0;
+  return BL_OK;
+}
+
+bl_status bl_particle_set_position(bl_sim *sim, size_t i, const double r[3]) {
+  bl_particles *p = &sim->p;
+  bl_status st = set3(sim, i, r, p->x, p->y, p->z, "position");
+  if (st == BL_OK) {
+    sim->nl.valid = 0;
+    if (p->glued[i]) p->glue_dz[i] = p->z[i] - bl_plate_height(sim);
+  }
+  return st;
+}
+
+bl_status bl_particle_set_velocity(bl_sim *sim, size_t i, const double v[3]) {
+  bl_particles *p = &sim->p;
+  return set3(sim, i, v, p->vx, p->vy, p->vz, "velocity");
+}
+
+bl_status bl_particle_set_spin(bl_sim *sim, size_t i, const double w[3]) {
+  bl_particles *p = &sim->p;
+  return set3(sim, i, w, p->wx, p->wy, p->wz, "spin");
+}
+
+int bl_particle_species(const bl_sim *sim, size_t i) { return sim->p.species[i]; }
+int bl_particle_glued(const bl_sim *sim, size_t i) { return sim->p.glued[i]; }
+
+bl_status bl_particle_glue(bl_sim *sim, size_t i, int glued) {
+  bl_particles *p = &sim->p;
+  if (i >= p->n) return bl_fail(sim, BL_EINVAL, "no particle %zu", i + 1);
+  glued = glued != 0;
+  if (p->glued[i] == glued) return BL_OK;
+  p->glued[i] = (unsigned char)glued;
+  if (glued) {
+    p->glue_dz[i] = p->z[i] - bl_plate_height(sim);
+    p->wx[i] = p->wy[i] = p->wz[i] = 0;
+    p->vx[i] = p->vy[i] = 0;
+    p->vz[i] = bl_plate_velocity(sim);
+    p->plate_touch[i] = 0;
+    p->px[i] = p->py[i] = 0;
+  }
+  sim->nl.valid = 0;
+  sim->forces_valid = 0;
+  return BL_OK;
+}
+
+bl_status bl_species_glue(bl_sim *sim, int s, int glued) {
+  if (s < 0 || s >= sim->nspecies) return bl_fail(sim, BL_EINVAL, "glue: unknown species");
+  for (size_t i = 0; i < sim->p.n; i++)
+    if (sim->p.species[i] == s) bl_particle_glue(sim, i, glued);
+  return BL_OK;
+}
+
+int bl_particles_mobile_count(const bl_particles *p) {
+  int n = 0;
+  for (size_t i = 0; i < p->n; i++) n += !p->glued[i];
+  return n;
+}

@@ -1,0 +1,133 @@
+/* sim_internal.h: the engine's private types, shared by its modules and nothing else. */
+#ifndef BL_SIM_INTERNAL_H
+#define BL_SIM_INTERNAL_H
+
+#include "bilayer.h"
+#include <gsl/gsl_rng.h>
+
+#define BL_NAME_MAX 32
+#define BL_ERR_MAX 256
+
+typedef struct {
+  char name[BL_NAME_MAX];
+  double mass, radius, inertia;
+} bl_species;
+
+/* A contact law as the kernel uses it. */
+typedef struct {
+  double kn, gamma_n, kt, mu;
+  int clamp, set;
+} bl_law;
+
+/* Particles as structure of arrays; index i is stable. */
+typedef struct {
+  size_t n, cap;
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
+  double *fx, *fy, *fz, *tx, *ty, *tz; /* force and torque at the last evaluation */
+  double *ex, *ey, *ez;            /* second-order estimate of v(t + dt) for the dashpot */
+  double *radius, *inv_mass, *inv_inertia;
+  int *species;
+  unsigned char *glued;
+  double *glue_dz;                 /* height above the plate while glued */
+  double *x0, *y0, *z0;            /* positions at the last list build */
+  double *px, *py;                 /* plate-contact tangential spring (plate normal is z) */
+  unsigned char *plate_touch;
+} bl_particles;
+
+/* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the
+ * mobile partner of lower index; zeta is the Cundall-Strack spring of that pair. */
+typedef struct {
+  size_t *first;   /* n + 1 */
+  size_t *nbr;
+  double *zx, *zy, *zz;
+  unsigned char *touch;
+  size_t npairs, cap, first_cap;
+  /* cell grid over xy */
+  int ncx, ncy;
+  double cw_x, cw_y;
+  size_t *cell_start, *cell_items, cells_cap, items_cap;
+  /* scratch for carrying spring history across a rebuild */
+  size_t *old_first, *old_nbr, old_cap, old_first_cap;
+  double *ozx, *ozy, *ozz;
+  unsigned char *otouch;
+  double cutoff;   /* max(R_i + R_j) + skin */
+  double plate_z0; /* plate height at the last build */
+  size_t built_n;  /* particles at the last build */
+  int valid;
+} bl_nlist;
+
+typedef struct {
+  /* sinusoid: z = amp sin(phase); amp and freq move linearly to their targets */
+  double amp, freq, amp_target, freq_target;
+  double amp_rate, freq_rate;  /* per second, toward the targets */
+  double phase;
+  double z, vz;                /* at the current time */
+  bl_motion_fn custom;
+  void *custom_user;
+} bl_plate;
+
+struct bl_observer;
+
+struct bl_sim {
+  bl_config cfg;
+  double time;
+  uint64_t step;
+  bl_species *species;
+  int nspecies, species_cap;
+  bl_law *laws;                /* (nspecies + 1)^2, index nspecies is the plate */
+  int laws_dim;
+  bl_particles p;
+  bl_nlist nl;
+  bl_plate plate;
+  gsl_rng *rng;
+  int forces_valid;            /* forces match the current state */
+  int rotation;                /* some law has friction: spins are integrated */
+  bl_stats stats;
+  struct bl_observer **observers;
+  int nobservers, observers_cap;
+  char err[BL_ERR_MAX];
+};
+
+/* error buffer */
+bl_status bl_fail(bl_sim *sim, bl_status st, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* species.c */
+bl_law *bl_law_at(bl_sim *sim, int a, int b);
+const bl_law *bl_law_at_const(const bl_sim *sim, int a, int b);
+bl_status bl_laws_check(bl_sim *sim);
+double bl_max_radius(const bl_sim *sim);
+
+/* particles.c */
+bl_status bl_particles_reserve(bl_particles *p, size_t cap);
+void bl_particles_free(bl_particles *p);
+int bl_particles_mobile_count(const bl_particles *p);
+/* Appends without the overlap check, for generators that guarantee it. */
+bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],
+                             size_t *index);
+
+/* cells.c */
+void bl_nlist_free(bl_nlist *nl);
+bl_status bl_nlist_build(bl_sim *sim);
+int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2);
+
+/* contact.c */
+void bl_forces(bl_sim *sim);
+double bl_contact_elastic_energy(bl_sim *sim, int species);
+
+/* integrate.c */
+double bl_integrate_first_half(bl_sim *sim);
+void bl_integrate_second_half(bl_sim *sim);
+void bl_velocity_estimate(bl_sim *sim);
+void bl_glued_follow_plate(bl_sim *sim);
+
+/* plate.c */
+bl_status bl_plate_advance(bl_sim *sim, double dt);
+bl_status bl_plate_evaluate(bl_sim *sim);
+
+/* observer.c */
+void bl_observers_sample(bl_sim *sim);
+void bl_observers_free(bl_sim *sim);
+double bl_observers_next_time(const bl_sim *sim);
+
+#endif
