@@ -6,7 +6,13 @@
  *  - the dashpot uses the second-order estimate e = v(t) + a(t) dt of v(t + dt), so that the
  *    restitution converges at second order in dt (the half-step velocity gives first order);
  *  - the tangential spring grows by the half-step velocities times dt, which is exactly the
- *    relative displacement of the contact point that the Verlet drift just made. */
+ *    relative displacement of the contact point that the Verlet drift just made.
+ *
+ * The unclamped dashpot jumps from 0 to gamma xi' when a contact starts and back when it ends,
+ * in the middle of a step. Verlet's force samples then cover the contact from half a step too
+ * early or late, an O(dt) error in the impulse whose sign depends on the phase of the step.
+ * edge_correction() adds the missing (or removes the extra) part of that impulse, locating the
+ * crossing from the overlap and the normal speed; this keeps e_n second order for every phase. */
 #include "sim_internal.h"
 
 #include <math.h>
@@ -47,6 +53,15 @@ static inline vec3 spring_force(vec3 *zeta, vec3 du, const bl_law *law, double f
   return ft;
 }
 
+/* The dashpot impulse that Verlet's samples miss at a contact edge, as a force for this step:
+ * jump (gamma xi') times (fraction of the step inside the contact - 1/2). inside is the time
+ * from the crossing to this sample (start) or from the last sample to the crossing (end). */
+static inline double edge_correction(double jump, double inside, double dt) {
+  double s = inside / dt;
+  s = s < 0 ? 0 : (s > 1 ? 1 : s);
+  return jump * (s - 0.5);
+}
+
 static void gravity(bl_sim *sim) {
   bl_particles *p = &sim->p;
   size_t bytes = p->n * sizeof(double);
@@ -78,16 +93,28 @@ static void pair_forces(bl_sim *sim) {
       dx = dx > hx ? dx - lx : (dx < -hx ? dx + lx : dx);
       dy = dy > hy ? dy - ly : (dy < -hy ? dy + ly : dy);
       const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
+      const bl_law *law = &sim->laws[p->species[i] * dim + p->species[j]];
       if (r2 >= s * s) {
-        if (nl->touch[k]) nl->touch[k] = 0, nl->zx[k] = nl->zy[k] = nl->zz[k] = 0;
+        if (!nl->touch[k]) continue;
+        nl->touch[k] = 0, nl->zx[k] = nl->zy[k] = nl->zz[k] = 0;
+        if (law->clamp) continue; /* the clamped force ends at zero: no jump */
+        const double r = sqrt(r2);
+        const vec3 n = scale(v3(dx, dy, dz), 1.0 / r);
+        const vec3 ve = sub(at(p->ex, p->ey, p->ez, i), at(p->ex, p->ey, p->ez, j));
+        const double vn = dot(ve, n); /* < 0: separating */
+        if (vn >= 0) continue;
+        const double fc = edge_correction(law->gamma_n * vn, dt + (r - s) / vn, dt);
+        accumulate(p->fx, p->fy, p->fz, i, scale(n, -fc));
+        accumulate(p->fx, p->fy, p->fz, j, scale(n, fc));
         continue;
       }
       const double r = sqrt(r2), xi = s - r;
       const vec3 n = scale(v3(dx, dy, dz), 1.0 / r); /* from i to j */
-      const bl_law *law = &sim->laws[p->species[i] * dim + p->species[j]];
       const vec3 ve = sub(at(p->ex, p->ey, p->ez, i), at(p->ex, p->ey, p->ez, j));
-      double fn = law->kn * xi + law->gamma_n * dot(ve, n); /* repulsive when > 0 */
+      const double vn = dot(ve, n); /* the overlap rate xi' */
+      double fn = law->kn * xi + law->gamma_n * vn; /* repulsive when > 0 */
       if (law->clamp && fn < 0) fn = 0;
+      if (!nl->touch[k] && vn > 0) fn += edge_correction(law->gamma_n * vn, xi / vn, dt);
       vec3 f = scale(n, -fn); /* on i */
       if (law->mu > 0 && law->kt > 0) {
         /* lever arms that split the centre distance, so angular momentum is conserved */
@@ -121,12 +148,19 @@ static void plate_forces(bl_sim *sim) {
   for (size_t i = 0; i < p->n; i++) {
     const double h = p->z[i] - zp, xi = p->radius[i] - h;
     if (xi <= 0 || p->glued[i]) {
-      if (p->plate_touch[i]) p->plate_touch[i] = 0, p->px[i] = p->py[i] = 0;
+      if (!p->plate_touch[i]) continue;
+      p->plate_touch[i] = 0, p->px[i] = p->py[i] = 0;
+      const bl_law *law = &sim->laws[p->species[i] * dim + plate];
+      const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
+      if (!law->clamp && vn < 0 && !p->glued[i])
+        p->fz[i] += edge_correction(law->gamma_n * vn, dt - xi / vn, dt);
       continue;
     }
     const bl_law *law = &sim->laws[p->species[i] * dim + plate];
-    double fn = law->kn * xi + law->gamma_n * (vp - p->ez[i]);
+    const double vn = vp - p->ez[i];
+    double fn = law->kn * xi + law->gamma_n * vn;
     if (law->clamp && fn < 0) fn = 0;
+    if (!p->plate_touch[i] && vn > 0) fn += edge_correction(law->gamma_n * vn, xi / vn, dt);
     p->fz[i] += fn;
     if (law->mu > 0 && law->kt > 0) {
       /* contact point velocity: v + w x (h n), n = -z */

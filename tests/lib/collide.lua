@@ -1,0 +1,61 @@
+-- collide.lua: binary collisions measured the way PHYSICS.md defines them: restitution from the
+-- normal relative velocities before and after, duration from the interpolated times at which
+-- the overlap becomes positive and returns to zero.
+local bilayer = require "bilayer"
+local M = {}
+
+M.types = {
+  {"heavy", "heavy", 0.5}, {"heavy", "light", 0.7}, {"light", "light", 0.7},
+  {"heavy", "plate", 0.7}, {"light", "plate", 0.7},
+}
+
+--- A scene with the baseline species and one contact law; no gravity, a fixed plate.
+function M.scene(a, b, law, dt, gravity)
+  local P = bilayer.paper
+  local sim = bilayer.new{box = {0.05, 0.05}, dt = dt, gravity = gravity or 0, seed = 1}
+  local sp = {
+    heavy = sim:species{name = "heavy", mass = P.heavy_mass, radius = P.radius},
+    light = sim:species{name = "light", mass = P.light_mass, radius = P.radius},
+  }
+  -- every pair needs a law; the ones not under test are irrelevant but must exist
+  for _, x in ipairs{"heavy", "light"} do
+    for _, y in ipairs{"heavy", "light", "plate"} do sim:contact(x, y, {e = 0.9, tn = 1e-3}) end
+  end
+  sim:contact(a, b, law)
+  sim:plate{}
+  return sim, sp
+end
+
+local function crossing(t0, o0, t1, o1) return t0 + (t1 - t0) * (0 - o0) / (o1 - o0) end
+
+--- Runs a head-on collision of a with b at closing speed v; returns e, t_c.
+function M.head_on(a, b, law, dt, v)
+  local sim = M.scene(a, b, law, dt)
+  local R, gap = bilayer.paper.radius, 2e-5
+  local overlap, vrel
+  if b == "plate" then
+    local i = sim:add(a, {0.025, 0.025, R + gap}, {0, 0, -v})
+    local p = sim:particle(i)
+    overlap = function() return R - p.z end
+    vrel = function() return -p.vz end
+  else
+    local i = sim:add(a, {0.02, 0.025, 0.01}, {v / 2, 0, 0})
+    local j = sim:add(b, {0.02 + 2 * R + gap, 0.025, 0.01}, {-v / 2, 0, 0})
+    local p, q = sim:particle(i), sim:particle(j)
+    overlap = function() return 2 * R - (q.x - p.x) end
+    vrel = function() return p.vx - q.vx end
+  end
+  local before = vrel()
+  local t_in, t_out, o_prev, t_prev = nil, nil, overlap(), sim.time
+  for _ = 1, 100000 do
+    sim:run{steps = 1}
+    local o = overlap()
+    if not t_in and o > 0 then t_in = crossing(t_prev, o_prev, sim.time, o) end
+    if t_in and o <= 0 then t_out = crossing(t_prev, o_prev, sim.time, o) break end
+    o_prev, t_prev = o, sim.time
+  end
+  sim:run{steps = 2}
+  return -vrel() / before, t_out - t_in
+end
+
+return M
