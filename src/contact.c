@@ -9,10 +9,11 @@
  *    relative displacement of the contact point that the Verlet drift just made.
  *
  * The unclamped dashpot jumps from 0 to gamma xi' when a contact starts and back when it ends,
- * in the middle of a step. Verlet's force samples then cover the contact from half a step too
- * early or late, an O(dt) error in the impulse whose sign depends on the phase of the step.
+ * in the middle of a step, and the spring has a kink there. Verlet's force samples then cover
+ * the contact from up to half a step too early or late: an O(dt) error in the impulse whose
+ * sign depends on the phase of the step, and a systematic energy gain at e_n = 1.
  * edge_correction() adds the missing (or removes the extra) part of that impulse, locating the
- * crossing from the overlap and the normal speed; this keeps e_n second order for every phase. */
+ * crossing from the overlap and the normal speed. */
 #include "sim_internal.h"
 
 #include <math.h>
@@ -53,13 +54,16 @@ static inline vec3 spring_force(vec3 *zeta, vec3 du, const bl_law *law, double f
   return ft;
 }
 
-/* The dashpot impulse that Verlet's samples miss at a contact edge, as a force for this step:
- * jump (gamma xi') times (fraction of the step inside the contact - 1/2). inside is the time
- * from the crossing to this sample (start) or from the last sample to the crossing (end). */
-static inline double edge_correction(double jump, double inside, double dt) {
-  double s = inside / dt;
-  s = s < 0 ? 0 : (s > 1 ? 1 : s);
-  return jump * (s - 0.5);
+/* The impulse that Verlet's force samples miss at a contact edge, as a force for this step.
+ * Each sample stands for the window of one step around it, so a crossing at a fraction of the
+ * step mistimes the edge. With u = (time from the crossing to the in-contact sample) / dt - 1/2:
+ * the dashpot's jump gamma xi' gives gamma xi' u, and the spring's kink (k xi grows linearly
+ * from zero) gives k |xi'| dt u^2 / 2, both exact for a linear crossing. vn is xi', > 0 when
+ * the contact starts and < 0 when it ends. */
+static inline double edge_correction(const bl_law *law, double vn, double inside, double dt) {
+  double u = inside / dt;
+  u = (u < 0 ? 0 : (u > 1 ? 1 : u)) - 0.5;
+  return law->gamma_n * vn * u + 0.5 * law->kn * fabs(vn) * dt * u * u;
 }
 
 static void gravity(bl_sim *sim) {
@@ -103,7 +107,7 @@ static void pair_forces(bl_sim *sim) {
         const vec3 ve = sub(at(p->ex, p->ey, p->ez, i), at(p->ex, p->ey, p->ez, j));
         const double vn = dot(ve, n); /* < 0: separating */
         if (vn >= 0) continue;
-        const double fc = edge_correction(law->gamma_n * vn, dt + (r - s) / vn, dt);
+        const double fc = edge_correction(law, vn, dt + (r - s) / vn, dt);
         accumulate(p->fx, p->fy, p->fz, i, scale(n, -fc));
         accumulate(p->fx, p->fy, p->fz, j, scale(n, fc));
         continue;
@@ -114,7 +118,7 @@ static void pair_forces(bl_sim *sim) {
       const double vn = dot(ve, n); /* the overlap rate xi' */
       double fn = law->kn * xi + law->gamma_n * vn; /* repulsive when > 0 */
       if (law->clamp && fn < 0) fn = 0;
-      if (!nl->touch[k] && vn > 0) fn += edge_correction(law->gamma_n * vn, xi / vn, dt);
+      if (!nl->touch[k] && vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
       vec3 f = scale(n, -fn); /* on i */
       if (law->mu > 0 && law->kt > 0) {
         /* lever arms that split the centre distance, so angular momentum is conserved */
@@ -153,14 +157,14 @@ static void plate_forces(bl_sim *sim) {
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
       const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
       if (!law->clamp && vn < 0 && !p->glued[i])
-        p->fz[i] += edge_correction(law->gamma_n * vn, dt - xi / vn, dt);
+        p->fz[i] += edge_correction(law, vn, dt - xi / vn, dt);
       continue;
     }
     const bl_law *law = &sim->laws[p->species[i] * dim + plate];
     const double vn = vp - p->ez[i];
     double fn = law->kn * xi + law->gamma_n * vn;
     if (law->clamp && fn < 0) fn = 0;
-    if (!p->plate_touch[i] && vn > 0) fn += edge_correction(law->gamma_n * vn, xi / vn, dt);
+    if (!p->plate_touch[i] && vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
     p->fz[i] += fn;
     if (law->mu > 0 && law->kt > 0) {
       /* contact point velocity: v + w x (h n), n = -z */
