@@ -93,6 +93,8 @@ double bl_plate_velocity(const bl_sim *sim);
 double bl_plate_amplitude(const bl_sim *sim);  /* the target amplitude */
 double bl_plate_frequency(const bl_sim *sim);  /* the target frequency */
 double bl_plate_phase(const bl_sim *sim);
+/* The amplitude and frequency in effect now (they differ from the targets during a ramp). */
+void bl_plate_now(const bl_sim *sim, double *amplitude, double *frequency);
 int bl_plate_is_custom(const bl_sim *sim);
 
 /* ---- particles (indices 0 .. n-1, stable for the life of the simulation) ---- */

@@ -129,7 +129,12 @@ static int plate_index(lua_State *L) {
   bl_sim *sim = s->sim;
   const char *key = luaL_checkstring(L, 2);
   if (strcmp(key, "gamma") == 0) lua_pushnumber(L, plate_gamma_now(s));
-  else if (strcmp(key, "frequency") == 0) lua_pushnumber(L, bl_plate_frequency(sim));
+  else if (strcmp(key, "gamma_now") == 0 || strcmp(key, "frequency_now") == 0) {
+    double a, f, g = bl_sim_gravity(sim), w;
+    bl_plate_now(sim, &a, &f);
+    w = 2 * M_PI * f;
+    lua_pushnumber(L, key[0] == 'f' ? f : (g > 0 ? a * w * w / g : 0));
+  } else if (strcmp(key, "frequency") == 0) lua_pushnumber(L, bl_plate_frequency(sim));
   else if (strcmp(key, "amplitude") == 0) lua_pushnumber(L, bl_plate_amplitude(sim));
   else if (strcmp(key, "height") == 0) lua_pushnumber(L, bl_plate_height(sim));
   else if (strcmp(key, "velocity") == 0) lua_pushnumber(L, bl_plate_velocity(sim));

@@ -88,7 +88,7 @@ static int sim_contact(lua_State *L) {
     st = bl_contact_from_restitution(sim, a, b, e, tn, mu, opt_number(L, 4, "kt_kn", 2.0 / 7),
                                      clamp);
   }
-  if (st != BL_OK) return luaL_error(L, "sim:contact: %s", bl_sim_error(sim));
+  if (st != BL_OK) return lsim_fail(L, sim);
   return 0;
 }
 

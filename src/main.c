@@ -115,7 +115,9 @@ static int open_state(lua_State *L) {
 
 static int run_file(lua_State *L, const char *path) {
   if (luaL_loadfilex(L, path, "t") != LUA_OK) { /* text only: bytecode can crash Lua */
-    fprintf(stderr, "bilayer: %s\n", lua_tostring(L, -1));
+    const char *msg = lua_tostring(L, -1);
+    int named = strstr(msg, path) != NULL; /* syntax errors already say file:line */
+    fprintf(stderr, "bilayer: %s%s%s\n", named ? "" : path, named ? "" : ": ", msg);
     lua_pop(L, 1);
     return 0;
   }
@@ -192,8 +194,11 @@ int main(int argc, char **argv) {
   sigaction(SIGTERM, &sa, NULL);
   lua_State *L = luaL_newstate();
   if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;
-  int ok = open_state(L) && set_params(L, argc - first_param, argv + first_param, script);
-  if (ok && script) ok = run_file(L, script);
+  if (!open_state(L)) return lua_close(L), EXIT_ERROR;
+  if (!set_params(L, argc - first_param, argv + first_param, script))
+    return lua_close(L), EXIT_USAGE;
+  int ok = 1;
+  if (script) ok = run_file(L, script);
   int status = exit_status(ok);
   if (interactive && (ok || !script)) status = repl(L);
   lua_close(L);

@@ -97,4 +97,8 @@ double bl_plate_velocity(const bl_sim *sim) { return sim->plate.vz; }
 double bl_plate_amplitude(const bl_sim *sim) { return sim->plate.amp_target; }
 double bl_plate_frequency(const bl_sim *sim) { return sim->plate.freq_target; }
 double bl_plate_phase(const bl_sim *sim) { return sim->plate.phase; }
+void bl_plate_now(const bl_sim *sim, double *amplitude, double *frequency) {
+  *amplitude = sim->plate.amp;
+  *frequency = sim->plate.freq;
+}
 int bl_plate_is_custom(const bl_sim *sim) { return sim->plate.custom != NULL; }

@@ -119,7 +119,8 @@ static bl_status nonfinite(bl_sim *sim) {
     if (!isfinite(p->x[i] + p->y[i] + p->z[i] + p->vx[i] + p->vy[i] + p->vz[i]))
       return bl_fail(sim, BL_ENONFINITE,
                      "particle %zu has a non-finite position or velocity at t = %.6g s (step "
-                     "%llu): dt may be too large for the contact stiffness",
+                     "%llu): dt too large for the contact stiffness, or particles placed on top of "
+                     "each other",
                      i + 1, sim->time, (unsigned long long)sim->step);
   return bl_fail(sim, BL_ENONFINITE, "non-finite state at t = %.6g s", sim->time);
 }

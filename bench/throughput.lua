@@ -1,0 +1,21 @@
+-- throughput.lua: particle-steps per second of the engine alone (no observer, no callback) on
+-- the baseline after it has settled.
+--   bilayer scenario bench/throughput.lua [c=0.2] [settle=1] [steps=100000] [glued=false] [mu=0.5]
+local c = param("c", 0.2)
+local settle = param("settle", 1)
+local steps = param("steps", 100000)
+local glued = param("glued", false)
+local mu = param("mu", 0.5)
+local sim, heavy = bilayer.baseline{c = c, mu = mu}
+if glued then heavy:glue() end
+sim:run{time = settle, progress = false}
+local s0 = sim:stats()
+local t0 = os.clock()
+sim:run{steps = steps, progress = false}
+local wall = os.clock() - t0
+local s1 = sim:stats()
+print(string.format("c = %.2f%s, mu = %.2f: %d particles, %d steps in %.2f s: %.3g particle-steps/s; " ..
+                    "%.2f list pairs per particle, %d rebuilds (every %.0f steps)",
+                    c, glued and " (heavy glued)" or "", mu, sim.n, steps, wall, steps * sim.n / wall,
+                    s1.list_pairs / sim.n, s1.rebuilds - s0.rebuilds,
+                    steps / math.max(1, s1.rebuilds - s0.rebuilds)))

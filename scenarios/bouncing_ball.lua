@@ -1,0 +1,16 @@
+-- bouncing_ball.lua: one sphere on the vibrated plate; prints its height and the plate's once
+-- per plate period. Above Gamma = pi (1 - e)/(1 + e) it settles into period-1 bouncing.
+--   bilayer scenario bouncing_ball.lua [gamma=2] [f=50] [e=0.7] [time=0.2]
+local gamma, f, e = param("gamma", 2), param("f", 50), param("e", 0.7)
+local time = param("time", 0.2)
+
+local sim = bilayer.new{box = {0.02, 0.02}, dt = 1e-5, gravity = 9.81, seed = 1}
+local ball = sim:species{name = "ball", mass = 22.9e-6, radius = 1.5e-3}
+sim:contact(ball, ball, {e = e, tn = 1e-3})
+sim:contact(ball, "plate", {e = e, tn = 1e-3, mu = 0.5})
+local plate = sim:plate{gamma = gamma, frequency = f}
+local p = sim:particle(sim:add(ball, {0.01, 0.01, 0.005}))
+sim:run{time = time, interval = 1 / f, callback = function()
+  print(string.format("t = %.3f s  ball z = %.3f mm  plate z = %.3f mm", sim.time, p.z * 1e3,
+                      plate.height * 1e3))
+end}

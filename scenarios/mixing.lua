@@ -1,0 +1,26 @@
+-- mixing.lua: Gamma ramped from 2 past 2.5 (claim 7). Prints, at intervals, Gamma, the mean
+-- heights of the two species and the mixing order parameter (the fraction of light centres
+-- below the heavy layer's mean height plus R).
+--   bilayer scenario mixing.lua [c=0.2] [gamma_start=2] [gamma_end=3] [time=20] [every=0.5]
+local c = param("c", 0.2)
+local g0 = param("gamma_start", 2)
+local g1 = param("gamma_end", 3)
+local f = param("f", 50)
+local time = param("time", 20)       -- seconds of the ramp (it starts after `settle`)
+local settle = param("settle", 1)    -- seconds at gamma_start first
+local every = param("every", 0.5)    -- seconds between printed lines
+local seed = param("seed", 1)
+
+local sim, heavy, light, plate = bilayer.baseline{c = c, gamma = g0, frequency = f, seed = seed}
+print(string.format("mixing: %d heavy + %d light, Gamma %.2f -> %.2f over %g s at f = %g Hz",
+                    heavy:count(), light:count(), g0, g1, time, f))
+settle = math.min(settle, time / 2)
+sim:run{time = settle}
+plate:ramp{gamma = g1, time = time - settle}
+local function line()
+  print(string.format("  t = %6.2f s  Gamma = %.3f  <z> heavy %.3f mm, light %.3f mm  mixing %.3f",
+                      sim.time, plate.gamma_now, bilayer.mean_height(sim, heavy) * 1e3,
+                      bilayer.mean_height(sim, light) * 1e3, bilayer.mixing(sim, heavy, light)))
+end
+line()
+sim:run{time = time - settle, interval = math.min(every, time - settle), callback = line}

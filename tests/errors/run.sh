@@ -1,0 +1,24 @@
+#!/bin/sh
+# run.sh BILAYER DIR: runs every case of DIR/expected.txt and checks the exit status and that
+# stderr is one line containing the expected text.
+bilayer=$1 dir=$2 fails=0 count=0
+cd "$dir/cases" || exit 1
+while IFS='|' read -r file args status text; do
+  case "$file" in \#*|"") continue ;; esac
+  file=$(echo $file) args=$(echo $args) status=$(echo $status)
+  text=$(echo "$text" | sed 's/^ *//;s/ *$//')
+  # shellcheck disable=SC2086
+  err=$("$bilayer" scenario "$file" $args 2>&1 >/dev/null)
+  got=$?
+  count=$((count + 1))
+  lines=$(printf '%s\n' "$err" | wc -l)
+  if [ "$got" = "$status" ] && [ "$lines" = 1 ] && printf '%s' "$err" | grep -qF -- "$text"; then
+    echo "ok    $file $args -> $got: $err"
+  else
+    echo "FAIL  $file $args -> status $got (want $status), $lines line(s): $err"
+    echo "      expected to contain: $text"
+    fails=$((fails + 1))
+  fi
+done < "$dir/expected.txt"
+echo "$count cases, $fails failed"
+[ "$fails" = 0 ]

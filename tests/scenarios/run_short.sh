@@ -1,0 +1,32 @@
+#!/bin/sh
+# run_short.sh BILAYER SOURCE_DIR: every shipped scenario runs in a short mode (time=, and c=
+# where the scenario declares it) and exits 0; a bare name is found among the shipped ones.
+bilayer=$1 src=$2 fails=0
+cd "$(mktemp -d)" || exit 1
+for f in "$src"/scenarios/*.lua; do
+  name=$(basename "$f")
+  args="time=0.04"
+  grep -q 'param("c"' "$f" && args="$args c=0.1"
+  grep -q 'param("transient"' "$f" && args="$args transient=0.02"
+  grep -q 'param("every"' "$f" && args="$args every=0.02"
+  # shellcheck disable=SC2086
+  if out=$("$bilayer" scenario "$name" $args 2>&1); then
+    echo "ok    $name $args"
+    printf '%s\n' "$out" | head -4 | sed 's/^/      /'
+  else
+    echo "FAIL  $name $args: $out"
+    fails=$((fails + 1))
+  fi
+done
+# the interactive prompt reads statements and expressions, and keeps going after an error
+out=$(printf 'x = 6 * 7\nx\nerror("oops")\nsim = bilayer.new{dt = 1e-5}\nsim.dt\n' | "$bilayer" -i 2>&1)
+if printf '%s' "$out" | grep -q '^.*42' && printf '%s' "$out" | grep -q 'oops' &&
+   printf '%s' "$out" | grep -q '1e-05'; then
+  echo "ok    bilayer -i evaluates lines and survives errors"
+else
+  echo "FAIL  bilayer -i: $out"; fails=$((fails + 1))
+fi
+"$bilayer" --version | grep -q '^bilayer [0-9]' && echo "ok    --version" || fails=$((fails + 1))
+"$bilayer" --help | grep -q 'usage: bilayer scenario' && echo "ok    --help" || fails=$((fails + 1))
+"$bilayer" frobnicate 2>/dev/null; [ $? = 2 ] && echo "ok    unknown command exits 2" || fails=$((fails + 1))
+[ "$fails" = 0 ]
