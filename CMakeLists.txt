@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_C_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+add_compile_options(-fopenmp-simd)
 option(BILAYER_WERROR "warnings are errors" OFF)
 option(BILAYER_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

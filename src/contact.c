@@ -66,15 +66,6 @@ static inline double edge_correction(const bl_law *law, double vn, double inside
   return law->gamma_n * vn * u + 0.5 * law->kn * fabs(vn) * dt * u * u;
 }
 
-static void gravity(bl_sim *sim) {
-  bl_particles *p = &sim->p;
-  size_t bytes = p->n * sizeof(double);
-  memset(p->fx, 0, bytes), memset(p->fy, 0, bytes), memset(p->fz, 0, bytes);
-  memset(p->tx, 0, bytes), memset(p->ty, 0, bytes), memset(p->tz, 0, bytes);
-  double g = sim->cfg.gravity;
-  for (size_t i = 0; i < p->n; i++) p->fz[i] = -g / p->inv_mass[i];
-}
-
 static inline vec3 at(const double *x, const double *y, const double *z, size_t i) {
   return v3(x[i], y[i], z[i]);
 }
@@ -83,63 +74,78 @@ static inline void accumulate(double *x, double *y, double *z, size_t i, vec3 f)
   x[i] += f.x, y[i] += f.y, z[i] += f.z;
 }
 
-/* The pair kernel: the one long function, kept whole so the compiler keeps it in registers. */
+/* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
+ * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
+ * otherwise alias everything and force reloads. */
 static void pair_forces(bl_sim *sim) {
   bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly, hx = lx / 2, hy = ly / 2, dt = sim->cfg.dt;
   const int dim = sim->laws_dim;
-  for (size_t i = 0; i < p->n; i++) {
-    const size_t end = nl->first[i + 1];
-    for (size_t k = nl->first[i]; k < end; k++) {
-      const size_t j = nl->nbr[k];
-      double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i], dz = p->z[j] - p->z[i];
+  const bl_law *const laws = sim->laws;
+  const double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
+  const double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+  const double *restrict ex = p->ex, *restrict ey = p->ey, *restrict ez = p->ez;
+  const double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
+  const double *restrict rad = p->radius;
+  const int *restrict sp = p->species;
+  double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
+  double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
+  const size_t *restrict first = nl->first, *restrict nbr = nl->nbr;
+  double *restrict zx = nl->zx, *restrict zy = nl->zy, *restrict zz = nl->zz;
+  unsigned char *restrict touch = nl->touch;
+  const size_t n = p->n;
+  for (size_t i = 0; i < n; i++) {
+    const size_t end = first[i + 1];
+    if (first[i] == end) continue;
+    const double xi0 = x[i], yi0 = y[i], zi0 = z[i], ri = rad[i];
+    const bl_law *const law_row = laws + sp[i] * dim;
+    vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
+    for (size_t k = first[i]; k < end; k++) {
+      const size_t j = nbr[k];
+      double dx = x[j] - xi0, dy = y[j] - yi0, dz = z[j] - zi0;
       dx = dx > hx ? dx - lx : (dx < -hx ? dx + lx : dx);
       dy = dy > hy ? dy - ly : (dy < -hy ? dy + ly : dy);
-      const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
-      const bl_law *law = &sim->laws[p->species[i] * dim + p->species[j]];
-      if (r2 >= s * s) {
-        if (!nl->touch[k]) continue;
-        nl->touch[k] = 0, nl->zx[k] = nl->zy[k] = nl->zz[k] = 0;
-        if (law->clamp) continue; /* the clamped force ends at zero: no jump */
-        const double r = sqrt(r2);
-        const vec3 n = scale(v3(dx, dy, dz), 1.0 / r);
-        const vec3 ve = sub(at(p->ex, p->ey, p->ez, i), at(p->ex, p->ey, p->ez, j));
-        const double vn = dot(ve, n); /* < 0: separating */
-        if (vn >= 0) continue;
-        const double fc = edge_correction(law, vn, dt + (r - s) / vn, dt);
-        accumulate(p->fx, p->fy, p->fz, i, scale(n, -fc));
-        accumulate(p->fx, p->fy, p->fz, j, scale(n, fc));
+      const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= s * s && !touch[k]) continue; /* the common case: apart, and were apart */
+      const bl_law *law = law_row + sp[j];
+      const double r = sqrt(r2);
+      const vec3 nrm = scale(v3(dx, dy, dz), 1.0 / r); /* from i to j */
+      const double vn = (ex[i] - ex[j]) * nrm.x + (ey[i] - ey[j]) * nrm.y +
+                        (ez[i] - ez[j]) * nrm.z; /* the overlap rate xi' */
+      if (r2 >= s * s) { /* the contact just ended */
+        touch[k] = 0, zx[k] = zy[k] = zz[k] = 0;
+        if (law->clamp || vn >= 0) continue; /* the clamped force ends at zero: no jump */
+        const vec3 f = scale(nrm, -edge_correction(law, vn, dt + (r - s) / vn, dt));
+        fi = add(fi, f);
+        fx[j] -= f.x, fy[j] -= f.y, fz[j] -= f.z;
         continue;
       }
-      const double r = sqrt(r2), xi = s - r;
-      const vec3 n = scale(v3(dx, dy, dz), 1.0 / r); /* from i to j */
-      const vec3 ve = sub(at(p->ex, p->ey, p->ez, i), at(p->ex, p->ey, p->ez, j));
-      const double vn = dot(ve, n); /* the overlap rate xi' */
+      const double xi = s - r;
       double fn = law->kn * xi + law->gamma_n * vn; /* repulsive when > 0 */
       if (law->clamp && fn < 0) fn = 0;
-      if (!nl->touch[k] && vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
-      vec3 f = scale(n, -fn); /* on i */
+      if (!touch[k] && vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
+      vec3 f = scale(nrm, -fn); /* on i */
       if (law->mu > 0 && law->kt > 0) {
         /* lever arms that split the centre distance, so angular momentum is conserved */
-        const double ai = p->radius[i] * r / s, aj = p->radius[j] * r / s;
-        const vec3 w = add(scale(at(p->wx, p->wy, p->wz, i), ai),
-                           scale(at(p->wx, p->wy, p->wz, j), aj));
-        vec3 vc = add(sub(at(p->vx, p->vy, p->vz, i), at(p->vx, p->vy, p->vz, j)), cross(w, n));
-        vc = sub(vc, scale(n, dot(vc, n)));
-        vec3 zeta = nl->touch[k] ? spring_rotate(v3(nl->zx[k], nl->zy[k], nl->zz[k]), n)
-                                 : v3(0, 0, 0);
+        const double ai = ri * r / s, aj = rad[j] * r / s;
+        const vec3 w = add(scale(v3(wx[i], wy[i], wz[i]), ai), scale(v3(wx[j], wy[j], wz[j]), aj));
+        vec3 vc = add(v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]), cross(w, nrm));
+        vc = sub(vc, scale(nrm, dot(vc, nrm)));
+        vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0);
         const vec3 ft = spring_force(&zeta, scale(vc, dt), law, fn);
-        nl->zx[k] = zeta.x, nl->zy[k] = zeta.y, nl->zz[k] = zeta.z;
-        const vec3 arm = cross(n, ft);
-        accumulate(p->tx, p->ty, p->tz, i, scale(arm, ai));
-        accumulate(p->tx, p->ty, p->tz, j, scale(arm, aj));
+        zx[k] = zeta.x, zy[k] = zeta.y, zz[k] = zeta.z;
+        const vec3 arm = cross(nrm, ft);
+        ti = add(ti, scale(arm, ai));
+        tx[j] += aj * arm.x, ty[j] += aj * arm.y, tz[j] += aj * arm.z;
         f = add(f, ft);
       }
-      nl->touch[k] = 1;
-      accumulate(p->fx, p->fy, p->fz, i, f);
-      accumulate(p->fx, p->fy, p->fz, j, scale(f, -1));
+      touch[k] = 1;
+      fi = add(fi, f);
+      fx[j] -= f.x, fy[j] -= f.y, fz[j] -= f.z;
     }
+    fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
+    tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
   }
   sim->stats.pair_checks += nl->npairs;
 }
@@ -149,14 +155,14 @@ static void plate_forces(bl_sim *sim) {
   bl_particles *p = &sim->p;
   const double zp = sim->plate.z, vp = sim->plate.vz, dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
-  for (size_t i = 0; i < p->n; i++) {
+  BL_FOR_RUNS(p->mobile_runs, p->nmobile_runs, i) {
     const double h = p->z[i] - zp, xi = p->radius[i] - h;
-    if (xi <= 0 || p->glued[i]) {
+    if (xi <= 0) {
       if (!p->plate_touch[i]) continue;
       p->plate_touch[i] = 0, p->px[i] = p->py[i] = 0;
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
       const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
-      if (!law->clamp && vn < 0 && !p->glued[i])
+      if (!law->clamp && vn < 0)
         p->fz[i] += edge_correction(law, vn, dt - xi / vn, dt);
       continue;
     }
@@ -179,8 +185,8 @@ static void plate_forces(bl_sim *sim) {
   }
 }
 
+/* Adds the contact forces to the accumulators, which hold gravity already. */
 void bl_forces(bl_sim *sim) {
-  gravity(sim);
   pair_forces(sim);
   plate_forces(sim);
 }

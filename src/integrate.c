@@ -1,67 +1,111 @@
 /* integrate.c: velocity Verlet over the mobile particles (translation, and rotation when some
- * contact has friction); glued particles ride the plate instead of being integrated. */
+ * contact has friction); glued particles ride the plate instead of being integrated. The loops
+ * run over contiguous runs of mobile particles, without branches, so that they vectorise. */
 #include "sim_internal.h"
 
-/* Kick by half a step, drift by a step; returns the largest squared displacement since the
- * last list build (NaN or inf propagates, which the caller checks). */
+#include <math.h>
+#include <string.h>
+
+/* One pass per mobile particle: kick by half a step with a(t), drift by a step, form the
+ * dashpot's estimate e = v(t) + a(t) dt of v(t + dt), and reset the force to gravity (a(t) is
+ * not needed after this). Returns the largest squared displacement since the last list build;
+ * non-finite values are caught by bl_state_finite, not here (a vector max may drop a NaN). */
 double bl_integrate_first_half(bl_sim *sim) {
   bl_particles *p = &sim->p;
-  const double dt = sim->cfg.dt, h = 0.5 * dt;
+  const double dt = sim->cfg.dt, h = 0.5 * dt, g = sim->cfg.gravity;
+  double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
+  double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+  double *restrict ex = p->ex, *restrict ey = p->ey, *restrict ez = p->ez;
+  double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
+  const double *restrict x0 = p->x0, *restrict y0 = p->y0, *restrict z0 = p->z0;
+  const double *restrict inv_m = p->inv_mass, *restrict m = p->mass;
   double worst = 0;
-  for (size_t i = 0; i < p->n; i++) {
-    if (p->glued[i]) continue;
-    const double im = h * p->inv_mass[i];
-    p->vx[i] += im * p->fx[i], p->vy[i] += im * p->fy[i], p->vz[i] += im * p->fz[i];
-    p->x[i] += dt * p->vx[i], p->y[i] += dt * p->vy[i], p->z[i] += dt * p->vz[i];
-    const double dx = p->x[i] - p->x0[i], dy = p->y[i] - p->y0[i], dz = p->z[i] - p->z0[i];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    worst = d2 > worst || d2 != d2 ? d2 : worst;
-  }
-  if (sim->rotation)
-    for (size_t i = 0; i < p->n; i++) {
-      if (p->glued[i]) continue;
-      const double ii = h * p->inv_inertia[i];
-      p->wx[i] += ii * p->tx[i], p->wy[i] += ii * p->ty[i], p->wz[i] += ii * p->tz[i];
+  for (size_t r = 0; r < p->nmobile_runs; r++) {
+    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
+#pragma omp simd reduction(max : worst)
+    for (size_t i = a; i < b; i++) {
+      const double im = h * inv_m[i];
+      const double ax = im * fx[i], ay = im * fy[i], az = im * fz[i];
+      vx[i] += ax, vy[i] += ay, vz[i] += az;
+      x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
+      ex[i] = vx[i] + ax, ey[i] = vy[i] + ay, ez[i] = vz[i] + az;
+      fx[i] = 0, fy[i] = 0, fz[i] = -g * m[i];
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      worst = d2 > worst ? d2 : worst;
     }
+  }
+  if (!sim->rotation) return worst;
+  double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
+  double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
+  const double *restrict inv_i = p->inv_inertia;
+  for (size_t r = 0; r < p->nmobile_runs; r++) {
+    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
+#pragma omp simd
+    for (size_t i = a; i < b; i++) {
+      const double ii = h * inv_i[i];
+      wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
+      tx[i] = 0, ty[i] = 0, tz[i] = 0;
+    }
+  }
   return worst;
 }
 
 void bl_integrate_second_half(bl_sim *sim) {
   bl_particles *p = &sim->p;
   const double h = 0.5 * sim->cfg.dt;
-  for (size_t i = 0; i < p->n; i++) {
-    if (p->glued[i]) continue;
-    const double im = h * p->inv_mass[i];
-    p->vx[i] += im * p->fx[i], p->vy[i] += im * p->fy[i], p->vz[i] += im * p->fz[i];
-  }
-  if (sim->rotation)
-    for (size_t i = 0; i < p->n; i++) {
-      if (p->glued[i]) continue;
-      const double ii = h * p->inv_inertia[i];
-      p->wx[i] += ii * p->tx[i], p->wy[i] += ii * p->ty[i], p->wz[i] += ii * p->tz[i];
+  double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+  const double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
+  const double *restrict inv_m = p->inv_mass;
+  for (size_t r = 0; r < p->nmobile_runs; r++) {
+    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
+#pragma omp simd
+    for (size_t i = a; i < b; i++) {
+      const double im = h * inv_m[i];
+      vx[i] += im * fx[i], vy[i] += im * fy[i], vz[i] += im * fz[i];
     }
-}
-
-/* e = v(t + dt/2) + a(t) dt/2 = v(t) + a(t) dt: the dashpot's second-order estimate of
- * v(t + dt). The forces still hold a(t) here. Glued particles move with the plate exactly. */
-void bl_velocity_estimate(bl_sim *sim) {
-  bl_particles *p = &sim->p;
-  const double h = 0.5 * sim->cfg.dt;
-  for (size_t i = 0; i < p->n; i++) {
-    const double im = p->glued[i] ? 0 : h * p->inv_mass[i];
-    p->ex[i] = p->vx[i] + im * p->fx[i];
-    p->ey[i] = p->vy[i] + im * p->fy[i];
-    p->ez[i] = p->vz[i] + im * p->fz[i];
+  }
+  if (!sim->rotation) return;
+  double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
+  const double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
+  const double *restrict inv_i = p->inv_inertia;
+  for (size_t r = 0; r < p->nmobile_runs; r++) {
+    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
+#pragma omp simd
+    for (size_t i = a; i < b; i++) {
+      const double ii = h * inv_i[i];
+      wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
+    }
   }
 }
 
+/* Forces and torques back to gravity alone, for a force evaluation outside the step. */
+void bl_forces_reset(bl_sim *sim) {
+  bl_particles *p = &sim->p;
+  size_t bytes = p->n * sizeof(double);
+  memset(p->fx, 0, bytes), memset(p->fy, 0, bytes);
+  memset(p->tx, 0, bytes), memset(p->ty, 0, bytes), memset(p->tz, 0, bytes);
+  for (size_t i = 0; i < p->n; i++) p->fz[i] = p->glued[i] ? 0 : -sim->cfg.gravity * p->mass[i];
+}
+
+/* Glued particles sit at a fixed height above the plate and move with it. Their force
+ * accumulators are cleared here, since the integrator never visits them. */
 void bl_glued_follow_plate(bl_sim *sim) {
   bl_particles *p = &sim->p;
   const double zp = sim->plate.z, vp = sim->plate.vz;
-  for (size_t i = 0; i < p->n; i++) {
-    if (!p->glued[i]) continue;
+  BL_FOR_RUNS(p->glued_runs, p->nglued_runs, i) {
     p->z[i] = zp + p->glue_dz[i];
     p->vx[i] = p->vy[i] = 0, p->vz[i] = vp;
+    p->ex[i] = p->ey[i] = 0, p->ez[i] = vp;
     p->wx[i] = p->wy[i] = p->wz[i] = 0;
+    p->fx[i] = p->fy[i] = p->fz[i] = p->tx[i] = p->ty[i] = p->tz[i] = 0;
   }
+}
+
+int bl_state_finite(const bl_sim *sim) {
+  const bl_particles *p = &sim->p;
+  double sum = 0;
+  for (size_t i = 0; i < p->n; i++)
+    sum += p->x[i] + p->y[i] + p->z[i] + p->vx[i] + p->vy[i] + p->vz[i];
+  return isfinite(sum); /* a NaN or an infinity anywhere makes the sum non-finite */
 }

@@ -9,7 +9,7 @@
 #define BL_DOUBLE_FIELDS(X)                                                                    \
   X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz)      \
   X(ex) X(ey) X(ez) X(radius) X(inv_mass) X(inv_inertia) X(glue_dz)    \
-  X(x0) X(y0) X(z0) X(px) X(py)
+  X(x0) X(y0) X(z0) X(px) X(py) X(mass)
 
 static int grow(void **ptr, size_t cap, size_t size, size_t old) {
   void *q = realloc(*ptr, cap * size);
@@ -40,6 +40,8 @@ void bl_particles_free(bl_particles *p) {
   free(p->species);
   free(p->glued);
   free(p->plate_touch);
+  free(p->mobile_runs);
+  free(p->glued_runs);
   memset(p, 0, sizeof *p);
 }
 
@@ -78,12 +80,14 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
   p->fx[i] = p->fy[i] = p->fz[i] = p->tx[i] = p->ty[i] = p->tz[i] = 0;
   p->radius[i] = s->radius;
   p->inv_mass[i] = 1.0 / s->mass;
+  p->mass[i] = s->mass;
   p->inv_inertia[i] = 1.0 / s->inertia;
   p->species[i] = species;
   p->glued[i] = 0;
   p->px[i] = p->py[i] = 0;
   p->plate_touch[i] = 0;
   if (index) *index = i;
+  p->runs_valid = 0;
   sim->nl.valid = 0;
   sim->forces_valid = 0;
   return BL_OK;
@@ -150,6 +154,7 @@ bl_status bl_particle_glue(bl_sim *sim, size_t i, int glued) {
   glued = glued != 0;
   if (p->glued[i] == glued) return BL_OK;
   p->glued[i] = (unsigned char)glued;
+  p->runs_valid = 0;
   if (glued) {
     p->glue_dz[i] = p->z[i] - bl_plate_height(sim);
     p->wx[i] = p->wy[i] = p->wz[i] = 0;
@@ -174,4 +179,30 @@ int bl_particles_mobile_count(const bl_particles *p) {
   int n = 0;
   for (size_t i = 0; i < p->n; i++) n += !p->glued[i];
   return n;
+}
+
+/* Splits [0, n) into maximal runs of equal glue state. */
+bl_status bl_particles_runs(bl_particles *p) {
+  if (p->runs_valid) return BL_OK;
+  size_t need = 2 * (p->n / 2 + 2); /* alternating states give at most n/2 + 1 runs of each */
+  if (need > p->runs_cap) {
+    size_t *m = realloc(p->mobile_runs, need * sizeof *m);
+    if (m) p->mobile_runs = m;
+    size_t *g = realloc(p->glued_runs, need * sizeof *g);
+    if (g) p->glued_runs = g;
+    if (!m || !g) return BL_ENOMEM;
+    p->runs_cap = need;
+  }
+  p->nmobile_runs = p->nglued_runs = 0;
+  for (size_t i = 0; i < p->n;) {
+    size_t j = i;
+    while (j < p->n && p->glued[j] == p->glued[i]) j++;
+    size_t *runs = p->glued[i] ? p->glued_runs : p->mobile_runs;
+    size_t *count = p->glued[i] ? &p->nglued_runs : &p->nmobile_runs;
+    runs[2 * *count] = i, runs[2 * *count + 1] = j;
+    ++*count;
+    i = j;
+  }
+  p->runs_valid = 1;
+  return BL_OK;
 }

@@ -102,12 +102,14 @@ static bl_status sim_prepare(bl_sim *sim) {
   bl_status st = bl_laws_check(sim);
   if (st == BL_OK) st = bl_plate_evaluate(sim);
   if (st != BL_OK) return st;
+  if (bl_particles_runs(&sim->p) != BL_OK) return bl_fail(sim, BL_ENOMEM, "out of memory");
   bl_glued_follow_plate(sim);
   st = bl_nlist_build(sim);
   if (st != BL_OK) return st;
   bl_particles *p = &sim->p;
   size_t bytes = p->n * sizeof(double);
   memcpy(p->ex, p->vx, bytes), memcpy(p->ey, p->vy, bytes), memcpy(p->ez, p->vz, bytes);
+  bl_forces_reset(sim);
   bl_forces(sim);
   sim->forces_valid = 1;
   return BL_OK;
@@ -133,12 +135,11 @@ static bl_status sim_step(bl_sim *sim) {
   bl_status st = bl_plate_advance(sim, sim->cfg.dt);
   if (st != BL_OK) return st;
   bl_glued_follow_plate(sim);
-  if (!(disp2 < 1e300)) return nonfinite(sim);
+  if (!(disp2 < 1e300) || (sim->step % 64 == 0 && !bl_state_finite(sim))) return nonfinite(sim);
   if (bl_nlist_needs_rebuild(sim, disp2)) {
     st = bl_nlist_build(sim);
     if (st != BL_OK) return st;
   }
-  bl_velocity_estimate(sim);
   bl_forces(sim);
   bl_integrate_second_half(sim);
   return BL_OK;
@@ -157,6 +158,7 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
     st = sim_step(sim);
     if (st == BL_OK && sim->nobservers) bl_observers_sample(sim);
   }
+  if (st == BL_OK && k && !bl_state_finite(sim)) st = nonfinite(sim);
   if (done) *done = k;
   return st;
 }

@@ -31,7 +31,12 @@ typedef struct {
   double *glue_dz;                 /* height above the plate while glued */
   double *x0, *y0, *z0;            /* positions at the last list build */
   double *px, *py;                 /* plate-contact tangential spring (plate normal is z) */
+  double *mass;
   unsigned char *plate_touch;
+  /* contiguous index ranges [run[2k], run[2k+1]) of mobile and of glued particles, so that the
+   * loops over either kind run without a branch (and vectorise) */
+  size_t *mobile_runs, *glued_runs, nmobile_runs, nglued_runs, runs_cap;
+  int runs_valid;
 } bl_particles;
 
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the
@@ -102,6 +107,12 @@ double bl_max_radius(const bl_sim *sim);
 bl_status bl_particles_reserve(bl_particles *p, size_t cap);
 void bl_particles_free(bl_particles *p);
 int bl_particles_mobile_count(const bl_particles *p);
+/* Recomputes the mobile and glued runs if a particle was added or glued since. */
+bl_status bl_particles_runs(bl_particles *p);
+/* Loops over the mobile (or glued) particles: for each i in the runs. */
+#define BL_FOR_RUNS(runs, nruns, i)                                                           \
+  for (size_t run_ = 0; run_ < (nruns); run_++)                                               \
+    for (size_t i = (runs)[2 * run_], end_##i = (runs)[2 * run_ + 1]; i < end_##i; i++)
 /* Appends without the overlap check, for generators that guarantee it. */
 bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],
                              size_t *index);
@@ -118,8 +129,9 @@ double bl_contact_elastic_energy(bl_sim *sim, int species);
 /* integrate.c */
 double bl_integrate_first_half(bl_sim *sim);
 void bl_integrate_second_half(bl_sim *sim);
-void bl_velocity_estimate(bl_sim *sim);
+void bl_forces_reset(bl_sim *sim);
 void bl_glued_follow_plate(bl_sim *sim);
+int bl_state_finite(const bl_sim *sim);
 
 /* plate.c */
 bl_status bl_plate_advance(bl_sim *sim, double dt);
