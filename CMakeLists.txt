@@ -26,14 +26,17 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 find_library(READLINE readline REQUIRED)
 
 # The engine: no Lua, no HDF5.
 add_library(bilayer_engine STATIC
   src/sim.c src/species.c src/particles.c src/cells.c src/contact.c src/integrate.c
-  src/plate.c src/lattice.c src/observer.c src/obs_energy.c)
+  src/plate.c src/lattice.c src/observer.c src/obs_energy.c src/obs_velocity.c
+  src/obs_simple.c src/collision_track.c src/obs_collisions.c src/obs_first_collision.c
+  src/obs_trajectory.c src/obs_correlation.c src/h5md.c)
 target_include_directories(bilayer_engine PUBLIC src)
-target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL m)
+target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL PkgConfig::HDF5 m)
 set_target_properties(bilayer_engine PROPERTIES OUTPUT_NAME bilayer)
 
 # The Lua library of lua/bilayer/, compiled into the binding.
@@ -47,7 +50,8 @@ add_custom_command(OUTPUT ${EMBEDDED}
   VERBATIM DEPENDS ${LUA_LIBRARY} ${CMAKE_SOURCE_DIR}/cmake/embed_lua.cmake)
 
 set(BINDING_SOURCES src/lua_util.c src/lua_sim.c src/lua_run.c src/lua_plate.c
-  src/lua_species.c src/lua_particle.c src/lua_observer.c src/lua_bilayer.c ${EMBEDDED})
+  src/lua_species.c src/lua_particle.c src/lua_observer.c src/lua_output.c src/lua_bilayer.c
+  ${EMBEDDED})
 add_library(bilayer_lua STATIC ${BINDING_SOURCES})
 target_link_libraries(bilayer_lua PUBLIC bilayer_engine PkgConfig::LUA)
 

@@ -14,4 +14,5 @@ local sim, heavy, light = bilayer.baseline{c = c, gamma = gamma, frequency = f, 
 print(string.format("baseline: %d heavy + %d light (c = %.2f), Gamma = %.2f, f = %g Hz, mu = %.2f, " ..
                     "dt = %g s, seed %d, %g s simulated", heavy:count(), light:count(), c, gamma,
                     f, mu, sim.dt, seed, time))
+bilayer.default_output(sim, "baseline")
 bilayer.measure_layers(sim, {light, heavy}, {time = time, transient = transient})

@@ -14,4 +14,5 @@ heavy:glue()
 print(string.format("glued: %d heavy spheres glued to the plate, %d light (c = %.2f), " ..
                     "Gamma = %.2f, f = %g Hz, %g s simulated", heavy:count(), light:count(), c,
                     gamma, f, time))
+bilayer.default_output(sim, "glued")
 bilayer.measure_layers(sim, {light}, {time = time, transient = transient})

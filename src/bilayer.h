@@ -23,6 +23,8 @@ typedef enum {
   BL_EDT,          /* dt too large for a contact law */
   BL_ENONFINITE,   /* a position or velocity became NaN or infinite */
   BL_EMOTION,      /* a custom plate motion failed */
+  BL_EOBSERVER,    /* an observer failed (a scripted one raised an error) */
+  BL_EIO,          /* an output file could not be written */
   BL_INTERRUPTED   /* bl_interrupt() was called (SIGINT); the state is consistent */
 } bl_status;
 
@@ -149,17 +151,67 @@ void bl_sim_stats(const bl_sim *sim, bl_stats *st);
 /* ---- observers ---- */
 typedef struct bl_observer bl_observer;
 typedef struct {
-  double interval; /* seconds between samples (> 0) */
-  double start;    /* first sample at or after this time */
-  int species;     /* -1: all */
+  double interval;         /* seconds between samples; 0: the observer's default */
+  double start;            /* nothing is recorded before this time */
+  int species;             /* the species observed; -1: the observer's default */
+  int partner;             /* a second species where one is needed; -1: default */
+  int nbins;               /* histogram bins; 0: default */
+  double range;            /* histogram half-width in the observer's unit; 0: automatic */
+  double rmax;             /* correlation: largest separation (m); 0: default */
+  double frame;            /* velocity: camera frame interval (s) for finite differences */
+  const size_t *particles; /* trajectory: the particles followed (0-based) */
+  size_t nparticles;
+  size_t max_events;       /* collisions: events kept in the log; 0: default */
 } bl_observer_opts;
-/* name: "energy". Returns NULL and sets the error for an unknown name or bad options. */
+void bl_observer_opts_default(bl_observer_opts *o);
+
+/* Names: energy, velocity, collisions, first_collision, trajectory, correlation, mixing,
+ * snapshot. Returns NULL and sets the error for an unknown name or bad options. */
 bl_observer *bl_observe(bl_sim *sim, const char *name, const bl_observer_opts *opts);
-/* A neutral result: named columns of equal length. */
-size_t bl_observer_columns(const bl_observer *o);
-const char *bl_observer_column_name(const bl_observer *o, size_t c);
-size_t bl_observer_rows(const bl_observer *o);
-const double *bl_observer_column(const bl_observer *o, size_t c);
+/* An observer that calls fn(user, sim) at its interval; fn returns nonzero to fail the run. */
+typedef int (*bl_observer_fn)(void *user, bl_sim *sim);
+bl_observer *bl_observe_fn(bl_sim *sim, bl_observer_fn fn, void *user,
+                           const bl_observer_opts *opts);
 const char *bl_observer_name(const bl_observer *o);
+int bl_observer_count(const bl_sim *sim);
+bl_observer *bl_observer_at(const bl_sim *sim, int k);
+/* The names of the registered observer types, NULL-terminated, and their one-line docs. */
+const char *const *bl_observer_types(void);
+const char *bl_observer_doc(const char *name);
+
+/* A result: named arrays and numbers and string attributes, valid until the next step. */
+#define BL_RESULT_MAX 48
+typedef struct {
+  const char *name;
+  const double *data;
+  size_t len;
+} bl_array;
+typedef struct {
+  const char *name;
+  double value;
+} bl_scalar;
+typedef struct {
+  bl_array arrays[BL_RESULT_MAX];
+  int narrays;
+  bl_scalar scalars[BL_RESULT_MAX];
+  int nscalars;
+  const char *attrs[8][2];
+  int nattrs;
+} bl_result;
+void bl_observer_result(bl_observer *o, bl_result *r);
+
+/* ---- HDF5 output (H5MD 1.1 layout, see docs/output.md) ---- */
+typedef struct bl_output bl_output;
+/* Opens path for writing; an existing file is an error unless overwrite. Particle frames are
+ * written every `interval` s, observers and buffers flushed every `flush` s of wall time. */
+bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
+                         double flush, bl_output **out);
+bl_status bl_output_attr(bl_output *o, const char *key, const char *value);
+bl_status bl_output_flush(bl_output *o);
+bl_status bl_output_close(bl_output *o); /* writes the observers' final results */
+bl_output *bl_sim_output(const bl_sim *sim);
+/* LAMMPS text dump of every frame of an output file (OVITO reads it). */
+bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, char *err,
+                                  size_t errlen);
 
 #endif

@@ -14,7 +14,7 @@
  * sign depends on the phase of the step, and a systematic energy gain at e_n = 1.
  * edge_correction() adds the missing (or removes the extra) part of that impulse, locating the
  * crossing from the overlap and the normal speed. */
-#include "sim_internal.h"
+#include "observer.h"
 
 #include <math.h>
 #include <string.h>
@@ -95,6 +95,7 @@ static void pair_forces(bl_sim *sim) {
   double *restrict zx = nl->zx, *restrict zy = nl->zy, *restrict zz = nl->zz;
   unsigned char *restrict touch = nl->touch;
   const size_t n = p->n;
+  const int events = sim->want_events > 0;
   for (size_t i = 0; i < n; i++) {
     const size_t end = first[i + 1];
     if (first[i] == end) continue;
@@ -115,6 +116,7 @@ static void pair_forces(bl_sim *sim) {
                         (ez[i] - ez[j]) * nrm.z; /* the overlap rate xi' */
       if (r2 >= s * s) { /* the contact just ended */
         touch[k] = 0, zx[k] = zy[k] = zz[k] = 0;
+        if (events) bl_event_push(sim, 0, i, j);
         if (law->clamp || vn >= 0) continue; /* the clamped force ends at zero: no jump */
         const vec3 f = scale(nrm, -edge_correction(law, vn, dt + (r - s) / vn, dt));
         fi = add(fi, f);
@@ -124,7 +126,10 @@ static void pair_forces(bl_sim *sim) {
       const double xi = s - r;
       double fn = law->kn * xi + law->gamma_n * vn; /* repulsive when > 0 */
       if (law->clamp && fn < 0) fn = 0;
-      if (!touch[k] && vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
+      if (!touch[k]) {
+        if (vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
+        if (events) bl_event_push(sim, 1, i, j);
+      }
       vec3 f = scale(nrm, -fn); /* on i */
       if (law->mu > 0 && law->kt > 0) {
         /* lever arms that split the centre distance, so angular momentum is conserved */
@@ -160,6 +165,7 @@ static void plate_forces(bl_sim *sim) {
     if (xi <= 0) {
       if (!p->plate_touch[i]) continue;
       p->plate_touch[i] = 0, p->px[i] = p->py[i] = 0;
+      if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
       const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
       if (!law->clamp && vn < 0)
@@ -170,7 +176,10 @@ static void plate_forces(bl_sim *sim) {
     const double vn = vp - p->ez[i];
     double fn = law->kn * xi + law->gamma_n * vn;
     if (law->clamp && fn < 0) fn = 0;
-    if (!p->plate_touch[i] && vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
+    if (!p->plate_touch[i]) {
+      if (vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
+      if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
+    }
     p->fz[i] += fn;
     if (law->mu > 0 && law->kt > 0) {
       /* contact point velocity: v + w x (h n), n = -z */

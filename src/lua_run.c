@@ -106,7 +106,8 @@ int lsim_run(lua_State *L) {
     done += k;
     if (st != BL_OK) {
       progress_draw(&pr, sim, done, 1);
-      if (st == BL_EMOTION && s->motion_err[0]) return luaL_error(L, "%s", s->motion_err);
+      if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0])
+        return luaL_error(L, "%s", s->motion_err);
       return lsim_fail(L, sim);
     }
     if (every && done % every == 0 && !callback(L, fn)) break;

@@ -35,17 +35,21 @@ static int sim_new(lua_State *L) {
   s->motion_ref = LUA_NOREF;
   s->ramp_time = -1;
   luaL_setmetatable(L, BL_SIM_MT);
+  lua_newtable(L); /* keeps function observers' state alive with the sim */
+  lua_setiuservalue(L, -2, 1);
+
   char err[256];
   if (bl_sim_new(&cfg, &s->sim, err, sizeof err) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", err);
   return 1;
 }
 
-static int sim_gc(lua_State *L) {
+int sim_gc(lua_State *L);
+int sim_gc(lua_State *L) {
   lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
   if (s->motion_ref != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, s->motion_ref);
   s->motion_ref = LUA_NOREF;
-  bl_sim_free(s->sim);
+  bl_sim_free(s->sim); /* closes an open output file, writing the observers' results */
   s->sim = NULL;
   return 0;
 }
@@ -203,27 +207,6 @@ static int sim_state(lua_State *L) {
   return 6;
 }
 
-static int sim_observe(lua_State *L) {
-  bl_sim *sim = lsim_sim(L, 1);
-  const char *name = luaL_checkstring(L, 2);
-  bl_observer_opts o = {.interval = 0, .start = 0, .species = -1};
-  if (!lua_isnoneornil(L, 3)) {
-    luaL_checktype(L, 3, LUA_TTABLE);
-    static const char *const keys[] = {"interval", "every", "start", "species", NULL};
-    opt_only(L, 3, "sim:observe", keys);
-    o.interval = opt_number(L, 3, "interval", 0);
-    if (opt_has(L, 3, "every")) o.interval = opt_integer(L, 3, "every", 1) * bl_sim_dt(sim);
-    o.start = opt_number(L, 3, "start", 0);
-    lua_getfield(L, 3, "species");
-    if (!lua_isnil(L, -1)) o.species = check_species(L, lua_gettop(L), sim, 0);
-    lua_pop(L, 1);
-  }
-  if (o.interval == 0) o.interval = 100 * bl_sim_dt(sim);
-  bl_observer *obs = bl_observe(sim, name, &o);
-  if (!obs) return lsim_fail(L, sim);
-  return lobserver_push(L, 1, obs);
-}
-
 static int sim_stats(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   bl_stats st;
@@ -275,7 +258,8 @@ static const luaL_Reg methods[] = {
     {"species", sim_species}, {"contact", sim_contact},   {"lattice", sim_lattice},
     {"scatter", sim_scatter}, {"add", sim_add},           {"particle", sim_particle},
     {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
-    {"energy", sim_energy},   {"state", sim_state},       {"observe", sim_observe},
+    {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
+    {"output", lsim_output},  {"close", sim_gc},
     {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
     {NULL, NULL}};
 

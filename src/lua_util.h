@@ -58,6 +58,9 @@ int lspecies_push(lua_State *L, int sim_idx, int s);
 int lparticle_push(lua_State *L, int sim_idx, size_t i);
 int lobserver_push(lua_State *L, int sim_idx, bl_observer *o);
 int lsim_run(lua_State *L);
+int lsim_observe(lua_State *L);
+int lsim_output(lua_State *L);
+void lresult_push(lua_State *L, const bl_result *r);
 
 /* Called by the command: the signal handler's flag is the engine's interrupt. */
 int luaopen_bilayer(lua_State *L);

@@ -5,8 +5,8 @@ void bl_sim_energy(bl_sim *sim, int species, bl_energy *e) {
   const bl_particles *p = &sim->p;
   double kin = 0, rot = 0, pot = 0, g = sim->cfg.gravity;
   for (size_t i = 0; i < p->n; i++) {
-    if (p->glued[i] || (species >= 0 && p->species[i] != species)) continue;
-    double m = 1.0 / p->inv_mass[i], in = 1.0 / p->inv_inertia[i];
+    if (!bl_observed(sim, i, species)) continue;
+    double m = p->mass[i], in = 1.0 / p->inv_inertia[i];
     kin += 0.5 * m * (p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i] + p->vz[i] * p->vz[i]);
     rot += 0.5 * in * (p->wx[i] * p->wx[i] + p->wy[i] * p->wy[i] + p->wz[i] * p->wz[i]);
     pot += m * g * p->z[i];
@@ -15,20 +15,38 @@ void bl_sim_energy(bl_sim *sim, int species, bl_energy *e) {
   e->elastic = bl_contact_elastic_energy(sim, species);
 }
 
-static const char *const columns[] = {"time",     "kinetic", "rotational",
-                                      "potential", "elastic", "total"};
+enum { T, KIN, ROT, POT, EL, TOT, NCOL };
+static const char *const names[NCOL] = {"time",     "kinetic", "rotational",
+                                        "potential", "elastic", "total"};
 
-static void sample(bl_sim *sim, const bl_observer_opts *opts, double *row) {
+static bl_status init(bl_observer *o, bl_sim *sim) {
+  o->state = calloc(NCOL, sizeof(bl_series));
+  return o->state ? BL_OK : bl_fail(sim, BL_ENOMEM, "out of memory");
+}
+
+static void sample(bl_observer *o, bl_sim *sim) {
+  bl_series *s = o->state;
   bl_energy e;
-  bl_sim_energy(sim, opts->species, &e);
-  row[1] = e.kinetic, row[2] = e.rotational, row[3] = e.potential, row[4] = e.elastic;
-  row[5] = e.kinetic + e.rotational + e.potential + e.elastic;
+  bl_sim_energy(sim, o->opts.species, &e);
+  double row[NCOL] = {sim->time, e.kinetic, e.rotational, e.potential, e.elastic,
+                      e.kinetic + e.rotational + e.potential + e.elastic};
+  for (int c = 0; c < NCOL; c++) bl_series_push(&s[c], row[c]);
+}
+
+static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
+  (void)sim;
+  bl_series *s = o->state;
+  for (int c = 0; c < NCOL; c++) bl_result_series(r, names[c], &s[c]);
+  bl_result_attr(r, "units", "J; potential is m g z of the mobile particles");
+}
+
+static void release(bl_observer *o) {
+  bl_series *s = o->state;
+  for (int c = 0; s && c < NCOL; c++) bl_series_free(&s[c]);
 }
 
 const bl_observer_type bl_obs_energy = {
     .name = "energy",
     .doc = "kinetic, rotational, potential (m g z) and elastic (contact springs) energy, J",
-    .ncolumns = 6,
-    .columns = columns,
-    .sample = sample,
+    .init = init, .sample = sample, .result = result, .free = release,
 };

@@ -1,24 +1,68 @@
-/* observer.h: how an observer plugs into the engine: a const type object, one per file. */
+/* observer.h: how an observer plugs into the engine: a const type object, one per file
+ * (obs_<name>.c), listed once in observer.c. */
 #ifndef BL_OBSERVER_H
 #define BL_OBSERVER_H
 
 #include "sim_internal.h"
 
+#include <stdlib.h>
+
+/* A contact that started or ended this step; j == BL_NONE: with the plate. */
+#define BL_NONE ((size_t)-1)
+typedef struct bl_event_s {
+  int start;
+  size_t i, j;
+} bl_event;
+
 typedef struct {
   const char *name, *doc;
-  size_t ncolumns;              /* column 0 is always "time" */
-  const char *const *columns;
-  void (*sample)(bl_sim *sim, const bl_observer_opts *opts, double *row);
+  int needs_events;              /* contact starts and ends are delivered to event() */
+  double default_interval;       /* s; 0: 100 steps */
+  bl_status (*init)(bl_observer *o, bl_sim *sim);  /* checks options, allocates state */
+  void (*sample)(bl_observer *o, bl_sim *sim);      /* at each sampling time */
+  void (*event)(bl_observer *o, bl_sim *sim, const bl_event *ev); /* after the step */
+  void (*result)(bl_observer *o, bl_sim *sim, bl_result *r);
+  void (*free)(bl_observer *o);
 } bl_observer_type;
 
 struct bl_observer {
   const bl_observer_type *type;
   bl_observer_opts opts;
-  double next;                  /* time of the next sample */
-  size_t rows, cap;
-  double *data;                 /* column-major: column c at data + c * cap */
+  double next;   /* time of the next sample */
+  void *state;
+  bl_observer_fn fn; /* the function observer */
+  void *user;
+  bl_sim *sim;
 };
 
-extern const bl_observer_type bl_obs_energy;
+/* A growable series of doubles: the storage of time series and event logs. */
+typedef struct {
+  double *v;
+  size_t n, cap;
+} bl_series;
+int bl_series_push(bl_series *s, double x);
+void bl_series_free(bl_series *s);
+
+/* Result building. */
+void bl_result_array(bl_result *r, const char *name, const double *data, size_t len);
+void bl_result_series(bl_result *r, const char *name, const bl_series *s);
+void bl_result_scalar(bl_result *r, const char *name, double value);
+void bl_result_attr(bl_result *r, const char *name, const char *value);
+
+/* Flatness F = <v^4>/<v^2>^2 with its block-averaged standard error, from per-sample
+ * second and fourth moments (samples correlated in time: blocks of consecutive samples). */
+void bl_flatness(const bl_series *m2, const bl_series *m4, double *f, double *err);
+
+/* Mobile particles of species s (all when s < 0), as a loop condition. */
+static inline int bl_observed(const bl_sim *sim, size_t i, int s) {
+  return !sim->p.glued[i] && (s < 0 || sim->p.species[i] == s);
+}
+
+extern const bl_observer_type bl_obs_energy, bl_obs_velocity, bl_obs_collisions,
+    bl_obs_first_collision, bl_obs_trajectory, bl_obs_correlation, bl_obs_mixing,
+    bl_obs_snapshot, bl_obs_function;
+
+/* Delivers the events collected during the step to the observers that asked for them. */
+void bl_observers_events(bl_sim *sim);
 
 #endif

@@ -1,5 +1,5 @@
 /* sim.c: the simulation object, its error buffer and the time step as a table of contents. */
-#include "sim_internal.h"
+#include "observer.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>
@@ -59,6 +59,7 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
 
 void bl_sim_free(bl_sim *sim) {
   if (!sim) return;
+  if (sim->output) bl_output_close(sim->output);
   bl_observers_free(sim);
   bl_particles_free(&sim->p);
   bl_nlist_free(&sim->nl);
@@ -142,21 +143,25 @@ static bl_status sim_step(bl_sim *sim) {
   }
   bl_forces(sim);
   bl_integrate_second_half(sim);
+  if (sim->nevents) bl_observers_events(sim);
   return BL_OK;
 }
 
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
   bl_status st = sim_prepare(sim);
-  if (st == BL_OK && sim->nobservers && sim->step == 0) bl_observers_sample(sim);
-  for (; st == BL_OK && k < nsteps; k++) {
+  if (st == BL_OK && sim->nobservers && sim->step == 0) st = bl_observers_sample(sim);
+  while (st == BL_OK && k < nsteps) {
     if (interrupt_requested) {
       st = bl_fail(sim, BL_INTERRUPTED, "interrupted at t = %.6g s (step %llu)", sim->time,
                    (unsigned long long)sim->step);
       break;
     }
     st = sim_step(sim);
-    if (st == BL_OK && sim->nobservers) bl_observers_sample(sim);
+    if (st != BL_OK) break;
+    k++;
+    if (sim->nobservers) st = bl_observers_sample(sim);
+    if (st == BL_OK && sim->output) st = bl_output_tick(sim->output);
   }
   if (st == BL_OK && k && !bl_state_finite(sim)) st = nonfinite(sim);
   if (done) *done = k;

@@ -90,6 +90,11 @@ struct bl_sim {
   bl_stats stats;
   struct bl_observer **observers;
   int nobservers, observers_cap;
+  int want_events;             /* observers that need contact events */
+  int observer_failed;         /* set by a function observer */
+  struct bl_event_s *events;   /* contact starts and ends of the current step */
+  size_t nevents, events_cap;
+  struct bl_output *output;
   char err[BL_ERR_MAX];
 };
 
@@ -137,9 +142,14 @@ int bl_state_finite(const bl_sim *sim);
 bl_status bl_plate_advance(bl_sim *sim, double dt);
 bl_status bl_plate_evaluate(bl_sim *sim);
 
+/* h5md.c: frames and flushes due at this step */
+bl_status bl_output_tick(struct bl_output *o);
+void bl_output_detach(struct bl_output *o);
+
 /* observer.c */
-void bl_observers_sample(bl_sim *sim);
+bl_status bl_observers_sample(bl_sim *sim);
 void bl_observers_free(bl_sim *sim);
-double bl_observers_next_time(const bl_sim *sim);
+/* Records a contact start or end during the force loop (only when want_events). */
+void bl_event_push(bl_sim *sim, int start, size_t i, size_t j);
 
 #endif

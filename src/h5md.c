@@ -1,0 +1,431 @@
+/* h5md.c: HDF5 output laid out after H5MD 1.1, the only file that includes hdf5.h. Particle
+ * frames of every species go to /particles/<species>/{position,velocity}/{step,time,value}
+ * in chunked, extendable datasets; observers' results to /observables/<name>/; provenance
+ * to /parameters. An XDMF version 2 side file lets ParaView read the particles. */
+#include "observer.h"
+
+#include <hdf5.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+typedef struct {
+  hid_t group;
+  size_t count;   /* particles of the species when the file was opened */
+  hsize_t frames;
+} species_out;
+
+struct bl_output {
+  bl_sim *sim;
+  char path[1024];
+  hid_t file;
+  species_out *sp;
+  int nsp;
+  double interval, flush, next_frame, last_flush_wall;
+  double *buf;
+  char started[32];
+};
+
+static double wall(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static void now_iso(char *out, size_t len) {
+  time_t t = time(NULL);
+  struct tm tm;
+  gmtime_r(&t, &tm);
+  strftime(out, len, "%Y-%m-%dT%H:%M:%SZ", &tm);
+}
+
+static void attr_string(hid_t obj, const char *name, const char *value) {
+  hid_t type = H5Tcopy(H5T_C_S1), space = H5Screate(H5S_SCALAR);
+  H5Tset_size(type, strlen(value) + 1);
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, value);
+  H5Aclose(a), H5Sclose(space), H5Tclose(type);
+}
+
+static void attr_doubles(hid_t obj, const char *name, const double *v, hsize_t n) {
+  hid_t space = n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, NULL);
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  hid_t a = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, v);
+  H5Aclose(a), H5Sclose(space);
+}
+
+static void attr_ints(hid_t obj, const char *name, const int *v, hsize_t n) {
+  hid_t space = n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, NULL);
+  hid_t a = H5Acreate2(obj, name, H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_INT, v);
+  H5Aclose(a), H5Sclose(space);
+}
+
+/* An extendable dataset of rank 1 to 3 whose first dimension grows. */
+static hid_t extendable(hid_t parent, const char *name, int rank, const hsize_t *inner,
+                        hid_t type) {
+  hsize_t dims[3] = {0, 0, 0}, maxd[3] = {H5S_UNLIMITED, 0, 0}, chunk[3] = {64, 0, 0};
+  for (int k = 1; k < rank; k++) dims[k] = maxd[k] = chunk[k] = inner[k - 1];
+  if (rank > 1) chunk[0] = 1;
+  hid_t space = H5Screate_simple(rank, dims, maxd), plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, rank, chunk);
+  hid_t d = H5Dcreate2(parent, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  H5Pclose(plist), H5Sclose(space);
+  return d;
+}
+
+/* Appends one row (of inner size) to an extendable dataset. */
+static herr_t append(hid_t parent, const char *name, int rank, const hsize_t *inner,
+                     hsize_t row, hid_t type, const void *data) {
+  hid_t d = H5Dopen2(parent, name, H5P_DEFAULT);
+  hsize_t dims[3] = {row + 1, 0, 0}, start[3] = {row, 0, 0}, count[3] = {1, 0, 0};
+  for (int k = 1; k < rank; k++) dims[k] = count[k] = inner[k - 1];
+  herr_t st = H5Dset_extent(d, dims);
+  hid_t fs = H5Dget_space(d), ms = H5Screate_simple(rank, count, NULL);
+  H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL);
+  if (st >= 0) st = H5Dwrite(d, type, ms, fs, H5P_DEFAULT, data);
+  H5Sclose(ms), H5Sclose(fs), H5Dclose(d);
+  return st;
+}
+
+static void time_series_group(hid_t parent, const char *name, size_t n) {
+  hid_t g = H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hsize_t inner[2] = {n, 3};
+  H5Dclose(extendable(g, "step", 1, NULL, H5T_NATIVE_LLONG));
+  H5Dclose(extendable(g, "time", 1, NULL, H5T_NATIVE_DOUBLE));
+  H5Dclose(extendable(g, "value", 3, inner, H5T_NATIVE_DOUBLE));
+  H5Gclose(g);
+}
+
+static void write_h5md_header(bl_output *o) {
+  hid_t h = H5Gcreate2(o->file, "h5md", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  int version[2] = {1, 1};
+  attr_ints(h, "version", version, 2);
+  hid_t a = H5Gcreate2(h, "author", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  attr_string(a, "name", "bilayer user");
+  H5Gclose(a);
+  hid_t c = H5Gcreate2(h, "creator", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  attr_string(c, "name", "bilayer"), attr_string(c, "version", BL_VERSION);
+  H5Gclose(c), H5Gclose(h);
+}
+
+static bl_status open_species(bl_output *o) {
+  bl_sim *sim = o->sim;
+  hid_t parts = H5Gcreate2(o->file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  o->nsp = sim->nspecies;
+  o->sp = calloc((size_t)o->nsp + 1, sizeof *o->sp);
+  if (!o->sp) return bl_fail(sim, BL_ENOMEM, "out of memory");
+  for (int s = 0; s < o->nsp; s++) {
+    size_t n = 0;
+    for (size_t i = 0; i < sim->p.n; i++) n += sim->p.species[i] == s;
+    hid_t g = H5Gcreate2(parts, sim->species[s].name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    attr_doubles(g, "mass", &sim->species[s].mass, 1);
+    attr_doubles(g, "radius", &sim->species[s].radius, 1);
+    hid_t box = H5Gcreate2(g, "box", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int dim = 3;
+    attr_ints(box, "dimension", &dim, 1);
+    hsize_t three = 3;
+    hid_t type = H5Tcopy(H5T_C_S1), space = H5Screate_simple(1, &three, NULL);
+    H5Tset_size(type, 9);
+    const char bnd[3][9] = {"periodic", "periodic", "none"};
+    hid_t at = H5Acreate2(box, "boundary", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(at, type, bnd);
+    H5Aclose(at), H5Sclose(space), H5Tclose(type);
+    double edges[3] = {sim->cfg.lx, sim->cfg.ly, 0}; /* z is open: its edge is not used */
+    hid_t es = H5Screate_simple(1, &three, NULL);
+    hid_t ed = H5Dcreate2(box, "edges", H5T_NATIVE_DOUBLE, es, H5P_DEFAULT, H5P_DEFAULT,
+                          H5P_DEFAULT);
+    H5Dwrite(ed, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, edges);
+    H5Dclose(ed), H5Sclose(es), H5Gclose(box);
+    time_series_group(g, "position", n);
+    time_series_group(g, "velocity", n);
+    o->sp[s] = (species_out){g, n, 0};
+  }
+  H5Gclose(parts);
+  return BL_OK;
+}
+
+bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
+                         double flush, bl_output **out) {
+  *out = NULL;
+  if (sim->output) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
+  if (!(interval > 0) || !(flush > 0))
+    return bl_fail(sim, BL_EINVAL, "output: interval and flush must be positive");
+  FILE *probe = fopen(path, "r");
+  if (probe) {
+    fclose(probe);
+    if (!overwrite)
+      return bl_fail(sim, BL_EIO, "output: '%s' exists; remove it or ask to overwrite", path);
+  }
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors come back as status codes */
+  bl_output *o = calloc(1, sizeof *o);
+  if (!o) return bl_fail(sim, BL_ENOMEM, "out of memory");
+  o->sim = sim;
+  snprintf(o->path, sizeof o->path, "%s", path);
+  o->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (o->file < 0) {
+    free(o);
+    return bl_fail(sim, BL_EIO, "output: cannot create '%s'", path);
+  }
+  o->interval = interval, o->flush = flush, o->next_frame = sim->time;
+  o->last_flush_wall = wall();
+  o->buf = malloc(3 * (sim->p.n + 1) * sizeof *o->buf);
+  write_h5md_header(o);
+  now_iso(o->started, sizeof o->started);
+  hid_t par = H5Gcreate2(o->file, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  attr_string(par, "program_version", BL_VERSION);
+  attr_string(par, "start_time", o->started);
+  double seed = (double)sim->cfg.seed, dt = sim->cfg.dt, g = sim->cfg.gravity;
+  attr_doubles(par, "seed", &seed, 1), attr_doubles(par, "dt", &dt, 1);
+  attr_doubles(par, "gravity", &g, 1);
+  H5Gclose(par);
+  H5Gclose(H5Gcreate2(o->file, "observables", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  bl_status st = o->buf ? open_species(o) : bl_fail(sim, BL_ENOMEM, "out of memory");
+  if (st != BL_OK) {
+    H5Fclose(o->file);
+    free(o->buf), free(o->sp), free(o);
+    return st;
+  }
+  sim->output = o;
+  *out = o;
+  return BL_OK;
+}
+
+bl_output *bl_sim_output(const bl_sim *sim) { return sim->output; }
+
+bl_status bl_output_attr(bl_output *o, const char *key, const char *value) {
+  hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);
+  attr_string(par, key, value);
+  H5Gclose(par);
+  return BL_OK;
+}
+
+static bl_status write_frame(bl_output *o) {
+  bl_sim *sim = o->sim;
+  const bl_particles *p = &sim->p;
+  long long step = (long long)sim->step;
+  for (int s = 0; s < o->nsp; s++) {
+    species_out *so = &o->sp[s];
+    hsize_t inner[2] = {so->count, 3};
+    const double *cols[2][3] = {{p->x, p->y, p->z}, {p->vx, p->vy, p->vz}};
+    static const char *const groups[2] = {"position", "velocity"};
+    for (int q = 0; q < 2; q++) {
+      size_t k = 0;
+      for (size_t i = 0; i < p->n && k < so->count; i++)
+        if (p->species[i] == s)
+          for (int c = 0; c < 3; c++) o->buf[3 * k + c] = cols[q][c][i], c == 2 ? k++ : 0;
+      hid_t g = H5Gopen2(so->group, groups[q], H5P_DEFAULT);
+      herr_t e = append(g, "value", 3, inner, so->frames, H5T_NATIVE_DOUBLE, o->buf);
+      e |= append(g, "time", 1, NULL, so->frames, H5T_NATIVE_DOUBLE, &sim->time);
+      e |= append(g, "step", 1, NULL, so->frames, H5T_NATIVE_LLONG, &step);
+      H5Gclose(g);
+      if (e < 0) return bl_fail(sim, BL_EIO, "output: writing a frame to '%s' failed", o->path);
+    }
+    so->frames++;
+  }
+  return BL_OK;
+}
+
+/* A dataset of the observer's result, replaced at each flush (results grow). */
+static void write_array(hid_t g, const bl_array *a) {
+  if (H5Lexists(g, a->name, H5P_DEFAULT) > 0) H5Ldelete(g, a->name, H5P_DEFAULT);
+  hsize_t n = a->len;
+  hid_t space = H5Screate_simple(1, &n, NULL);
+  hid_t d = H5Dcreate2(g, a->name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT,
+                       H5P_DEFAULT);
+  if (n) H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a->data);
+  H5Dclose(d), H5Sclose(space);
+}
+
+static void group_name(const bl_sim *sim, int k, char *out, size_t len) {
+  const bl_observer *o = sim->observers[k];
+  int s = o->opts.species, same = 0;
+  for (int q = 0; q < k; q++)
+    same += sim->observers[q]->type == o->type && sim->observers[q]->opts.species == s;
+  snprintf(out, len, "%s%s%s", o->type->name, s >= 0 ? "_" : "", s >= 0 ? sim->species[s].name : "");
+  if (same) snprintf(out + strlen(out), len - strlen(out), "_%d", same + 1);
+}
+
+static void write_observers(bl_output *o) {
+  bl_sim *sim = o->sim;
+  hid_t obs = H5Gopen2(o->file, "observables", H5P_DEFAULT);
+  for (int k = 0; k < sim->nobservers; k++) {
+    if (sim->observers[k]->type == &bl_obs_function) continue;
+    char name[128];
+    group_name(sim, k, name, sizeof name);
+    hid_t g = H5Lexists(obs, name, H5P_DEFAULT) > 0
+                  ? H5Gopen2(obs, name, H5P_DEFAULT)
+                  : H5Gcreate2(obs, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    bl_result r;
+    bl_observer_result(sim->observers[k], &r);
+    for (int a = 0; a < r.narrays; a++) write_array(g, &r.arrays[a]);
+    for (int a = 0; a < r.nscalars; a++) attr_doubles(g, r.scalars[a].name, &r.scalars[a].value, 1);
+    for (int a = 0; a < r.nattrs; a++) attr_string(g, r.attrs[a][0], r.attrs[a][1]);
+    attr_string(g, "observer", sim->observers[k]->type->name);
+    H5Gclose(g);
+  }
+  H5Gclose(obs);
+}
+
+/* The XDMF 2 side file: one temporal collection of point clouds per species. */
+static void write_xdmf(const bl_output *o) {
+  char path[1100];
+  snprintf(path, sizeof path, "%.*s.xmf", (int)(strlen(o->path) > 3 && !strcmp(o->path + strlen(o->path) - 3, ".h5") ? strlen(o->path) - 3 : strlen(o->path)), o->path);
+  FILE *f = fopen(path, "w");
+  if (!f) return;
+  const char *base = strrchr(o->path, '/') ? strrchr(o->path, '/') + 1 : o->path;
+  fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n");
+  for (int s = 0; s < o->nsp; s++) {
+    const species_out *so = &o->sp[s];
+    const char *name = o->sim->species[s].name;
+    fprintf(f, "  <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name);
+    for (hsize_t t = 0; t < so->frames; t++) {
+      fprintf(f, "   <Grid Name=\"%s_%llu\" GridType=\"Uniform\">\n    <Time Value=\"%llu\"/>\n",
+              name, (unsigned long long)t, (unsigned long long)t);
+      fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n", so->count);
+      fprintf(f, "    <Geometry GeometryType=\"XYZ\">\n     <DataItem ItemType=\"HyperSlab\" "
+                 "Dimensions=\"%zu 3\" Type=\"HyperSlab\">\n", so->count);
+      fprintf(f, "      <DataItem Dimensions=\"3 3\" Format=\"XML\">%llu 0 0 1 1 1 1 %zu 3</DataItem>\n",
+              (unsigned long long)t, so->count);
+      fprintf(f, "      <DataItem Dimensions=\"%llu %zu 3\" NumberType=\"Float\" Precision=\"8\" "
+                 "Format=\"HDF\">%s:/particles/%s/position/value</DataItem>\n",
+              (unsigned long long)so->frames, so->count, base, name);
+      fprintf(f, "     </DataItem>\n    </Geometry>\n   </Grid>\n");
+    }
+    fprintf(f, "  </Grid>\n");
+  }
+  fprintf(f, " </Domain>\n</Xdmf>\n");
+  fclose(f);
+}
+
+bl_status bl_output_flush(bl_output *o) {
+  write_observers(o);
+  char now[32];
+  now_iso(now, sizeof now);
+  bl_output_attr(o, "end_time", now);
+  double t = o->sim->time;
+  hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);
+  attr_doubles(par, "simulated_time", &t, 1);
+  H5Gclose(par);
+  write_xdmf(o);
+  o->last_flush_wall = wall();
+  if (H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0)
+    return bl_fail(o->sim, BL_EIO, "output: flushing '%s' failed", o->path);
+  return BL_OK;
+}
+
+bl_status bl_output_tick(bl_output *o) {
+  bl_sim *sim = o->sim;
+  bl_status st = BL_OK;
+  if (sim->time + 1e-6 * sim->cfg.dt >= o->next_frame) {
+    size_t n = 0;
+    for (int s = 0; s < o->nsp; s++) n += o->sp[s].count;
+    if (n != sim->p.n || o->nsp != sim->nspecies)
+      return bl_fail(sim, BL_EIO, "output: particles were added after the output was opened");
+    st = write_frame(o);
+    while (o->next_frame <= sim->time + 1e-6 * sim->cfg.dt) o->next_frame += o->interval;
+  }
+  if (st == BL_OK && wall() - o->last_flush_wall > o->flush) st = bl_output_flush(o);
+  return st;
+}
+
+bl_status bl_output_close(bl_output *o) {
+  if (!o) return BL_OK;
+  bl_status st = bl_output_flush(o);
+  for (int s = 0; s < o->nsp; s++) H5Gclose(o->sp[s].group);
+  if (H5Fclose(o->file) < 0 && st == BL_OK) st = bl_fail(o->sim, BL_EIO, "output: close failed");
+  o->sim->output = NULL;
+  free(o->buf), free(o->sp), free(o);
+  return st;
+}
+
+/* Reads a whole dataset of doubles; returns its element count (0 on failure). */
+static size_t read_all(hid_t file, const char *path, double **out) {
+  hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+  if (d < 0) return 0;
+  hid_t sp = H5Dget_space(d);
+  hssize_t n = H5Sget_simple_extent_npoints(sp);
+  *out = n > 0 ? malloc((size_t)n * sizeof **out) : NULL;
+  if (*out) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *out);
+  H5Sclose(sp), H5Dclose(d);
+  return *out ? (size_t)n : 0;
+}
+
+typedef struct {
+  char name[64];
+  double *pos, *vel, *time, radius;
+  size_t n, frames;
+} export_species;
+
+static herr_t collect(hid_t g, const char *name, const H5L_info_t *info, void *ctx) {
+  (void)g, (void)info;
+  export_species *list = ctx;
+  int k = 0;
+  while (list[k].name[0] && k < 63) k++;
+  if (k < 63) snprintf(list[k].name, sizeof list[k].name, "%s", name);
+  return 0;
+}
+
+bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, char *err,
+                                  size_t errlen) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(h5path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return snprintf(err, errlen, "cannot open '%s' as HDF5", h5path), BL_EIO;
+  export_species sp[64];
+  memset(sp, 0, sizeof sp);
+  hid_t parts = H5Gopen2(f, "particles", H5P_DEFAULT);
+  if (parts < 0) {
+    H5Fclose(f);
+    return snprintf(err, errlen, "'%s' has no /particles group", h5path), BL_EIO;
+  }
+  H5Literate(parts, H5_INDEX_NAME, H5_ITER_INC, NULL, collect, sp);
+  H5Gclose(parts);
+  double edges[3] = {0, 0, 0};
+  size_t frames = SIZE_MAX;
+  int nsp = 0;
+  for (; nsp < 64 && sp[nsp].name[0]; nsp++) {
+    char path[256];
+    double *e = NULL;
+    snprintf(path, sizeof path, "/particles/%.63s/box/edges", sp[nsp].name);
+    if (read_all(f, path, &e) == 3) memcpy(edges, e, sizeof edges);
+    free(e);
+    snprintf(path, sizeof path, "/particles/%.63s/position/value", sp[nsp].name);
+    size_t np = read_all(f, path, &sp[nsp].pos);
+    snprintf(path, sizeof path, "/particles/%.63s/velocity/value", sp[nsp].name);
+    read_all(f, path, &sp[nsp].vel);
+    snprintf(path, sizeof path, "/particles/%.63s/position/step", sp[nsp].name);
+    sp[nsp].frames = read_all(f, path, &sp[nsp].time);
+    sp[nsp].n = sp[nsp].frames ? np / 3 / sp[nsp].frames : 0;
+    hid_t g = H5Gopen2(f, sp[nsp].name[0] ? "particles" : "/", H5P_DEFAULT);
+    hid_t sg = H5Gopen2(g, sp[nsp].name, H5P_DEFAULT);
+    hid_t a = H5Aopen(sg, "radius", H5P_DEFAULT);
+    if (a >= 0) H5Aread(a, H5T_NATIVE_DOUBLE, &sp[nsp].radius), H5Aclose(a);
+    H5Gclose(sg), H5Gclose(g);
+    if (sp[nsp].frames < frames) frames = sp[nsp].frames;
+  }
+  H5Fclose(f);
+  FILE *out = fopen(dumppath, "w");
+  bl_status st = BL_OK;
+  if (!out) st = BL_EIO, snprintf(err, errlen, "cannot write '%s'", dumppath);
+  for (size_t t = 0; out && nsp && t < frames; t++) {
+    size_t total = 0;
+    for (int s = 0; s < nsp; s++) total += sp[s].n;
+    fprintf(out, "ITEM: TIMESTEP\n%.0f\nITEM: NUMBER OF ATOMS\n%zu\n", sp[0].time[t], total);
+    fprintf(out, "ITEM: BOX BOUNDS pp pp ff\n0 %.9g\n0 %.9g\n-0.01 0.1\n", edges[0], edges[1]);
+    fprintf(out, "ITEM: ATOMS id type x y z vx vy vz radius\n");
+    size_t id = 1;
+    for (int s = 0; s < nsp; s++)
+      for (size_t i = 0; i < sp[s].n; i++, id++) {
+        const double *r = sp[s].pos + 3 * (t * sp[s].n + i), *v = sp[s].vel + 3 * (t * sp[s].n + i);
+        fprintf(out, "%zu %d %.9g %.9g %.9g %.6g %.6g %.6g %.6g\n", id, s + 1, r[0], r[1], r[2],
+                v[0], v[1], v[2], sp[s].radius);
+      }
+  }
+  if (out) fclose(out);
+  for (int s = 0; s < nsp; s++) free(sp[s].pos), free(sp[s].vel), free(sp[s].time);
+  if (st == BL_OK && !nsp) st = BL_EIO, snprintf(err, errlen, "'%s' holds no particles", h5path);
+  return st;
+}

@@ -1,0 +1,159 @@
+/* obs_first_collision.c: P(z) = <delta(z - v . v*)>, v and v* a tagged particle's velocity at
+ * the start and end of a collision, for collisions with its own species and with the partner
+ * species, horizontal (x, y) and 3D; z in units of s1^2 = <v1x^2>. With it the exponential
+ * tail exp(beta z) for z < 0 that molecular chaos and Gaussian velocities predict (docs/
+ * first_collision.md), and the slope fitted to the measured tail (GSL least squares). */
+#include "collision_track.h"
+
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_histogram.h>
+#include <math.h>
+
+enum { LL_H, LL_3, LH_H, LH_3, NK };
+static const char *const kind_names[NK] = {"same_h", "same_3d", "other_h", "other_3d"};
+
+typedef struct {
+  bl_tracker track;
+  bl_series z[NK];
+  double t2[2], nt;   /* sums of <vx^2> (per component) of the tagged and partner species */
+  double *out;
+  double beta[2], fit[2][2];
+} first_collision;
+
+static bl_status init(bl_observer *o, bl_sim *sim) {
+  if (o->opts.species < 0 || o->opts.partner < 0 || o->opts.partner == o->opts.species)
+    return bl_fail(sim, BL_EINVAL, "observer 'first_collision' needs species= (tagged) and "
+                                   "partner= (the other species)");
+  if (o->opts.nbins == 0) o->opts.nbins = 80;
+  if (o->opts.nbins < 4 || o->opts.nbins > 100000)
+    return bl_fail(sim, BL_EINVAL, "first_collision: bins must be in [4, 100000]");
+  first_collision *f = calloc(1, sizeof *f);
+  if (!f) return bl_fail(sim, BL_ENOMEM, "out of memory");
+  o->state = f;
+  return bl_tracker_init(&f->track, sim, o->opts.species);
+}
+
+static void on_collision(void *ctx, bl_sim *sim, const bl_collision *c) {
+  bl_observer *o = ctx;
+  first_collision *f = o->state;
+  (void)sim;
+  int same = c->category == o->opts.species, other = c->category == o->opts.partner;
+  if (!same && !other) return;
+  double zh = c->v[0] * c->vs[0] + c->v[1] * c->vs[1], z3 = zh + c->v[2] * c->vs[2];
+  bl_series_push(&f->z[same ? LL_H : LH_H], zh);
+  bl_series_push(&f->z[same ? LL_3 : LH_3], z3);
+}
+
+static void event(bl_observer *o, bl_sim *sim, const bl_event *ev) {
+  first_collision *f = o->state;
+  bl_tracker_event(&f->track, sim, ev, on_collision, o);
+}
+
+/* Temperatures for the prediction: <vx^2> of both species, sampled at the interval. */
+static void sample(bl_observer *o, bl_sim *sim) {
+  first_collision *f = o->state;
+  int s[2] = {o->opts.species, o->opts.partner};
+  for (int k = 0; k < 2; k++) {
+    double a = 0, n = 0;
+    for (size_t i = 0; i < sim->p.n; i++)
+      if (bl_observed(sim, i, s[k]))
+        a += 0.5 * (sim->p.vx[i] * sim->p.vx[i] + sim->p.vy[i] * sim->p.vy[i]), n++;
+    f->t2[k] += n ? a / n : 0;
+  }
+  f->nt++;
+}
+
+/* The restitution of a law, from its k_n, gamma_n and the pair's reduced mass. */
+static double restitution(const bl_sim *sim, int a, int b) {
+  const bl_law *l = bl_law_at_const(sim, a, b);
+  double ma = sim->species[a].mass, mb = sim->species[b].mass, m = ma * mb / (ma + mb);
+  double g = l->gamma_n / (2 * m), w = sqrt(l->kn / m - g * g);
+  return exp(-M_PI * g / w);
+}
+
+/* beta = 1 / (sqrt(A^2 + B^2) - A) in units of 1/s1^2 (PHYSICS.md section 3). */
+static double predicted_beta(double m1, double m2, double s1sq, double s2sq, double e) {
+  double q = m2 / (m1 + m2), s1 = sqrt(s1sq), s2 = sqrt(s2sq);
+  double A = s1sq * (1 - q * (1 + e)), B = s1 * s2 * q * (1 + e);
+  return s1sq / (sqrt(A * A + B * B) - A);
+}
+
+/* Histogram of z / s1^2 over its range; density; slope of ln P over the negative tail. */
+static void histogram(const bl_series *z, double unit, size_t nb, double *x, double *p,
+                      double fit[2]) {
+  double lo = 0, hi = 0;
+  for (size_t k = 0; k < z->n; k++) lo = fmin(lo, z->v[k] / unit), hi = fmax(hi, z->v[k] / unit);
+  gsl_histogram *h = gsl_histogram_alloc(nb);
+  fit[0] = fit[1] = NAN;
+  if (!h || !(hi > lo)) {
+    for (size_t b = 0; b < nb; b++) x[b] = p[b] = 0;
+    if (h) gsl_histogram_free(h);
+    return;
+  }
+  gsl_histogram_set_ranges_uniform(h, lo, hi * (1 + 1e-12) + 1e-300);
+  for (size_t k = 0; k < z->n; k++) gsl_histogram_increment(h, z->v[k] / unit);
+  double *fx = malloc(2 * nb * sizeof *fx), *fy = fx ? fx + nb : NULL;
+  size_t nf = 0;
+  for (size_t b = 0; b < nb; b++) {
+    double a = h->range[b], c = h->range[b + 1];
+    x[b] = 0.5 * (a + c);
+    p[b] = h->bin[b] / (z->n * (c - a));
+    /* the tail: z below -0.5 (away from the peak at 0), bins with 20 counts or more */
+    if (fx && x[b] < -0.5 && h->bin[b] >= 20) fx[nf] = x[b], fy[nf++] = log(p[b]);
+  }
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  if (nf >= 3 && gsl_fit_linear(fx, 1, fy, 1, nf, &c0, &c1, &cov00, &cov01, &cov11, &sumsq) == 0)
+    fit[0] = c1, fit[1] = sqrt(cov11);
+  free(fx);
+  gsl_histogram_free(h);
+}
+
+static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
+  first_collision *f = o->state;
+  int s1 = o->opts.species, s2 = o->opts.partner;
+  double s1sq = f->nt ? f->t2[0] / f->nt : NAN, s2sq = f->nt ? f->t2[1] / f->nt : NAN;
+  double m1 = sim->species[s1].mass, m2 = sim->species[s2].mass;
+  f->beta[0] = predicted_beta(m1, m1, s1sq, s1sq, restitution(sim, s1, s1));
+  f->beta[1] = predicted_beta(m1, m2, s1sq, s2sq, restitution(sim, s1, s2));
+  size_t nb = (size_t)o->opts.nbins;
+  free(f->out);
+  f->out = malloc(2 * NK * nb * sizeof *f->out);
+  if (!f->out) return;
+  static const char *const xs[NK] = {"z_same_h", "z_same_3d", "z_other_h", "z_other_3d"};
+  static const char *const ps[NK] = {"p_same_h", "p_same_3d", "p_other_h", "p_other_3d"};
+  static const char *const fs[NK] = {"slope_same_h", "slope_same_3d", "slope_other_h",
+                                     "slope_other_3d"};
+  static const char *const es[NK] = {"slope_same_h_err", "slope_same_3d_err",
+                                     "slope_other_h_err", "slope_other_3d_err"};
+  for (int k = 0; k < NK; k++) {
+    double fit[2];
+    histogram(&f->z[k], s1sq, nb, f->out + 2 * k * nb, f->out + (2 * k + 1) * nb, fit);
+    bl_result_array(r, xs[k], f->out + 2 * k * nb, nb);
+    bl_result_array(r, ps[k], f->out + (2 * k + 1) * nb, nb);
+    bl_result_scalar(r, fs[k], fit[0]), bl_result_scalar(r, es[k], fit[1]);
+    bl_result_series(r, kind_names[k], &f->z[k]);
+  }
+  bl_result_scalar(r, "beta_same", f->beta[0]);
+  bl_result_scalar(r, "beta_other", f->beta[1]);
+  bl_result_scalar(r, "s1sq", s1sq), bl_result_scalar(r, "s2sq", s2sq);
+  bl_result_attr(r, "z", "z = v . v* in units of s1^2 = <v1x^2> of the tagged species");
+  bl_result_attr(r, "beta", "predicted tail P ~ exp(beta z) for z < 0, same units; slope_* "
+                            "are least-squares fits of ln P over z < -0.5");
+}
+
+static void release(bl_observer *o) {
+  first_collision *f = o->state;
+  if (!f) return;
+  bl_tracker_free(&f->track);
+  for (int k = 0; k < NK; k++) bl_series_free(&f->z[k]);
+  free(f->out);
+}
+
+const bl_observer_type bl_obs_first_collision = {
+    .name = "first_collision",
+    .doc = "P(z), z = v . v* at collisions of species= with itself and with partner=, "
+           "horizontal and 3D, with the predicted exponential tail",
+    .needs_events = 1,
+    .default_interval = 1.3e-3,
+    .init = init, .sample = sample, .event = event, .result = result, .free = release,
+};

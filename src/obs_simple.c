@@ -1,0 +1,120 @@
+/* obs_simple.c: the small observers: mixing (order parameter and mean heights), snapshot
+ * (the latest full state) and function (a callback, e.g. a Lua function). */
+#include "observer.h"
+
+#include <string.h>
+
+/* ---- mixing ---- */
+enum { M_T, M_ORDER, M_HB, M_HT, M_N };
+static const char *const mixing_names[M_N] = {"time", "mixing", "height_bottom", "height_top"};
+
+static bl_status mixing_init(bl_observer *o, bl_sim *sim) {
+  if (o->opts.species < 0 || o->opts.partner < 0 || o->opts.species == o->opts.partner)
+    return bl_fail(sim, BL_EINVAL,
+                   "observer 'mixing' needs species= (the bottom layer) and partner= (the top)");
+  o->state = calloc(M_N, sizeof(bl_series));
+  return o->state ? BL_OK : bl_fail(sim, BL_ENOMEM, "out of memory");
+}
+
+static double mean_height(const bl_sim *sim, int s) {
+  double sum = 0, n = 0;
+  for (size_t i = 0; i < sim->p.n; i++)
+    if (sim->p.species[i] == s) sum += sim->p.z[i], n++;
+  return n ? sum / n : 0;
+}
+
+/* The fraction of top-species centres below the bottom layer's mean height plus its radius. */
+static void mixing_sample(bl_observer *o, bl_sim *sim) {
+  int b = o->opts.species, t = o->opts.partner;
+  double hb = mean_height(sim, b), ht = mean_height(sim, t);
+  double level = hb + sim->species[b].radius, below = 0, n = 0;
+  for (size_t i = 0; i < sim->p.n; i++)
+    if (sim->p.species[i] == t) below += sim->p.z[i] < level, n++;
+  double row[M_N] = {sim->time, n ? below / n : 0, hb, ht};
+  bl_series *s = o->state;
+  for (int c = 0; c < M_N; c++) bl_series_push(&s[c], row[c]);
+}
+
+static void series_result(bl_observer *o, const char *const *names, int n, bl_result *r) {
+  bl_series *s = o->state;
+  for (int c = 0; c < n; c++) bl_result_series(r, names[c], &s[c]);
+}
+
+static void mixing_result(bl_observer *o, bl_sim *sim, bl_result *r) {
+  (void)sim;
+  series_result(o, mixing_names, M_N, r);
+  bl_result_attr(r, "mixing", "fraction of partner centres below <z_species> + R_species");
+}
+
+static void series_free(bl_observer *o, int n) {
+  bl_series *s = o->state;
+  for (int c = 0; s && c < n; c++) bl_series_free(&s[c]);
+}
+static void mixing_free(bl_observer *o) { series_free(o, M_N); }
+
+const bl_observer_type bl_obs_mixing = {
+    .name = "mixing",
+    .doc = "mixing order parameter (top-layer fraction below the bottom layer's mean height + "
+           "R) and both mean heights (species= bottom, partner= top)",
+    .default_interval = 0.01,
+    .init = mixing_init, .sample = mixing_sample, .result = mixing_result, .free = mixing_free,
+};
+
+/* ---- snapshot: the latest state of the observed particles ---- */
+enum { P_ID, P_SPECIES, P_X, P_Y, P_Z, P_VX, P_VY, P_VZ, P_WX, P_WY, P_WZ, P_N };
+static const char *const snap_names[P_N] = {"index", "species", "x",  "y",  "z", "vx",
+                                            "vy",    "vz",      "wx", "wy", "wz"};
+typedef struct {
+  bl_series col[P_N];
+  double time, frames;
+} snapshot;
+
+static bl_status snapshot_init(bl_observer *o, bl_sim *sim) {
+  o->state = calloc(1, sizeof(snapshot));
+  return o->state ? BL_OK : bl_fail(sim, BL_ENOMEM, "out of memory");
+}
+
+static void snapshot_sample(bl_observer *o, bl_sim *sim) {
+  snapshot *s = o->state;
+  const bl_particles *p = &sim->p;
+  for (int c = 0; c < P_N; c++) s->col[c].n = 0;
+  for (size_t i = 0; i < p->n; i++) {
+    if (o->opts.species >= 0 && p->species[i] != o->opts.species) continue;
+    double row[P_N] = {(double)i + 1, (double)p->species[i] + 1, p->x[i], p->y[i], p->z[i],
+                       p->vx[i], p->vy[i], p->vz[i], p->wx[i], p->wy[i], p->wz[i]};
+    for (int c = 0; c < P_N; c++) bl_series_push(&s->col[c], row[c]);
+  }
+  s->time = sim->time, s->frames++;
+}
+
+static void snapshot_result(bl_observer *o, bl_sim *sim, bl_result *r) {
+  (void)sim;
+  snapshot *s = o->state;
+  for (int c = 0; c < P_N; c++) bl_result_series(r, snap_names[c], &s->col[c]);
+  bl_result_scalar(r, "time", s->time), bl_result_scalar(r, "frames", s->frames);
+  bl_result_attr(r, "index", "1-based particle and species indices");
+}
+
+static void snapshot_free(bl_observer *o) {
+  snapshot *s = o->state;
+  for (int c = 0; s && c < P_N; c++) bl_series_free(&s->col[c]);
+}
+
+const bl_observer_type bl_obs_snapshot = {
+    .name = "snapshot",
+    .doc = "the full state (positions, velocities, spins) of every particle at the last sample",
+    .default_interval = 0.01,
+    .init = snapshot_init, .sample = snapshot_sample, .result = snapshot_result,
+    .free = snapshot_free,
+};
+
+/* ---- function: calls a callback ---- */
+static void function_sample(bl_observer *o, bl_sim *sim) {
+  if (o->fn && o->fn(o->user, sim) != 0) sim->observer_failed = 1;
+}
+
+const bl_observer_type bl_obs_function = {
+    .name = "function",
+    .doc = "calls a function (a Lua function from a script) at its interval",
+    .sample = function_sample,
+};
