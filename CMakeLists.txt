@@ -13,7 +13,7 @@ add_compile_options(-fopenmp-simd)
 option(BILAYER_WERROR "warnings are errors" OFF)
 option(BILAYER_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-format-truncation) # names are cut on purpose
 add_compile_definitions(_XOPEN_SOURCE=700)
 if(BILAYER_WERROR)
   add_compile_options(-Werror)
@@ -55,7 +55,7 @@ set(BINDING_SOURCES src/lua_util.c src/lua_sim.c src/lua_run.c src/lua_plate.c
 add_library(bilayer_lua STATIC ${BINDING_SOURCES})
 target_link_libraries(bilayer_lua PUBLIC bilayer_engine PkgConfig::LUA)
 
-add_executable(bilayer src/main.c)
+add_executable(bilayer src/main.c src/plot.c)
 target_compile_definitions(bilayer PRIVATE BL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_link_libraries(bilayer PRIVATE bilayer_lua ${READLINE})
 

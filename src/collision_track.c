@@ -1,6 +1,7 @@
 /* collision_track.c: pairs contact starts with their ends for the tagged particles. At a start
  * the velocity kept is the dashpot's estimate, v(t) + a(t) dt: the velocity before this step's
- * new contact acts. At an end it is v(t + dt), after the separation. */
+ * new contact acts. At an end it is v(t + dt) + a dt/2: the force of the step of separation
+ * (which carries the edge correction) acts half in this step and half in the next one. */
 #include "collision_track.h"
 
 #include <stdlib.h>
@@ -33,9 +34,11 @@ static void end(bl_tracker *t, bl_sim *sim, size_t a, size_t b, bl_collision_fn 
   for (int k = 0; k < BL_TRACK_SLOTS; k++)
     if (slots[k].partner == b) {
       const bl_particles *p = &sim->p;
+      const double h = 0.5 * sim->cfg.dt * p->inv_mass[a];
       bl_collision c = {a, b, b == BL_NONE ? sim->nspecies : p->species[b], slots[k].t0,
                         sim->time, {slots[k].v[0], slots[k].v[1], slots[k].v[2]},
-                        {p->vx[a], p->vy[a], p->vz[a]}};
+                        {p->vx[a] + h * p->fx[a], p->vy[a] + h * p->fy[a],
+                         p->vz[a] + h * p->fz[a]}};
       slots[k].partner = FREE_SLOT;
       fn(ctx, sim, &c);
       return;

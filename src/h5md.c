@@ -429,3 +429,37 @@ bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, char
   if (st == BL_OK && !nsp) st = BL_EIO, snprintf(err, errlen, "'%s' holds no particles", h5path);
   return st;
 }
+
+/* ---- reading, for the plot and export commands ---- */
+size_t bl_h5_read_doubles(const char *file, const char *path, double **out) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  *out = NULL;
+  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return 0;
+  size_t n = H5Lexists(f, path, H5P_DEFAULT) > 0 ? read_all(f, path, out) : 0;
+  H5Fclose(f);
+  return n;
+}
+
+typedef struct {
+  char (*names)[64];
+  int n, max;
+} name_list;
+
+static herr_t add_name(hid_t g, const char *name, const H5L_info_t *info, void *ctx) {
+  (void)g, (void)info;
+  name_list *l = ctx;
+  if (l->n < l->max) snprintf(l->names[l->n++], 64, "%s", name);
+  return 0;
+}
+
+int bl_h5_list(const char *file, const char *group, char (*names)[64], int max) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return -1;
+  name_list l = {names, 0, max};
+  hid_t g = H5Lexists(f, group, H5P_DEFAULT) > 0 ? H5Gopen2(f, group, H5P_DEFAULT) : -1;
+  if (g >= 0) H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, NULL, add_name, &l), H5Gclose(g);
+  H5Fclose(f);
+  return l.n;
+}

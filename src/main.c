@@ -3,6 +3,8 @@
 #include "bilayer.h"
 #include "lua_util.h"
 
+int bl_plot_command(int argc, char **argv);
+
 #include <lualib.h>
 #include <readline/history.h>
 #include <readline/readline.h>
@@ -29,6 +31,8 @@ static void usage(FILE *out) {
   fprintf(out,
           "usage: bilayer scenario FILE.lua [name=value ...]   run a scenario\n"
           "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
+          "       bilayer export FILE.h5 [OUT.dump]              LAMMPS text dump (OVITO)\n"
+          "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
           "       bilayer --help | --version\n"
           "\n"
           "A bare scenario name that is not a file here is looked up in %s.\n"
@@ -172,10 +176,25 @@ static int repl(lua_State *L) {
   return EXIT_SUCCESS;
 }
 
+/* bilayer export FILE.h5 [OUT]: every frame of the file as a LAMMPS text dump. */
+static int export_command(int argc, char **argv) {
+  if (argc < 3 || argc > 4) return usage(stderr), EXIT_USAGE;
+  char out[4096], err[512];
+  size_t n = strlen(argv[2]);
+  if (argc == 4) snprintf(out, sizeof out, "%s", argv[3]);
+  else snprintf(out, sizeof out, "%.*s.dump", (int)(n > 3 && !strcmp(argv[2] + n - 3, ".h5") ? n - 3 : n), argv[2]);
+  if (bl_output_export_lammps(argv[2], out, err, sizeof err) != BL_OK)
+    return fprintf(stderr, "bilayer: export: %s\n", err), EXIT_ERROR;
+  printf("wrote %s\n", out);
+  return EXIT_SUCCESS;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) return usage(stderr), EXIT_USAGE;
   if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) return usage(stdout), 0;
   if (!strcmp(argv[1], "--version")) return printf("bilayer %s\n", BL_VERSION), 0;
+  if (!strcmp(argv[1], "export")) return export_command(argc, argv);
+  if (!strcmp(argv[1], "plot")) return bl_plot_command(argc, argv);
   int interactive = !strcmp(argv[1], "-i");
   if (!interactive && strcmp(argv[1], "scenario"))
     return fprintf(stderr, "bilayer: unknown command '%s' (try --help)\n", argv[1]), EXIT_USAGE;

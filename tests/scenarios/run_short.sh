@@ -29,4 +29,21 @@ fi
 "$bilayer" --version | grep -q '^bilayer [0-9]' && echo "ok    --version" || fails=$((fails + 1))
 "$bilayer" --help | grep -q 'usage: bilayer scenario' && echo "ok    --help" || fails=$((fails + 1))
 "$bilayer" frobnicate 2>/dev/null; [ $? = 2 ] && echo "ok    unknown command exits 2" || fails=$((fails + 1))
+# the scenarios wrote their HDF5 files; an existing file is not overwritten silently
+if [ -f baseline.h5 ] && ! "$bilayer" scenario baseline.lua time=0.01 2>err.txt &&
+   grep -q "exists" err.txt && "$bilayer" scenario baseline.lua time=0.1 overwrite=true >/dev/null; then
+  echo "ok    baseline.h5 written; rerunning refuses to overwrite it unless overwrite=true"
+else
+  echo "FAIL  output file handling: $(cat err.txt)"; fails=$((fails + 1))
+fi
+if "$bilayer" export baseline.h5 >/dev/null && grep -q "ITEM: ATOMS id type x y z vx vy vz radius" baseline.dump; then
+  echo "ok    bilayer export writes a LAMMPS dump ($(grep -c TIMESTEP baseline.dump) frames)"
+else
+  echo "FAIL  bilayer export"; fails=$((fails + 1))
+fi
+if "$bilayer" plot baseline.h5 fig >/dev/null 2>&1 && [ -s fig_velocity_light_horizontal.png ] && [ -s fig_top_view.png ]; then
+  echo "ok    bilayer plot draws $(ls fig_*.png | wc -l) PNG figures"
+else
+  echo "FAIL  bilayer plot"; fails=$((fails + 1))
+fi
 [ "$fails" = 0 ]

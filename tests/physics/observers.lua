@@ -1,0 +1,63 @@
+-- Observers against scripted cases: collisions counts exactly the collisions of a scripted
+-- sequence of binary collisions, with the right partners and velocities; correlation of
+-- independent random velocities is zero within error; mixing and trajectory see what happens.
+local C = require "check"
+local collide = require "collide"
+local P = bilayer.paper
+local R, tn = P.radius, 1e-3
+
+-- Light A hits heavy H head-on (lh), bounces back into light B (ll, counted for A and B);
+-- light D falls onto the fixed plate (plate). No gravity: D is thrown down.
+local sim, sp = collide.scene("light", "heavy", {e = 0.7, tn = tn, mu = 0}, tn / 100)
+sim:contact("light", "light", {e = 0.7, tn = tn, mu = 0})
+sim:contact("light", "plate", {e = 0.7, tn = tn, mu = 0})
+local A = sim:add("light", {0.025, 0.025, 0.01}, {0.5, 0, 0})
+local H = sim:add("heavy", {0.025 + 2 * R + 1e-4, 0.025, 0.01}, {0, 0, 0})
+local B = sim:add("light", {0.025 - 2 * R - 3e-3, 0.025, 0.01}, {0, 0, 0})
+local D = sim:add("light", {0.01, 0.01, R + 1e-4}, {0, 0, -0.3})
+local obs = sim:observe("collisions", {species = "light"})
+local traj = sim:observe("trajectory", {particles = {A}, every = 10})
+sim:run{time = 0.1}
+local r = obs:result()
+-- count[k]: partner species k (1 heavy, 2 light), 3 the plate
+C.check(r.count[1] == 1 and r.count[2] == 2 and r.count[3] == 1,
+        "collisions by partner: heavy %d, light %d, plate %d (expected 1, 2, 1)", r.count[1], r.count[2], r.count[3])
+local M, m = P.light_mass, P.heavy_mass
+for k = 1, #r.particle do
+  if r.particle[k] == A and r.partner[k] == 1 then
+    local want = 0.5 * (M - 0.7 * m) / (M + m)
+    C.close(r.vx[k], 0.5, 1e-12, "lh: velocity of A before the collision")
+    C.close(r.vx_after[k], want, 1e-3, "lh: velocity of A after it (1D restitution formula)")
+    C.close(r.t_end[k] - r.t_start[k], tn, 0.02, "lh: collision duration (to a step)")
+  end
+  if r.particle[k] == D then
+    C.close(r.vz_after[k], 0.3 * 0.7, 1e-3, "plate: rebound speed of D (e v)")
+  end
+end
+local marks = traj:result()
+C.check(#marks.mark_time == 2 and marks.mark_partner[1] == 1 and marks.mark_partner[2] == 2,
+        "trajectory of A marks %d collision points: heavy then light", #marks.mark_time)
+C.check(#marks.time > 900, "trajectory of A: %d positions", #marks.time)
+
+-- correlation of independent random velocities: zero within error at every distance
+local gas = bilayer.new{box = {0.3, 0.3}, dt = 1e-6, gravity = 0, seed = 5}
+local g = gas:species{name = "g", mass = M, radius = R}
+gas:contact(g, g, {e = 0.7, tn = tn}); gas:contact(g, "plate", {e = 0.7, tn = tn})
+math.randomseed(17)
+for iy = 0, 59 do
+  for ix = 0, 59 do
+    gas:add(g, {(ix + 0.5) * 0.005, (iy + 0.5) * 0.005, 0.01},
+            {math.random() - 0.5, math.random() - 0.5, 0})
+  end
+end
+local corr = gas:observe("correlation", {species = g, rmax = 0.05, bins = 20, every = 1})
+gas:run{steps = 1}
+local c = corr:result()
+local worst = 0
+for b = 1, #c.r do
+  if c.pairs[b] > 0 then
+    worst = math.max(worst, math.abs(c.C_par[b]) / c.C_par_err[b], math.abs(c.C_perp[b]) / c.C_perp_err[b])
+  end
+end
+C.check(worst < 4, "correlation of independent velocities: largest |C| is %.2f standard errors", worst)
+C.finish()
