@@ -185,6 +185,7 @@ typedef struct {
   const char *name;
   const double *data;
   size_t len;
+  const char *group; /* NULL, or "histograms" / "events": a subgroup in the output file */
 } bl_array;
 typedef struct {
   const char *name;
@@ -197,6 +198,7 @@ typedef struct {
   int nscalars;
   const char *attrs[8][2];
   int nattrs;
+  const char *group; /* the subgroup of the arrays being added */
 } bl_result;
 void bl_observer_result(bl_observer *o, bl_result *r);
 

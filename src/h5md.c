@@ -261,7 +261,15 @@ static void write_observers(bl_output *o) {
                   : H5Gcreate2(obs, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     bl_result r;
     bl_observer_result(sim->observers[k], &r);
-    for (int a = 0; a < r.narrays; a++) write_array(g, &r.arrays[a]);
+    for (int a = 0; a < r.narrays; a++) {
+      const char *sub = r.arrays[a].group;
+      hid_t dst = !sub ? g
+                  : H5Lexists(g, sub, H5P_DEFAULT) > 0
+                      ? H5Gopen2(g, sub, H5P_DEFAULT)
+                      : H5Gcreate2(g, sub, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      write_array(dst, &r.arrays[a]);
+      if (dst != g) H5Gclose(dst);
+    }
     for (int a = 0; a < r.nscalars; a++) attr_doubles(g, r.scalars[a].name, &r.scalars[a].value, 1);
     for (int a = 0; a < r.nattrs; a++) attr_string(g, r.attrs[a][0], r.attrs[a][1]);
     attr_string(g, "observer", sim->observers[k]->type->name);
@@ -462,4 +470,46 @@ int bl_h5_list(const char *file, const char *group, char (*names)[64], int max) 
   if (g >= 0) H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, NULL, add_name, &l), H5Gclose(g);
   H5Fclose(f);
   return l.n;
+}
+
+/* A numeric attribute of an object; 0 if absent. */
+int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return 0;
+  int ok = 0;
+  hid_t o = H5Oopen(f, obj, H5P_DEFAULT);
+  if (o >= 0 && H5Aexists(o, name) > 0) {
+    hid_t a = H5Aopen(o, name, H5P_DEFAULT);
+    ok = H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
+    H5Aclose(a);
+  }
+  if (o >= 0) H5Oclose(o);
+  H5Fclose(f);
+  return ok;
+}
+
+/* A string attribute of an object into out; 0 if absent. */
+int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, char *out,
+                           size_t len) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return 0;
+  int ok = 0;
+  hid_t o = H5Oopen(f, obj, H5P_DEFAULT);
+  if (o >= 0 && H5Aexists(o, name) > 0) {
+    hid_t a = H5Aopen(o, name, H5P_DEFAULT), t = H5Aget_type(a);
+    size_t n = H5Tget_size(t);
+    char *buf = malloc(n + 1);
+    if (buf && H5Aread(a, t, buf) >= 0) {
+      buf[n] = 0;
+      snprintf(out, len, "%s", buf);
+      ok = 1;
+    }
+    free(buf);
+    H5Tclose(t), H5Aclose(a);
+  }
+  if (o >= 0) H5Oclose(o);
+  H5Fclose(f);
+  return ok;
 }

@@ -79,6 +79,7 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   double sum = 0, w = 0;
   for (int k = 0; k < MAX_RUN; k++) sum += k * c->between[k], w += c->between[k];
   bl_result_scalar(r, "between_mean", w > 0 ? sum / w : NAN);
+  bl_result_group(r, "events");
   for (int f = 0; f < L_N; f++) bl_result_series(r, log_names[f], &c->log[f]);
   bl_result_scalar(r, "dropped_contacts", c->track.dropped);
   bl_result_scalar(r, "tagged_particles", tagged);

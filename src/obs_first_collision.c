@@ -5,7 +5,7 @@
  * first_collision.md), and the slope fitted to the measured tail (GSL least squares). */
 #include "collision_track.h"
 
-#include <gsl/gsl_fit.h>
+#include <gsl/gsl_multifit.h>
 #include <gsl/gsl_histogram.h>
 #include <math.h>
 
@@ -92,19 +92,36 @@ static void histogram(const bl_series *z, double unit, size_t nb, double *x, dou
   }
   gsl_histogram_set_ranges_uniform(h, lo, hi * (1 + 1e-12) + 1e-300);
   for (size_t k = 0; k < z->n; k++) gsl_histogram_increment(h, z->v[k] / unit);
-  double *fx = malloc(2 * nb * sizeof *fx), *fy = fx ? fx + nb : NULL;
-  size_t nf = 0;
   for (size_t b = 0; b < nb; b++) {
     double a = h->range[b], c = h->range[b + 1];
     x[b] = 0.5 * (a + c);
     p[b] = h->bin[b] / (z->n * (c - a));
-    /* the tail: z below -0.5 (away from the peak at 0), bins with 20 counts or more */
-    if (fx && x[b] < -0.5 && h->bin[b] >= 20) fx[nf] = x[b], fy[nf++] = log(p[b]);
   }
-  double c0, c1, cov00, cov01, cov11, sumsq;
-  if (nf >= 3 && gsl_fit_linear(fx, 1, fy, 1, nf, &c0, &c1, &cov00, &cov01, &cov11, &sumsq) == 0)
-    fit[0] = c1, fit[1] = sqrt(cov11);
-  free(fx);
+  /* the tail, z < -0.5 (away from the peak at 0), bins with 20 counts or more: fit
+   * ln P = c + beta z + k ln|z|, the power law standing for the kernel's prefactor */
+  gsl_matrix *X = gsl_matrix_alloc(nb, 3), *cov = gsl_matrix_alloc(3, 3);
+  gsl_vector *y = gsl_vector_alloc(nb), *w = gsl_vector_alloc(nb), *cf = gsl_vector_alloc(3);
+  size_t m = 0;
+  for (size_t b = 0; X && cov && y && w && cf && b < nb; b++) {
+    if (!(x[b] < -0.5 && h->bin[b] >= 20)) continue;
+    gsl_matrix_set(X, m, 0, 1), gsl_matrix_set(X, m, 1, x[b]), gsl_matrix_set(X, m, 2, log(-x[b]));
+    gsl_vector_set(y, m, log(p[b])), gsl_vector_set(w, m, h->bin[b]);
+    m++;
+  }
+  if (m > 4) {
+    gsl_matrix_view Xv = gsl_matrix_submatrix(X, 0, 0, m, 3);
+    gsl_vector_view yv = gsl_vector_subvector(y, 0, m), wv = gsl_vector_subvector(w, 0, m);
+    gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(m, 3);
+    double chi2;
+    if (ws && gsl_multifit_wlinear(&Xv.matrix, &wv.vector, &yv.vector, cf, cov, &chi2, ws) == 0)
+      fit[0] = gsl_vector_get(cf, 1), fit[1] = sqrt(gsl_matrix_get(cov, 1, 1) * chi2 / (m - 3));
+    if (ws) gsl_multifit_linear_free(ws);
+  }
+  if (X) gsl_matrix_free(X);
+  if (cov) gsl_matrix_free(cov);
+  if (y) gsl_vector_free(y);
+  if (w) gsl_vector_free(w);
+  if (cf) gsl_vector_free(cf);
   gsl_histogram_free(h);
 }
 
@@ -128,9 +145,11 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   for (int k = 0; k < NK; k++) {
     double fit[2];
     histogram(&f->z[k], s1sq, nb, f->out + 2 * k * nb, f->out + (2 * k + 1) * nb, fit);
+    bl_result_group(r, "histograms");
     bl_result_array(r, xs[k], f->out + 2 * k * nb, nb);
     bl_result_array(r, ps[k], f->out + (2 * k + 1) * nb, nb);
     bl_result_scalar(r, fs[k], fit[0]), bl_result_scalar(r, es[k], fit[1]);
+    bl_result_group(r, "events");
     bl_result_series(r, kind_names[k], &f->z[k]);
   }
   bl_result_scalar(r, "beta_same", f->beta[0]);
@@ -138,7 +157,8 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "s1sq", s1sq), bl_result_scalar(r, "s2sq", s2sq);
   bl_result_attr(r, "z", "z = v . v* in units of s1^2 = <v1x^2> of the tagged species");
   bl_result_attr(r, "beta", "predicted tail P ~ exp(beta z) for z < 0, same units; slope_* "
-                            "are least-squares fits of ln P over z < -0.5");
+                            "are weighted least-squares fits of ln P = c + slope z + k ln|z| "
+                            "over z < -0.5");
 }
 
 static void release(bl_observer *o) {

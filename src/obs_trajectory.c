@@ -62,6 +62,7 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   (void)sim;
   trajectory *t = o->state;
   for (int c = 0; c < NT; c++) bl_result_series(r, path_names[c], &t->path[c]);
+  bl_result_group(r, "events");
   for (int c = 0; c < NC; c++) bl_result_series(r, mark_names[c], &t->mark[c]);
   bl_result_attr(r, "mark_partner", "1-based species of the partner; nspecies + 1: the plate");
 }

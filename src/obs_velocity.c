@@ -173,6 +173,7 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   if (!v->out) return;
   histogram_out(v->hh, v0, v->count_h, v->out, v->out + nb, v->out + 2 * nb);
   histogram_out(v->hz, v0z, v->count_z, v->out + 3 * nb, v->out + 4 * nb, v->out + 5 * nb);
+  bl_result_group(r, "histograms");
   bl_result_array(r, "x_h", v->out, nb), bl_result_array(r, "p_h", v->out + nb, nb);
   bl_result_array(r, "gauss_h", v->out + 2 * nb, nb);
   bl_result_array(r, "x_z", v->out + 3 * nb, nb), bl_result_array(r, "p_z", v->out + 4 * nb, nb);

@@ -142,8 +142,9 @@ void bl_series_free(bl_series *s) {
 }
 
 void bl_result_array(bl_result *r, const char *name, const double *data, size_t len) {
-  if (r->narrays < BL_RESULT_MAX) r->arrays[r->narrays++] = (bl_array){name, data, len};
+  if (r->narrays < BL_RESULT_MAX) r->arrays[r->narrays++] = (bl_array){name, data, len, r->group};
 }
+void bl_result_group(bl_result *r, const char *group) { r->group = group; }
 void bl_result_series(bl_result *r, const char *name, const bl_series *s) {
   bl_result_array(r, name, s->v, s->n);
 }

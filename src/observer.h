@@ -45,6 +45,8 @@ void bl_series_free(bl_series *s);
 
 /* Result building. */
 void bl_result_array(bl_result *r, const char *name, const double *data, size_t len);
+/* The arrays added from now on belong to a subgroup ("histograms", "events"; NULL: none). */
+void bl_result_group(bl_result *r, const char *group);
 void bl_result_series(bl_result *r, const char *name, const bl_series *s);
 void bl_result_scalar(bl_result *r, const char *name, double value);
 void bl_result_attr(bl_result *r, const char *name, const char *value);

@@ -4,12 +4,16 @@
  * collision marks (Fig. 5) and a top view of the last frame, heavy red and light blue (Fig. 1). */
 #include "bilayer.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 size_t bl_h5_read_doubles(const char *file, const char *path, double **out);
 int bl_h5_list(const char *file, const char *group, char (*names)[64], int max);
+int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value);
+int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, char *out,
+                           size_t len);
 
 typedef struct {
   const char *file, *prefix;
@@ -52,14 +56,16 @@ static void velocity(plotter *p, const char *g, const char *name) {
   static const char *const h[] = {"x_h", "p_h", "gauss_h"}, *const z[] = {"x_z", "p_z", "gauss_z"};
   static const char *const t[] = {"time", "temperature"};
   char what[128];
-  if (block(p, "H", g, h, 3)) {
+  char hg[160];
+  snprintf(hg, sizeof hg, "%s/histograms", g);
+  if (block(p, "H", hg, h, 3)) {
     snprintf(what, sizeof what, "%s_horizontal", name);
     out(p, what, "horizontal velocity distribution (vx, vy pooled) against the Gaussian");
     fprintf(p->gp, "set logscale y\nset xlabel 'v / v0'\nset ylabel 'P'\n"
                    "plot $H u 1:($2>0?$2:1/0) w p pt 7 t '%s', $H u 1:3 w l lw 2 t 'Gaussian'\n"
                    "unset logscale y\n", name);
   }
-  if (block(p, "Z", g, z, 3)) {
+  if (block(p, "Z", hg, z, 3)) {
     snprintf(what, sizeof what, "%s_vertical", name);
     out(p, what, "vertical velocity distribution against the Gaussian");
     fprintf(p->gp, "set logscale y\nplot $Z u 1:($2>0?$2:1/0) w p pt 7 t '%s', $Z u 1:3 w l "
@@ -82,30 +88,43 @@ static void series(plotter *p, const char *g, const char *name, const char *x, c
   fprintf(p->gp, "set xlabel '%s'\nset ylabel '%s'\nplot $S u 1:2 w l lw 2 t '%s'\n", xl, yl, y);
 }
 
+/* The predicted tail c exp(beta z), c matched to the data at the bin nearest z = -1. */
+static double tail_prefactor(const plotter *p, const char *hg, const char *kind, double beta) {
+  char px[64], pp[64];
+  snprintf(px, sizeof px, "%s/z_%s", hg, kind), snprintf(pp, sizeof pp, "%s/p_%s", hg, kind);
+  double *x = NULL, *y = NULL, c = 0, best = 1e300;
+  size_t n = bl_h5_read_doubles(p->file, px, &x);
+  if (bl_h5_read_doubles(p->file, pp, &y) < n) n = 0;
+  for (size_t k = 0; k < n; k++)
+    if (y[k] > 0 && fabs(x[k] + 1) < best) best = fabs(x[k] + 1), c = y[k] * exp(-beta * x[k]);
+  free(x), free(y);
+  return c;
+}
+
 static void first_collision(plotter *p, const char *g, const char *name) {
   static const char *const kinds[] = {"same_h", "other_h", "same_3d", "other_3d"};
-  char what[128];
-  snprintf(what, sizeof what, "%s", name);
-  out(p, what, "P(z), z = v . v* in units of <v1x^2>, with the predicted tails exp(beta z)");
-  double *bs = NULL, *bo = NULL;
-  char path[256];
-  snprintf(path, sizeof path, "%s", g);
-  fprintf(p->gp, "set logscale y\nset xlabel 'z'\nset ylabel 'P(z)'\n");
+  char hg[160];
+  snprintf(hg, sizeof hg, "%s/histograms", g);
   int any = 0;
   for (int k = 0; k < 4; k++) {
-    char x[32], y[32];
+    char x[32], y[32], bname[8];
     snprintf(x, sizeof x, "z_%s", kinds[k]), snprintf(y, sizeof y, "p_%s", kinds[k]);
-    const char *cols[] = {x, y};
-    char bname[8];
     snprintf(bname, sizeof bname, "P%d", k);
-    any += block(p, bname, g, cols, 2);
+    const char *cols[] = {x, y};
+    any += block(p, bname, hg, cols, 2);
   }
-  (void)bs, (void)bo;
-  if (any)
-    fprintf(p->gp, "plot $P0 u 1:($2>0?$2:1/0) w lp t 'same species, horizontal', $P1 u "
-                   "1:($2>0?$2:1/0) w lp t 'other species, horizontal', $P2 u 1:($2>0?$2:1/0) "
-                   "w lp t 'same, 3D', $P3 u 1:($2>0?$2:1/0) w lp t 'other, 3D'\n");
-  fprintf(p->gp, "unset logscale y\n");
+  if (!any) return;
+  double bs = NAN, bo = NAN;
+  bl_h5_read_attr(p->file, g, "beta_same", &bs), bl_h5_read_attr(p->file, g, "beta_other", &bo);
+  double cs = tail_prefactor(p, hg, "same_h", bs), co = tail_prefactor(p, hg, "other_h", bo);
+  out(p, name, "P(z), z = v . v* in units of <v1x^2>, and the predicted tails exp(beta z)");
+  fprintf(p->gp, "set logscale y\nset xlabel 'z'\nset ylabel 'P(z)'\nset xrange [-12:12]\nset yrange [1e-6:*]\n"
+                 "plot $P0 u 1:($2>0?$2:1/0) w p pt 7 t 'same species, horizontal', "
+                 "$P1 u 1:($2>0?$2:1/0) w p pt 5 t 'other species, horizontal', "
+                 "$P2 u 1:($2>0?$2:1/0) w p pt 6 t 'same, 3D', $P3 u 1:($2>0?$2:1/0) w p pt 4 "
+                 "t 'other, 3D', (x<0 ? %g*exp(%g*x) : 1/0) w l lw 2 t 'exp(%.3f z), same', "
+                 "(x<0 ? %g*exp(%g*x) : 1/0) w l lw 2 dt 2 t 'exp(%.3f z), other'\n"
+                 "unset logscale y\nset xrange [*:*]\nset yrange [*:*]\n", cs, bs, bs, co, bo, bo);
 }
 
 static void correlation(plotter *p, const char *g, const char *name) {
@@ -116,14 +135,47 @@ static void correlation(plotter *p, const char *g, const char *name) {
                  "1:4:5 w e t 'C_perp', 0 t ''\n");
 }
 
+/* Writes the path of the first followed particle, broken where it wraps around the box. */
+static int path_block(plotter *p, const char *g, double *first) {
+  char pp[160], px[160], py[160];
+  snprintf(pp, sizeof pp, "%s/particle", g), snprintf(px, sizeof px, "%s/x", g);
+  snprintf(py, sizeof py, "%s/y", g);
+  double *id = NULL, *x = NULL, *y = NULL;
+  size_t n = bl_h5_read_doubles(p->file, pp, &id);
+  if (bl_h5_read_doubles(p->file, px, &x) < n || bl_h5_read_doubles(p->file, py, &y) < n) n = 0;
+  if (n) {
+    *first = id[0];
+    fprintf(p->gp, "$J << EOD\n");
+    double lx = 0, ly = 0;
+    for (size_t k = 0; k < n; k++) lx = fmax(lx, x[k]), ly = fmax(ly, y[k]);
+    for (size_t k = 0, last = SIZE_MAX; k < n; k++) {
+      if (id[k] != *first) continue;
+      if (last != SIZE_MAX && (fabs(x[k] - x[last]) > lx / 2 || fabs(y[k] - y[last]) > ly / 2))
+        fprintf(p->gp, "\n");
+      fprintf(p->gp, "%.9g %.9g\n", x[k], y[k]);
+      last = k;
+    }
+    fprintf(p->gp, "EOD\n");
+  }
+  free(id), free(x), free(y);
+  return n > 0;
+}
+
+/* Fig. 5: a light particle's horizontal path with its collision points by partner. */
 static void trajectory(plotter *p, const char *g, const char *name) {
-  static const char *const path[] = {"x", "z"}, *const marks[] = {"mark_x", "mark_z",
-                                                                  "mark_partner"};
-  if (!block(p, "J", g, path, 2)) return;
-  int m = block(p, "K", g, marks, 3);
-  out(p, name, "trajectory (x, z) with collision points by partner species");
-  fprintf(p->gp, "set xlabel 'x (m)'\nset ylabel 'z (m)'\nplot $J u 1:2 w l t 'path'%s\n",
-          m ? ", $K u 1:2:3 w p pt 7 lc variable t 'collisions'" : "");
+  static const char *const marks[] = {"mark_particle", "mark_x", "mark_y", "mark_partner"};
+  double first = 0;
+  if (!path_block(p, g, &first)) return;
+  char eg[160];
+  snprintf(eg, sizeof eg, "%s/events", g);
+  int m = block(p, "K", eg, marks, 4);
+  out(p, name, "trajectory of the first followed particle (top view), collision points by "
+               "partner species (1, 2, ...; the plate last)");
+  fprintf(p->gp, "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nplot $J u 1:2 w l "
+                 "lc rgb 'gray40' t 'path'");
+  if (m)
+    fprintf(p->gp, ", $K u ($1==%g?$2:1/0):3:4 w p pt 7 ps 1.2 lc variable t 'collisions'", first);
+  fprintf(p->gp, "\nset size noratio\n");
 }
 
 /* Fig. 1: the last frame seen from above. */
@@ -157,36 +209,123 @@ static void top_view(plotter *p) {
   fprintf(p->gp, "%s\nset size noratio\n", cmd);
 }
 
+/* The value of parameter `name` in a file's command-line parameters ("a=1\nb=2\n"). */
+static int param_value(const char *file, const char *name, double *v) {
+  char text[4096], key[80];
+  if (!bl_h5_read_attr_string(file, "/parameters", "command_line_parameters", text, sizeof text))
+    return 0;
+  snprintf(key, sizeof key, "%s=", name);
+  char *save = NULL;
+  for (char *line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save))
+    if (!strncmp(line, key, strlen(key))) return *v = atof(line + strlen(key)), 1;
+  return 0;
+}
+
+/* The first parameter whose value differs between the files. */
+static int swept_parameter(char **files, int n, char *out, size_t len) {
+  char text[4096];
+  if (!bl_h5_read_attr_string(files[0], "/parameters", "command_line_parameters", text,
+                              sizeof text))
+    return 0;
+  char *save = NULL;
+  for (char *line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+    char *eq = strchr(line, '=');
+    if (!eq) continue;
+    *eq = 0;
+    double a, b;
+    for (int k = 1; k < n; k++)
+      if (param_value(files[0], line, &a) && param_value(files[k], line, &b) && a != b)
+        return snprintf(out, len, "%s", line), 1;
+  }
+  return 0;
+}
+
+/* Figs. 3 and 4: F and T_g of each velocity observer against the swept parameter. */
+static int sweep(char **files, int n, const char *prefix) {
+  char param[80];
+  if (!swept_parameter(files, n, param, sizeof param)) {
+    fprintf(stderr, "bilayer: plot: no command-line parameter differs between the files\n");
+    return 1;
+  }
+  char groups[64][64];
+  int ng = bl_h5_list(files[0], "/observables", groups, 64);
+  plotter p = {files[0], prefix, popen("gnuplot", "w"), 0};
+  if (!p.gp) return fprintf(stderr, "bilayer: plot: cannot run gnuplot\n"), 1;
+  fprintf(p.gp, "set terminal pngcairo size 900,650 noenhanced\nset grid\n");
+  static const char *const what[2][3] = {{"F_h", "F_h_err", "flatness F of vx, vy"},
+                                         {"temperature_mean", "", "granular temperature (J)"}};
+  for (int q = 0; q < 2; q++) {
+    char plot[4096] = "plot ";
+    int curves = 0;
+    for (int g = 0; g < ng; g++) {
+      if (strncmp(groups[g], "velocity", 8)) continue;
+      fprintf(p.gp, "$S%d << EOD\n", g);
+      for (int k = 0; k < n; k++) {
+        char obj[160];
+        double x, y = NAN, e = 0;
+        snprintf(obj, sizeof obj, "/observables/%s", groups[g]);
+        if (!param_value(files[k], param, &x) || !bl_h5_read_attr(files[k], obj, what[q][0], &y))
+          continue;
+        if (*what[q][1]) bl_h5_read_attr(files[k], obj, what[q][1], &e);
+        fprintf(p.gp, "%g %g %g\n", x, y, e);
+      }
+      fprintf(p.gp, "EOD\n");
+      snprintf(plot + strlen(plot), sizeof plot - strlen(plot), "%s$S%d u 1:2:3 w yerrorlines "
+               "pt 7 t '%s'", curves++ ? ", " : "", g, groups[g]);
+    }
+    if (!curves) continue;
+    char name[128];
+    snprintf(name, sizeof name, "sweep_%s_%s", q ? "temperature" : "flatness", param);
+    out(&p, name, what[q][2]);
+    fprintf(p.gp, "set xlabel '%s'\nset ylabel '%s'\n%s%s\n", param, what[q][0], plot,
+            q ? "" : ", 3 w l dt 2 t 'Gaussian'");
+  }
+  return pclose(p.gp) != 0;
+}
+
+static int is_h5(const char *s) {
+  size_t n = strlen(s);
+  return n > 3 && !strcmp(s + n - 3, ".h5");
+}
+
 int bl_plot_command(int argc, char **argv) {
-  if (argc < 3 || argc > 4) {
-    fprintf(stderr, "usage: bilayer plot FILE.h5 [PREFIX]\n");
+  int nfiles = 0;
+  while (2 + nfiles < argc && is_h5(argv[2 + nfiles])) nfiles++;
+  if (nfiles < 1 || argc > 2 + nfiles + 1) {
+    fprintf(stderr, "usage: bilayer plot FILE.h5 [PREFIX] | bilayer plot A.h5 B.h5 ... [PREFIX]\n");
     return 2;
   }
-  char prefix[1024];
-  size_t n = strlen(argv[2]);
-  snprintf(prefix, sizeof prefix, "%.*s", (int)(argc == 4 ? strlen(argv[3]) : (n > 3 && !strcmp(argv[2] + n - 3, ".h5") ? n - 3 : n)), argc == 4 ? argv[3] : argv[2]);
-  char groups[64][64];
-  int ng = bl_h5_list(argv[2], "/observables", groups, 64);
-  if (ng < 0) return fprintf(stderr, "bilayer: plot: cannot open '%s' as HDF5\n", argv[2]), 1;
-  plotter p = {argv[2], prefix, popen("gnuplot", "w"), 0};
-  if (!p.gp) return fprintf(stderr, "bilayer: plot: cannot run gnuplot (gnuplot-nox)\n"), 1;
-  fprintf(p.gp, "set terminal pngcairo size 900,650 noenhanced\nset grid\nset key top right\n");
-  for (int k = 0; k < ng; k++) {
-    char g[128];
-    snprintf(g, sizeof g, "/observables/%s", groups[k]);
-    const char *name = groups[k];
-    if (!strncmp(name, "velocity", 8)) velocity(&p, g, name);
-    else if (!strncmp(name, "mixing", 6))
-      series(&p, g, name, "time", "mixing", "mixing order parameter", "t (s)", "fraction mixed");
-    else if (!strncmp(name, "energy", 6))
-      series(&p, g, name, "time", "total", "total energy", "t (s)", "E (J)");
-    else if (!strncmp(name, "first_collision", 15)) first_collision(&p, g, name);
-    else if (!strncmp(name, "correlation", 11)) correlation(&p, g, name);
-    else if (!strncmp(name, "trajectory", 10)) trajectory(&p, g, name);
+  const char *given = argc == 3 + nfiles ? argv[2 + nfiles] : NULL;
+  int status = 0;
+  for (int f = 0; f < nfiles; f++) {
+    const char *file = argv[2 + f];
+    char prefix[1024];
+    if (given && nfiles == 1) snprintf(prefix, sizeof prefix, "%s", given);
+    else snprintf(prefix, sizeof prefix, "%.*s", (int)strlen(file) - 3, file);
+    char groups[64][64];
+    int ng = bl_h5_list(file, "/observables", groups, 64);
+    if (ng < 0) return fprintf(stderr, "bilayer: plot: cannot open '%s' as HDF5\n", file), 1;
+    plotter p = {file, prefix, popen("gnuplot", "w"), 0};
+    if (!p.gp) return fprintf(stderr, "bilayer: plot: cannot run gnuplot (gnuplot-nox)\n"), 1;
+    fprintf(p.gp, "set terminal pngcairo size 900,650 noenhanced\nset grid\nset key top right\n");
+    for (int k = 0; k < ng; k++) {
+      char g[128];
+      snprintf(g, sizeof g, "/observables/%s", groups[k]);
+      const char *name = groups[k];
+      if (!strncmp(name, "velocity", 8)) velocity(&p, g, name);
+      else if (!strncmp(name, "mixing", 6))
+        series(&p, g, name, "time", "mixing", "mixing order parameter", "t (s)", "fraction mixed");
+      else if (!strncmp(name, "energy", 6))
+        series(&p, g, name, "time", "total", "total energy", "t (s)", "E (J)");
+      else if (!strncmp(name, "first_collision", 15)) first_collision(&p, g, name);
+      else if (!strncmp(name, "correlation", 11)) correlation(&p, g, name);
+      else if (!strncmp(name, "trajectory", 10)) trajectory(&p, g, name);
+    }
+    top_view(&p);
+    int st = pclose(p.gp);
+    if (st != 0) fprintf(stderr, "bilayer: plot: gnuplot failed (status %d)\n", st), status = 1;
+    fprintf(stderr, "bilayer: %d figure(s) from %s\n", p.made, file);
   }
-  top_view(&p);
-  int st = pclose(p.gp);
-  if (st != 0) return fprintf(stderr, "bilayer: plot: gnuplot failed (status %d)\n", st), 1;
-  fprintf(stderr, "bilayer: %d figure(s) from %s\n", p.made, argv[2]);
-  return 0;
+  if (nfiles > 1) status |= sweep(argv + 2, nfiles, given ? given : "sweep");
+  return status;
 }

@@ -16,3 +16,6 @@ add_test(NAME module.stock_lua COMMAND lua5.4 -e "package.cpath='$<TARGET_FILE_D
 add_executable(test_velocity unit/test_velocity.c)
 target_link_libraries(test_velocity PRIVATE bilayer_engine)
 add_test(NAME unit.velocity_observer COMMAND test_velocity)
+add_executable(test_first_collision unit/test_first_collision.c)
+target_link_libraries(test_first_collision PRIVATE bilayer_engine)
+add_test(NAME unit.first_collision_tail COMMAND test_first_collision)

@@ -60,4 +60,36 @@ for b = 1, #c.r do
   end
 end
 C.check(worst < 4, "correlation of independent velocities: largest |C| is %.2f standard errors", worst)
+-- a camera-frame velocity (displacement over the frame) equals v in free flight
+local free = bilayer.new{box = {0.1, 0.1}, dt = 1e-5, gravity = 0, seed = 2}
+local fs = free:species{name = "f", mass = M, radius = R}
+free:contact(fs, fs, {e = 0.7, tn = tn}); free:contact(fs, "plate", {e = 0.7, tn = tn})
+free:add(fs, {0.05, 0.05, 0.01}, {0.3, -0.2, 0.1})
+free:add(fs, {0.02, 0.05, 0.01}, {-0.1, 0.25, -0.05})
+local cam = free:observe("velocity", {species = fs, interval = 2e-3, frame = 1e-3, range = 1})
+local inst = free:observe("velocity", {species = fs, interval = 2e-3, range = 1})
+local calls = 0
+free:observe(function(s) calls = calls + 1 end, {interval = 1e-3})
+free:run{time = 0.02}
+local a, b = cam:result(), inst:result()
+C.close(a.m2_x[3], b.m2_x[3], 1e-9, "camera-frame <vx^2> in free flight equals the instantaneous one")
+C.check(calls == 21, "a Lua function observer at 1 ms over 20 ms was called %d times (21 expected)", calls)
+
+-- mixing order parameter and snapshot on a placed configuration: two of four light particles
+-- below the heavy layer's mean height plus R
+local mix = bilayer.new{box = {0.05, 0.05}, dt = 1e-5, gravity = 0, seed = 2}
+local h = mix:species{name = "h", mass = P.heavy_mass, radius = R}
+local l = mix:species{name = "l", mass = M, radius = R}
+for _, pair in ipairs{{h, h}, {h, l}, {l, l}, {h, "plate"}, {l, "plate"}} do
+  mix:contact(pair[1], pair[2], {e = 0.7, tn = tn})
+end
+mix:add(h, {0.01, 0.01, 0.002}); mix:add(h, {0.03, 0.03, 0.002})
+mix:add(l, {0.01, 0.03, 0.0025}); mix:add(l, {0.03, 0.01, 0.0030})
+mix:add(l, {0.02, 0.02, 0.0070}); mix:add(l, {0.04, 0.04, 0.0080})
+local mo = mix:observe("mixing", {species = h, partner = l, every = 1})
+local so = mix:observe("snapshot", {every = 1})
+mix:run{steps = 1}
+local mr, sr = mo:result(), so:result()
+C.check(mr.mixing[1] == 0.5, "mixing order parameter of the placed configuration: %.3f (0.5)", mr.mixing[1])
+C.check(#sr.x == 6 and sr.species[3] == 2, "snapshot holds %d particles with their species", #sr.x)
 C.finish()
