@@ -142,6 +142,7 @@ static bl_status open_species(bl_output *o) {
     H5Dclose(ed), H5Sclose(es), H5Gclose(box);
     time_series_group(g, "position", n);
     time_series_group(g, "velocity", n);
+    time_series_group(g, "spin", n); /* angular velocity: with these, the full state */
     o->sp[s] = (species_out){g, n, 0};
   }
   H5Gclose(parts);
@@ -210,9 +211,9 @@ static bl_status write_frame(bl_output *o) {
   for (int s = 0; s < o->nsp; s++) {
     species_out *so = &o->sp[s];
     hsize_t inner[2] = {so->count, 3};
-    const double *cols[2][3] = {{p->x, p->y, p->z}, {p->vx, p->vy, p->vz}};
-    static const char *const groups[2] = {"position", "velocity"};
-    for (int q = 0; q < 2; q++) {
+    const double *cols[3][3] = {{p->x, p->y, p->z}, {p->vx, p->vy, p->vz}, {p->wx, p->wy, p->wz}};
+    static const char *const groups[3] = {"position", "velocity", "spin"};
+    for (int q = 0; q < 3; q++) {
       size_t k = 0;
       for (size_t i = 0; i < p->n && k < so->count; i++)
         if (p->species[i] == s)
