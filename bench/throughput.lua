@@ -6,15 +6,18 @@ local settle = param("settle", 1)
 local steps = param("steps", 100000)
 local glued = param("glued", false)
 local mu = param("mu", 0.5)
-local sim, heavy = bilayer.baseline{c = c, mu = mu}
+local threads = param("threads", 1)
+local skin = param("skin", 5e-4)
+local nx = param("nx", 50)
+local sim, heavy = bilayer.baseline{c = c, mu = mu, threads = threads, skin = skin, nx = nx, ny = nx}
 if glued then heavy:glue() end
 sim:run{time = settle, progress = false}
 local s0 = sim:stats()
-local t0 = os.clock()
+local t0 = bilayer.clock()
 sim:run{steps = steps, progress = false}
-local wall = os.clock() - t0
+local wall = bilayer.clock() - t0
 local s1 = sim:stats()
-print(string.format("c = %.2f%s, mu = %.2f: %d particles, %d steps in %.2f s: %.3g particle-steps/s; " ..
+print(string.format("threads %d, skin %.2g mm: ", threads, skin * 1e3) .. string.format("c = %.2f%s, mu = %.2f: %d particles, %d steps in %.2f s: %.3g particle-steps/s; " ..
                     "%.2f list pairs per particle, %d rebuilds (every %.0f steps)",
                     c, glued and " (heavy glued)" or "", mu, sim.n, steps, wall, steps * sim.n / wall,
                     s1.list_pairs / sim.n, s1.rebuilds - s0.rebuilds,

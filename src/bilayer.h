@@ -55,6 +55,12 @@ double bl_sim_skin(const bl_sim *sim);
  * called. Observers are sampled inside. *done receives the steps taken (may be NULL). */
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done);
 
+/* OpenMP threads for the force loop and the integrator (default 1). Results are deterministic
+ * for a given count; different counts sum forces in another order (round-off differences). */
+bl_status bl_sim_set_threads(bl_sim *sim, int threads);
+int bl_sim_threads(const bl_sim *sim);
+int bl_threads_available(void);
+
 /* Async-signal-safe: asks the running bl_sim_run to stop after the current step. */
 void bl_interrupt(void);
 void bl_interrupt_clear(void);

@@ -77,7 +77,9 @@ static inline void accumulate(double *x, double *y, double *z, size_t i, vec3 f)
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
  * otherwise alias everything and force reloads. */
-static void pair_forces(bl_sim *sim) {
+static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
+                       double *restrict fy, double *restrict fz, double *restrict tx,
+                       double *restrict ty, double *restrict tz) {
   bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly, hx = lx / 2, hy = ly / 2, dt = sim->cfg.dt;
@@ -89,14 +91,11 @@ static void pair_forces(bl_sim *sim) {
   const double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   const double *restrict rad = p->radius;
   const int *restrict sp = p->species;
-  double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
-  double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
   const size_t *restrict first = nl->first, *restrict nbr = nl->nbr;
   double *restrict zx = nl->zx, *restrict zy = nl->zy, *restrict zz = nl->zz;
   unsigned char *restrict touch = nl->touch;
-  const size_t n = p->n;
   const int events = sim->want_events > 0;
-  for (size_t i = 0; i < n; i++) {
+  for (size_t i = i0; i < i1; i++) {
     const size_t end = first[i + 1];
     if (first[i] == end) continue;
     const double xi0 = x[i], yi0 = y[i], zi0 = z[i], ri = rad[i];
@@ -152,15 +151,65 @@ static void pair_forces(bl_sim *sim) {
     fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
     tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
   }
-  sim->stats.pair_checks += nl->npairs;
+}
+
+/* The first particle of thread t's share: the one where t/nt of the list entries are done. */
+static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
+  if (t >= nt) return n;
+  size_t target = first[n] / (size_t)nt * (size_t)t, lo = 0, hi = n;
+  while (lo < hi) { /* the smallest i with first[i] >= target */
+    size_t mid = lo + (hi - lo) / 2;
+    if (first[mid] < target) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/* Thread t's share of the pair forces, inside the run's parallel region (or alone: t = 0,
+ * nt = 1). Threads take equal shares of the list entries (the dense layer has more per
+ * particle), a deterministic split. Newton's third law writes to j, so with several threads
+ * each accumulates into its own buffers, which bl_pair_reduce then sums in thread order. With
+ * one thread the same kernel works on the particle arrays directly. (Runs that record contact
+ * events use one thread: events are recorded in order.) */
+void bl_pair_forces(bl_sim *sim, int t, int nt) {
+  bl_particles *p = &sim->p;
+  const size_t n = p->n;
+  if (nt <= 1) {
+    pair_range(sim, 0, n, p->fx, p->fy, p->fz, p->tx, p->ty, p->tz);
+    return;
+  }
+  double *b = sim->tbuf + (size_t)t * 6 * n;
+  memset(b, 0, (sim->rotation ? 6 : 3) * n * sizeof *b);
+  const size_t i0 = pair_share(sim->nl.first, n, t, nt), i1 = pair_share(sim->nl.first, n, t + 1, nt);
+  pair_range(sim, i0, i1, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n);
+}
+
+/* Adds the threads' buffers to the forces, thread t summing its share of the particles. */
+void bl_pair_reduce(bl_sim *sim, int t, int nt) {
+  if (nt <= 1) return;
+  bl_particles *p = &sim->p;
+  const size_t n = p->n;
+  size_t lo, hi;
+  bl_thread_range(sim, t, nt, &lo, &hi);
+  double *const out[6] = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz};
+  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
+    for (int q = 0; q < nt; q++) { /* summed in thread order: deterministic */
+      const double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
+      double *restrict dst = out[c];
+#pragma omp simd
+      for (size_t i = lo; i < hi; i++) dst[i] += src[i];
+    }
 }
 
 /* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. */
-static void plate_forces(bl_sim *sim) {
+void bl_plate_forces(bl_sim *sim, int t, int nt) {
   bl_particles *p = &sim->p;
   const double zp = sim->plate.z, vp = sim->plate.vz, dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
+  size_t lo, hi;
+  bl_thread_range(sim, t, nt, &lo, &hi);
   BL_FOR_RUNS(p->mobile_runs, p->nmobile_runs, i) {
+    if (i < lo || i >= hi) continue; /* another thread's particle */
     const double h = p->z[i] - zp, xi = p->radius[i] - h;
     if (xi <= 0) {
       if (!p->plate_touch[i]) continue;
@@ -194,10 +243,10 @@ static void plate_forces(bl_sim *sim) {
   }
 }
 
-/* Adds the contact forces to the accumulators, which hold gravity already. */
+/* Adds the contact forces to the accumulators, which hold gravity already (one thread). */
 void bl_forces(bl_sim *sim) {
-  pair_forces(sim);
-  plate_forces(sim);
+  bl_pair_forces(sim, 0, 1);
+  bl_plate_forces(sim, 0, 1);
 }
 
 /* Elastic energy of the contacts now: normal springs and tangential springs. */

@@ -6,11 +6,19 @@
 #include <math.h>
 #include <string.h>
 
+/* The share [lo, hi) of [a, b) of thread t of nt: a static split, deterministic. */
+static void share(size_t a, size_t b, int t, int nt, size_t *lo, size_t *hi) {
+  size_t chunk = (b - a + (size_t)nt - 1) / (size_t)nt;
+  *lo = a + (size_t)t * chunk < b ? a + (size_t)t * chunk : b;
+  *hi = *lo + chunk < b ? *lo + chunk : b;
+}
+
 /* One pass per mobile particle: kick by half a step with a(t), drift by a step, form the
  * dashpot's estimate e = v(t) + a(t) dt of v(t + dt), and reset the force to gravity (a(t) is
- * not needed after this). Returns the largest squared displacement since the last list build;
- * non-finite values are caught by bl_state_finite, not here (a vector max may drop a NaN). */
-double bl_integrate_first_half(bl_sim *sim) {
+ * not needed after this); the spins get their half kick and their torques are reset. Returns
+ * the largest squared displacement since the last list build; non-finite values are caught by
+ * bl_state_finite, not here (a vector max may drop a NaN). */
+static double first_half_range(bl_sim *sim, size_t a, size_t b) {
   bl_particles *p = &sim->p;
   const double dt = sim->cfg.dt, h = 0.5 * dt, g = sim->cfg.gravity;
   double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
@@ -20,63 +28,80 @@ double bl_integrate_first_half(bl_sim *sim) {
   const double *restrict x0 = p->x0, *restrict y0 = p->y0, *restrict z0 = p->z0;
   const double *restrict inv_m = p->inv_mass, *restrict m = p->mass;
   double worst = 0;
-  for (size_t r = 0; r < p->nmobile_runs; r++) {
-    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
 #pragma omp simd reduction(max : worst)
-    for (size_t i = a; i < b; i++) {
-      const double im = h * inv_m[i];
-      const double ax = im * fx[i], ay = im * fy[i], az = im * fz[i];
-      vx[i] += ax, vy[i] += ay, vz[i] += az;
-      x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
-      ex[i] = vx[i] + ax, ey[i] = vy[i] + ay, ez[i] = vz[i] + az;
-      fx[i] = 0, fy[i] = 0, fz[i] = -g * m[i];
-      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      worst = d2 > worst ? d2 : worst;
-    }
+  for (size_t i = a; i < b; i++) {
+    const double im = h * inv_m[i];
+    const double ax = im * fx[i], ay = im * fy[i], az = im * fz[i];
+    vx[i] += ax, vy[i] += ay, vz[i] += az;
+    x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
+    ex[i] = vx[i] + ax, ey[i] = vy[i] + ay, ez[i] = vz[i] + az;
+    fx[i] = 0, fy[i] = 0, fz[i] = -g * m[i];
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    worst = d2 > worst ? d2 : worst;
   }
   if (!sim->rotation) return worst;
   double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
   const double *restrict inv_i = p->inv_inertia;
-  for (size_t r = 0; r < p->nmobile_runs; r++) {
-    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
 #pragma omp simd
-    for (size_t i = a; i < b; i++) {
-      const double ii = h * inv_i[i];
-      wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
-      tx[i] = 0, ty[i] = 0, tz[i] = 0;
-    }
+  for (size_t i = a; i < b; i++) {
+    const double ii = h * inv_i[i];
+    wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
+    tx[i] = 0, ty[i] = 0, tz[i] = 0;
   }
   return worst;
 }
 
-void bl_integrate_second_half(bl_sim *sim) {
+static double second_half_range(bl_sim *sim, size_t a, size_t b) {
   bl_particles *p = &sim->p;
   const double h = 0.5 * sim->cfg.dt;
   double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
   const double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
   const double *restrict inv_m = p->inv_mass;
-  for (size_t r = 0; r < p->nmobile_runs; r++) {
-    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
 #pragma omp simd
-    for (size_t i = a; i < b; i++) {
-      const double im = h * inv_m[i];
-      vx[i] += im * fx[i], vy[i] += im * fy[i], vz[i] += im * fz[i];
-    }
+  for (size_t i = a; i < b; i++) {
+    const double im = h * inv_m[i];
+    vx[i] += im * fx[i], vy[i] += im * fy[i], vz[i] += im * fz[i];
   }
-  if (!sim->rotation) return;
+  if (!sim->rotation) return 0;
   double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   const double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
   const double *restrict inv_i = p->inv_inertia;
-  for (size_t r = 0; r < p->nmobile_runs; r++) {
-    const size_t a = p->mobile_runs[2 * r], b = p->mobile_runs[2 * r + 1];
 #pragma omp simd
-    for (size_t i = a; i < b; i++) {
-      const double ii = h * inv_i[i];
-      wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
-    }
+  for (size_t i = a; i < b; i++) {
+    const double ii = h * inv_i[i];
+    wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
   }
+  return 0;
+}
+
+/* Thread t's particles, [lo, hi): the same partition for every per-particle loop of a step,
+ * so that a thread only ever touches its own particles between the step's barriers. */
+void bl_thread_range(const bl_sim *sim, int t, int nt, size_t *lo, size_t *hi) {
+  share(0, sim->p.n, t, nt, lo, hi);
+}
+
+/* A range function over the mobile runs within thread t's particles; returns the max. */
+static double over_mobile(bl_sim *sim, int t, int nt, double (*fn)(bl_sim *, size_t, size_t)) {
+  const bl_particles *p = &sim->p;
+  size_t tlo, thi;
+  bl_thread_range(sim, t, nt, &tlo, &thi);
+  double worst = 0;
+  for (size_t r = 0; r < p->nmobile_runs; r++) {
+    size_t lo = p->mobile_runs[2 * r] > tlo ? p->mobile_runs[2 * r] : tlo;
+    size_t hi = p->mobile_runs[2 * r + 1] < thi ? p->mobile_runs[2 * r + 1] : thi;
+    double w = lo < hi ? fn(sim, lo, hi) : 0;
+    worst = w > worst ? w : worst;
+  }
+  return worst;
+}
+
+double bl_integrate_first_half(bl_sim *sim, int t, int nt) {
+  return over_mobile(sim, t, nt, first_half_range);
+}
+void bl_integrate_second_half(bl_sim *sim, int t, int nt) {
+  over_mobile(sim, t, nt, second_half_range);
 }
 
 /* Forces and torques back to gravity alone, for a force evaluation outside the step. */

@@ -5,10 +5,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static int sim_new(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
-  static const char *const keys[] = {"box", "dt", "gravity", "seed", "skin", NULL};
+  static const char *const keys[] = {"box", "dt", "gravity", "seed", "skin", "threads", NULL};
   opt_only(L, 1, "bilayer.new", keys);
   bl_config cfg = {0};
   cfg.dt = req_number(L, 1, "dt", "bilayer.new");
@@ -41,6 +42,9 @@ static int sim_new(lua_State *L) {
   char err[256];
   if (bl_sim_new(&cfg, &s->sim, err, sizeof err) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", err);
+  lua_Integer threads = opt_integer(L, 1, "threads", 1);
+  if (bl_sim_set_threads(s->sim, threads < 1 || threads > 256 ? -1 : (int)threads) != BL_OK)
+    return luaL_error(L, "bilayer.new: %s", bl_sim_error(s->sim));
   return 1;
 }
 
@@ -233,6 +237,7 @@ static int sim_index(lua_State *L) {
   else if (strcmp(key, "dt") == 0) lua_pushnumber(L, bl_sim_dt(sim));
   else if (strcmp(key, "n") == 0) lua_pushinteger(L, (lua_Integer)bl_particle_count(sim));
   else if (strcmp(key, "skin") == 0) lua_pushnumber(L, bl_sim_skin(sim));
+  else if (strcmp(key, "threads") == 0) lua_pushinteger(L, bl_sim_threads(sim));
   else if (strcmp(key, "box") == 0) {
     lua_createtable(L, 2, 0);
     lua_pushnumber(L, lx), lua_rawseti(L, -2, 1);
@@ -266,7 +271,16 @@ static const luaL_Reg methods[] = {
 static const luaL_Reg meta[] = {{"__index", sim_index}, {"__gc", sim_gc}, {"__close", sim_gc},
                                 {"__tostring", sim_tostring}, {NULL, NULL}};
 
-static const luaL_Reg module[] = {{"new", sim_new}, {NULL, NULL}};
+/* bilayer.clock(): wall-clock seconds (monotonic), for timing runs; os.clock() counts the CPU
+ * time of every thread. */
+static int module_clock(lua_State *L) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  lua_pushnumber(L, ts.tv_sec + 1e-9 * ts.tv_nsec);
+  return 1;
+}
+
+static const luaL_Reg module[] = {{"new", sim_new}, {"clock", module_clock}, {NULL, NULL}};
 
 int luaopen_bilayer_core(lua_State *L) {
   luaL_newmetatable(L, BL_SIM_MT);

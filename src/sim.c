@@ -46,6 +46,7 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
   bl_sim *sim = calloc(1, sizeof *sim);
   if (!sim) return snprintf(err, errlen, "out of memory"), BL_ENOMEM;
   sim->cfg = *cfg;
+  sim->threads = 1;
   if (sim->cfg.skin == 0) sim->cfg.skin = 0.5e-3; /* see docs/benchmarks.md */
   sim->rng = gsl_rng_alloc(gsl_rng_mt19937);
   if (!sim->rng) {
@@ -66,6 +67,7 @@ void bl_sim_free(bl_sim *sim) {
   gsl_rng_free(sim->rng);
   free(sim->species);
   free(sim->laws);
+  free(sim->tbuf);
   free(sim);
 }
 
@@ -104,6 +106,7 @@ static bl_status sim_prepare(bl_sim *sim) {
   if (st == BL_OK) st = bl_plate_evaluate(sim);
   if (st != BL_OK) return st;
   if (bl_particles_runs(&sim->p) != BL_OK) return bl_fail(sim, BL_ENOMEM, "out of memory");
+  if ((st = bl_threads_prepare(sim)) != BL_OK) return st;
   bl_glued_follow_plate(sim);
   st = bl_nlist_build(sim);
   if (st != BL_OK) return st;
@@ -128,42 +131,87 @@ static bl_status nonfinite(bl_sim *sim) {
   return bl_fail(sim, BL_ENONFINITE, "non-finite state at t = %.6g s", sim->time);
 }
 
-/* One velocity-Verlet step: kick-drift, move the plate, rebuild if needed, forces, kick. */
-static bl_status sim_step(bl_sim *sim) {
-  double disp2 = bl_integrate_first_half(sim);
+/* What the threads of a run share: the status, and each thread's largest displacement. */
+#define BL_MAX_THREADS 256
+typedef struct {
+  bl_status st;
+  double worst[BL_MAX_THREADS];
+} run_shared;
+
+/* The serial middle of a step: time, plate, glued particles, guards, list rebuild. */
+static bl_status step_serial(bl_sim *sim, double disp2) {
+  if (interrupt_requested)
+    return bl_fail(sim, BL_INTERRUPTED, "interrupted at t = %.6g s (step %llu)", sim->time,
+                   (unsigned long long)sim->step);
   sim->step++;
   sim->time = (double)sim->step * sim->cfg.dt;
   bl_status st = bl_plate_advance(sim, sim->cfg.dt);
   if (st != BL_OK) return st;
   bl_glued_follow_plate(sim);
   if (!(disp2 < 1e300) || (sim->step % 64 == 0 && !bl_state_finite(sim))) return nonfinite(sim);
-  if (bl_nlist_needs_rebuild(sim, disp2)) {
-    st = bl_nlist_build(sim);
-    if (st != BL_OK) return st;
-  }
-  bl_forces(sim);
-  bl_integrate_second_half(sim);
-  if (sim->nevents) bl_observers_events(sim);
+  if (bl_nlist_needs_rebuild(sim, disp2)) return bl_nlist_build(sim);
   return BL_OK;
+}
+
+/* After a step, on the master thread (Lua lives there): events, observers, output. */
+static bl_status step_after(bl_sim *sim) {
+  if (sim->nevents) bl_observers_events(sim);
+  bl_status st = BL_OK;
+  if (sim->nobservers) st = bl_observers_sample(sim);
+  if (st == BL_OK && sim->output) st = bl_output_tick(sim->output);
+  return st;
+}
+
+/* One velocity-Verlet step as every thread of the run sees it (a single thread runs the same
+ * code: the OpenMP constructs then bind to a team of one). Each thread kicks, drifts, sums and
+ * kicks its own particles (bl_thread_range); the barriers guard what is shared: the serial
+ * middle (plate, list) and the pair loop, which reads every particle. */
+static void sim_step(bl_sim *sim, run_shared *sh, int t, int nt) {
+  sh->worst[t] = bl_integrate_first_half(sim, t, nt);
+#pragma omp barrier
+#pragma omp master
+  {
+    double disp2 = 0;
+    for (int q = 0; q < nt; q++) /* the largest, NaN kept */
+      disp2 = sh->worst[q] > disp2 || sh->worst[q] != sh->worst[q] ? sh->worst[q] : disp2;
+    sh->st = step_serial(sim, disp2);
+  }
+#pragma omp barrier
+  if (sh->st != BL_OK) return;
+  bl_pair_forces(sim, t, nt);
+#pragma omp barrier
+  bl_pair_reduce(sim, t, nt);
+  bl_plate_forces(sim, t, nt);
+  bl_integrate_second_half(sim, t, nt);
+  if (!sim->nevents && !sim->nobservers && !sim->output) return; /* nothing reads the state */
+#pragma omp barrier
+#pragma omp master
+  sh->st = step_after(sim);
+#pragma omp barrier
 }
 
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
-  bl_status st = sim_prepare(sim);
-  if (st == BL_OK && sim->nobservers && sim->step == 0) st = bl_observers_sample(sim);
-  while (st == BL_OK && k < nsteps) {
-    if (interrupt_requested) {
-      st = bl_fail(sim, BL_INTERRUPTED, "interrupted at t = %.6g s (step %llu)", sim->time,
-                   (unsigned long long)sim->step);
-      break;
+  run_shared sh = {sim_prepare(sim), {0}};
+  if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
+  const int nt = sim->want_events ? 1 : sim->threads; /* events are recorded in order */
+  if (sh.st == BL_OK && nsteps > 0) {
+    if (nt <= 1) {
+      for (; k < nsteps && sh.st == BL_OK; k++) sim_step(sim, &sh, 0, 1);
+    } else {
+#pragma omp parallel num_threads(nt)
+      {
+        const int t = bl_thread_id();
+        for (uint64_t j = 0; j < nsteps; j++) {
+          sim_step(sim, &sh, t, nt);
+          if (sh.st != BL_OK) break; /* every thread sees it after the step's last barrier */
+          if (t == 0) k = j + 1;
+        }
+      }
     }
-    st = sim_step(sim);
-    if (st != BL_OK) break;
-    k++;
-    if (sim->nobservers) st = bl_observers_sample(sim);
-    if (st == BL_OK && sim->output) st = bl_output_tick(sim->output);
   }
-  if (st == BL_OK && k && !bl_state_finite(sim)) st = nonfinite(sim);
+  /* a step that failed in its serial middle did not complete; one that failed after it did */
+  if (sh.st == BL_OK && k && !bl_state_finite(sim)) sh.st = nonfinite(sim);
   if (done) *done = k;
-  return st;
+  return sh.st;
 }

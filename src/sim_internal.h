@@ -87,6 +87,9 @@ struct bl_sim {
   gsl_rng *rng;
   int forces_valid;            /* forces match the current state */
   int rotation;                /* some law has friction: spins are integrated */
+  int threads;                 /* OpenMP threads of the force loop and the integrator */
+  double *tbuf;                /* per-thread force and torque buffers, 6 n per thread */
+  size_t tbuf_n;
   bl_stats stats;
   struct bl_observer **observers;
   int nobservers, observers_cap;
@@ -127,13 +130,21 @@ void bl_nlist_free(bl_nlist *nl);
 bl_status bl_nlist_build(bl_sim *sim);
 int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2);
 
+/* threads.c */
+int bl_thread_id(void);
+bl_status bl_threads_prepare(bl_sim *sim);
+
 /* contact.c */
 void bl_forces(bl_sim *sim);
+void bl_pair_forces(bl_sim *sim, int t, int nt);
+void bl_pair_reduce(bl_sim *sim, int t, int nt);
+void bl_plate_forces(bl_sim *sim, int t, int nt);
 double bl_contact_elastic_energy(bl_sim *sim, int species);
 
-/* integrate.c */
-double bl_integrate_first_half(bl_sim *sim);
-void bl_integrate_second_half(bl_sim *sim);
+/* integrate.c: thread t of nt does its share (t = 0, nt = 1: everything) */
+double bl_integrate_first_half(bl_sim *sim, int t, int nt);
+void bl_thread_range(const bl_sim *sim, int t, int nt, size_t *lo, size_t *hi);
+void bl_integrate_second_half(bl_sim *sim, int t, int nt);
 void bl_forces_reset(bl_sim *sim);
 void bl_glued_follow_plate(bl_sim *sim);
 int bl_state_finite(const bl_sim *sim);

@@ -17,11 +17,13 @@ bilayer.paper = {
 }
 
 --- sim, heavy, light, plate = bilayer.baseline{c=, gamma=, frequency=, mu=, e=, e_hh=,
----   mass_ratio=, nx=, ny=, dt=, seed=, clamp=}: the paper's baseline with overrides.
+---   mass_ratio=, nx=, ny=, dt=, tn=, seed=, clamp=, threads=, skin=}: the paper's baseline
+---   with overrides.
 function bilayer.baseline(o)
   o = o or {}
   local P = bilayer.paper
-  local sim = bilayer.new{dt = o.dt or P.dt, seed = o.seed or 1, gravity = 9.81}
+  local sim = bilayer.new{dt = o.dt or P.dt, seed = o.seed or 1, gravity = 9.81,
+                          threads = o.threads, skin = o.skin}
   local heavy = sim:species{name = "heavy", mass = P.heavy_mass, radius = P.radius}
   local light_mass = o.mass_ratio and o.mass_ratio * P.heavy_mass or P.light_mass
   local light = sim:species{name = "light", mass = light_mass, radius = P.radius}

@@ -2,7 +2,7 @@
 -- velocity moments of every species sampled at an interval incommensurate with the plate.
 local bilayer = ...
 
-local function clock() return os.clock() end
+local function clock() return bilayer.clock() end
 
 --- The output file a shipped scenario writes: param output= (default NAME.h5 in the current
 --- folder, "none" for no file) and overwrite= (default false: an existing file is an error).
@@ -38,7 +38,7 @@ function bilayer.measure_layers(sim, species, o)
                         r.F_h, r.F_h_err, r.samples, r.F_z, r.temperature_mean, r.height * 1e3))
   end
   local ps = (sim.step - steps0) * sim.n / wall
-  print(string.format("  %.3g s simulated in %.1f s of CPU: %.3g particle-steps/s (all %d " ..
+  print(string.format("  %.3g s simulated in %.1f s of wall time: %.3g particle-steps/s (all %d " ..
                       "particles, observers included)", time, wall, ps, sim.n))
   out.particle_steps_per_second = ps
   return out
