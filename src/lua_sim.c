@@ -211,6 +211,23 @@ static int sim_state(lua_State *L) {
   return 6;
 }
 
+/* sim:law(a, b) -> {kn=, gamma=, kt=, mu=, clamp=, tn=} of a pair (b may be "plate"). */
+static int sim_law(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int a = check_species(L, 2, sim, 1), b = check_species(L, 3, sim, 1);
+  bl_contact_law law;
+  if (!bl_contact_get(sim, a, b, &law)) return luaL_error(L, "sim:law: no contact law for this pair");
+  lua_createtable(L, 0, 6);
+  set_number(L, "kn", law.kn);
+  set_number(L, "gamma", law.gamma_n);
+  set_number(L, "kt", law.kt);
+  set_number(L, "mu", law.mu);
+  set_number(L, "tn", bl_contact_duration(sim, a, b));
+  lua_pushboolean(L, law.clamp);
+  lua_setfield(L, -2, "clamp");
+  return 1;
+}
+
 static int sim_stats(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   bl_stats st;
@@ -264,7 +281,7 @@ static const luaL_Reg methods[] = {
     {"scatter", sim_scatter}, {"add", sim_add},           {"particle", sim_particle},
     {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
     {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
-    {"output", lsim_output},  {"close", sim_gc},
+    {"output", lsim_output},  {"close", sim_gc},         {"law", sim_law},
     {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
     {NULL, NULL}};
 
