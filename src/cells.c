@@ -9,6 +9,7 @@
 
 void bl_nlist_free(bl_nlist *nl) {
   free(nl->first), free(nl->nbr), free(nl->zx), free(nl->zy), free(nl->zz), free(nl->touch);
+  free(nl->ox), free(nl->oy);
   free(nl->cell_start), free(nl->cell_items);
   free(nl->old_first), free(nl->old_nbr), free(nl->ozx), free(nl->ozy), free(nl->ozz);
   free(nl->otouch);
@@ -56,8 +57,21 @@ static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
   return dx * dx + dy * dy + dz * dz < s * s;
 }
 
-static int push(bl_nlist *nl, size_t j) {
+/* Appends j to the list with the image shift that makes x[j] + ox - x[i] the minimum image. */
+static int push(bl_sim *sim, size_t i, size_t j) {
+  bl_nlist *nl = &sim->nl;
   if (nl->npairs == nl->cap && !pairs_reserve(nl, nl->cap ? 2 * nl->cap : 1024)) return 0;
+  if (nl->npairs >= nl->shift_cap) {
+    size_t cap = nl->cap > nl->shift_cap ? nl->cap : 2 * nl->shift_cap + 1024;
+    if (!resize((void **)&nl->ox, cap, sizeof(double)) ||
+        !resize((void **)&nl->oy, cap, sizeof(double)))
+      return 0;
+    nl->shift_cap = cap;
+  }
+  const bl_particles *p = &sim->p;
+  double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i];
+  nl->ox[nl->npairs] = min_image(dx, sim->cfg.lx) - dx;
+  nl->oy[nl->npairs] = min_image(dy, sim->cfg.ly) - dy;
   nl->nbr[nl->npairs] = j;
   nl->zx[nl->npairs] = nl->zy[nl->npairs] = nl->zz[nl->npairs] = 0;
   nl->touch[nl->npairs] = 0;
@@ -107,7 +121,7 @@ static int list_cells(bl_sim *sim, size_t i) {
       int c = ((cy + oy + nl->ncy) % nl->ncy) * nl->ncx + (cx + ox + nl->ncx) % nl->ncx;
       for (size_t k = nl->cell_start[c]; k < nl->cell_start[c + 1]; k++) {
         size_t j = nl->cell_items[k];
-        if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(nl, j)) return 0;
+        if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(sim, i, j)) return 0;
       }
     }
   return 1;
@@ -116,7 +130,7 @@ static int list_cells(bl_sim *sim, size_t i) {
 static int list_brute(bl_sim *sim, size_t i) {
   const bl_particles *p = &sim->p;
   for (size_t j = 0; j < p->n; j++)
-    if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(&sim->nl, j)) return 0;
+    if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(sim, i, j)) return 0;
   return 1;
 }
 

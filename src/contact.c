@@ -82,7 +82,7 @@ static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
                        double *restrict ty, double *restrict tz) {
   bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;
-  const double lx = sim->cfg.lx, ly = sim->cfg.ly, hx = lx / 2, hy = ly / 2, dt = sim->cfg.dt;
+  const double dt = sim->cfg.dt;
   const int dim = sim->laws_dim;
   const bl_law *const laws = sim->laws;
   const double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
@@ -92,6 +92,7 @@ static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
   const double *restrict rad = p->radius;
   const int *restrict sp = p->species;
   const size_t *restrict first = nl->first, *restrict nbr = nl->nbr;
+  const double *restrict ox = nl->ox, *restrict oy = nl->oy;
   double *restrict zx = nl->zx, *restrict zy = nl->zy, *restrict zz = nl->zz;
   unsigned char *restrict touch = nl->touch;
   const int events = sim->want_events > 0;
@@ -103,9 +104,8 @@ static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
     vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
     for (size_t k = first[i]; k < end; k++) {
       const size_t j = nbr[k];
-      double dx = x[j] - xi0, dy = y[j] - yi0, dz = z[j] - zi0;
-      dx = dx > hx ? dx - lx : (dx < -hx ? dx + lx : dx);
-      dy = dy > hy ? dy - ly : (dy < -hy ? dy + ly : dy);
+      /* the image shift was fixed at the list build: no minimum-image branches here */
+      const double dx = x[j] + ox[k] - xi0, dy = y[j] + oy[k] - yi0, dz = z[j] - zi0;
       const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= s * s && !touch[k]) continue; /* the common case: apart, and were apart */
       const bl_law *law = law_row + sp[j];
@@ -206,10 +206,12 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
   bl_particles *p = &sim->p;
   const double zp = sim->plate.z, vp = sim->plate.vz, dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
-  size_t lo, hi;
-  bl_thread_range(sim, t, nt, &lo, &hi);
-  BL_FOR_RUNS(p->mobile_runs, p->nmobile_runs, i) {
-    if (i < lo || i >= hi) continue; /* another thread's particle */
+  size_t tlo, thi;
+  bl_thread_range(sim, t, nt, &tlo, &thi);
+  for (size_t r = 0; r < p->nmobile_runs; r++) /* the mobile runs within this thread's share */
+    for (size_t i = p->mobile_runs[2 * r] > tlo ? p->mobile_runs[2 * r] : tlo,
+                end = p->mobile_runs[2 * r + 1] < thi ? p->mobile_runs[2 * r + 1] : thi;
+         i < end; i++) {
     const double h = p->z[i] - zp, xi = p->radius[i] - h;
     if (xi <= 0) {
       if (!p->plate_touch[i]) continue;

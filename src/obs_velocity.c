@@ -153,7 +153,9 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "F_y", f), bl_result_scalar(r, "F_y_err", e);
   bl_flatness(&v->s[S_M2Z], &v->s[S_M4Z], &f, &e);
   bl_result_scalar(r, "F_z", f), bl_result_scalar(r, "F_z_err", e);
-  bl_result_scalar(r, "temperature_mean", mean(&v->s[S_TEMP]));
+  double tm, te;
+  bl_block_mean(&v->s[S_TEMP], &tm, &te);
+  bl_result_scalar(r, "temperature_mean", tm), bl_result_scalar(r, "temperature_err", te);
   double v0 = sqrt(mean(&v->s[S_M2H])), v0z = sqrt(mean(&v->s[S_M2Z]));
   bl_result_scalar(r, "v0", v0), bl_result_scalar(r, "v0_z", v0z);
   bl_result_scalar(r, "samples", (double)v->s[S_T].n);

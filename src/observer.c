@@ -186,3 +186,20 @@ void bl_event_push(bl_sim *sim, int start, size_t i, size_t j) {
   }
   sim->events[sim->nevents++] = (bl_event){start, i, j};
 }
+
+void bl_block_mean(const bl_series *s, double *mean, double *err) {
+  size_t n = s->n, nb = n >= 64 ? 16 : n / 4;
+  double a = 0;
+  for (size_t k = 0; k < n; k++) a += s->v[k];
+  *mean = n ? a / n : NAN;
+  *err = NAN;
+  if (nb < 2) return;
+  double mb[16];
+  size_t len = n / nb;
+  for (size_t b = 0; b < nb; b++) {
+    double sum = 0;
+    for (size_t k = b * len; k < (b + 1) * len; k++) sum += s->v[k];
+    mb[b] = sum / len;
+  }
+  *err = gsl_stats_sd(mb, 1, nb) / sqrt((double)nb);
+}

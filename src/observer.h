@@ -54,6 +54,8 @@ void bl_result_attr(bl_result *r, const char *name, const char *value);
 /* Flatness F = <v^4>/<v^2>^2 with its block-averaged standard error, from per-sample
  * second and fourth moments (samples correlated in time: blocks of consecutive samples). */
 void bl_flatness(const bl_series *m2, const bl_series *m4, double *f, double *err);
+/* The mean of a series with its block-averaged standard error (16 blocks). */
+void bl_block_mean(const bl_series *s, double *mean, double *err);
 
 /* Mobile particles of species s (all when s < 0), as a loop condition. */
 static inline int bl_observed(const bl_sim *sim, size_t i, int s) {

@@ -45,8 +45,9 @@ typedef struct {
   size_t *first;   /* n + 1 */
   size_t *nbr;
   double *zx, *zy, *zz;
+  double *ox, *oy;   /* the periodic image of nbr[k] seen from i, fixed between rebuilds */
   unsigned char *touch;
-  size_t npairs, cap, first_cap;
+  size_t npairs, cap, first_cap, shift_cap;
   /* cell grid over xy */
   int ncx, ncy;
   double cw_x, cw_y;
