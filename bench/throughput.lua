@@ -1,6 +1,7 @@
 -- throughput.lua: particle-steps per second of the engine alone (no observer, no callback) on
 -- the baseline after it has settled.
 --   bilayer scenario bench/throughput.lua [c=0.2] [settle=1] [steps=100000] [glued=false] [mu=0.5]
+--     [threads=1] [skin=5e-4] [nx=50] [observers=none|velocity|collisions]
 local c = param("c", 0.2)
 local settle = param("settle", 1)
 local steps = param("steps", 100000)
@@ -9,8 +10,15 @@ local mu = param("mu", 0.5)
 local threads = param("threads", 1)
 local skin = param("skin", 5e-4)
 local nx = param("nx", 50)
+local observers = param("observers", "none") -- none, velocity (one per species) or collisions
 local sim, heavy = bilayer.baseline{c = c, mu = mu, threads = threads, skin = skin, nx = nx, ny = nx}
 if glued then heavy:glue() end
+local light = sim:get_species("light")
+if observers == "velocity" then
+  sim:observe("velocity", {species = heavy}); sim:observe("velocity", {species = light})
+elseif observers == "collisions" then
+  sim:observe("collisions", {species = light})
+end
 sim:run{time = settle, progress = false}
 local s0 = sim:stats()
 local t0 = bilayer.clock()
