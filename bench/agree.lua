@@ -8,5 +8,6 @@ if glued then heavy:glue() end
 local v = sim:observe("velocity", {species = light, interval = 1.3e-3, start = sim.time})
 sim:run{time = time, progress = false}
 local r = v:result()
-print(string.format("bilayer light layer: F = %.4f +- %.4f, T_g = %.5g J (%d samples)", r.F_h,
-                    r.F_h_err, r.temperature_mean, r.samples))
+print(string.format("bilayer light layer: F = %.4f +- %.4f, T_g = %.5g +- %.2g J (%d samples)",
+                    r.F_h, r.F_h_err, r.temperature_mean, r.temperature_err, r.samples))
+print(string.format("AGREE bilayer %.6g %.6g %.6g %.6g", r.F_h, r.F_h_err, r.temperature_mean, r.temperature_err))

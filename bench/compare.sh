@@ -49,7 +49,17 @@ if [ "${AGREE:-0}" = 1 ]; then
   TIME=${TIME:-4}
   steps=$(awk -v t="$TIME" 'BEGIN {printf "%d", t / 1e-5}')
   lmp -in in.baseline -var steps "$steps" -var measure 1 -var glued "$GLUED" -log none -screen none
-  "$bilayer" scenario "$src/bench/lammps/moments.lua" file=moments.txt
-  "$bilayer" scenario "$src/bench/agree.lua" c="$C" mu="$MU" time="$TIME" glued="$glued"
+  # Both start from the same settled state but not the same trajectory (LAMMPS's springs start
+  # from zero and its plate phase is a quarter period off), so they agree when their averages
+  # over TIME seconds differ by less than 3 combined block-averaged standard errors.
+  { "$bilayer" scenario "$src/bench/lammps/moments.lua" file=moments.txt
+    "$bilayer" scenario "$src/bench/agree.lua" c="$C" mu="$MU" time="$TIME" glued="$glued"; } |
+    tee agree.txt | grep -v AGREE
+  grep AGREE agree.txt | awk '{F[$2]=$3; sF[$2]=$4; T[$2]=$5; sT[$2]=$6} END {
+    zF = (F["bilayer"] - F["lammps"]) / sqrt(sF["bilayer"]^2 + sF["lammps"]^2)
+    zT = (T["bilayer"] - T["lammps"]) / sqrt(sT["bilayer"]^2 + sT["lammps"]^2)
+    ok = (zF < 3 && zF > -3 && zT < 3 && zT > -3)
+    printf "agreement after the same simulated time: F differs by %+.2f sigma, T_g by %+.2f sigma (%.2f %%): %s\n",
+      zF, zT, 100 * (T["bilayer"] - T["lammps"]) / T["lammps"], ok ? "agree (within 3 sigma)" : "DISAGREE" }' 
 fi
 rm -rf "$work"

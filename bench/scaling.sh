@@ -8,7 +8,7 @@ src=$(cd "$(dirname "$0")/.." && pwd)
 cd "$(mktemp -d)" || exit 1
 for nx in ${SIZES:-28 50 90 160 290 520 913}; do
   n=$((nx * nx * 6 / 5))
-  steps=$((100000000 / n)); [ "$steps" -gt 20000 ] && steps=20000; [ "$steps" -lt 100 ] && steps=100
+  steps=$((100000000 / n)); [ "$steps" -gt 20000 ] && steps=20000; [ "$steps" -lt 400 ] && steps=400 # several list rebuilds (every ~90 steps)
   out=$(/usr/bin/time -f "%M" -o mem.txt "$bilayer" scenario "$src/bench/throughput.lua" nx="$nx" \
         settle=0.02 steps="$steps")
   ps=$(echo "$out" | sed 's/.*: \([0-9.e+]*\) particle-steps.*/\1/')

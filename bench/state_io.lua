@@ -5,7 +5,7 @@
 local mode, file = param("mode", "save"), param("file", "state.lua")
 local settle, steps = param("settle", 1), param("steps", 2000)
 local glued = param("glued", false)
-local sim, heavy = bilayer.baseline{}
+local sim, heavy = bilayer.baseline{skin = param("skin", 5e-4)}
 if mode == "save" then
   sim:run{time = settle, progress = false}
   local f = assert(io.open(file, "w"))

@@ -16,10 +16,17 @@ local function flatness(lo, hi)
 end
 local n = #m2 - skip
 local F, v2 = flatness(skip + 1, #m2)
-local blocks, len, fb = 16, n // 16, {}
-local mean = 0
-for b = 1, blocks do fb[b] = flatness(skip + (b - 1) * len + 1, skip + b * len); mean = mean + fb[b] / blocks end
-local var = 0
-for b = 1, blocks do var = var + (fb[b] - mean) ^ 2 / (blocks - 1) end
-print(string.format("LAMMPS light layer: F = %.4f +- %.4f, T_g = %.5g J (%d samples)", F,
-                    math.sqrt(var / blocks), bilayer.paper.light_mass * v2, n))
+local blocks, len, fb, tb = 16, n // 16, {}, {}
+for b = 1, blocks do
+  local f, t = flatness(skip + (b - 1) * len + 1, skip + b * len)
+  fb[b], tb[b] = f, bilayer.paper.light_mass * t
+end
+local function stderr(x)
+  local mean, var = 0, 0
+  for b = 1, blocks do mean = mean + x[b] / blocks end
+  for b = 1, blocks do var = var + (x[b] - mean) ^ 2 / (blocks - 1) end
+  return math.sqrt(var / blocks)
+end
+print(string.format("LAMMPS  light layer: F = %.4f +- %.4f, T_g = %.5g +- %.2g J (%d samples)", F,
+                    stderr(fb), bilayer.paper.light_mass * v2, stderr(tb), n))
+print(string.format("AGREE lammps %.6g %.6g %.6g %.6g", F, stderr(fb), bilayer.paper.light_mass * v2, stderr(tb)))
