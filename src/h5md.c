@@ -473,33 +473,38 @@ int bl_h5_list(const char *file, const char *group, char (*names)[64], int max) 
   return l.n;
 }
 
+/* Opens attribute `name` of object `obj` in `file` for reading: a, with f and o to close by
+ * attr_done; a < 0 if any of them is missing. */
+static hid_t attr_open(const char *file, const char *obj, const char *name, hid_t *f, hid_t *o) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  *o = -1;
+  *f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (*f < 0) return -1;
+  *o = H5Oopen(*f, obj, H5P_DEFAULT);
+  return *o >= 0 && H5Aexists(*o, name) > 0 ? H5Aopen(*o, name, H5P_DEFAULT) : -1;
+}
+
+static void attr_done(hid_t f, hid_t o, hid_t a) {
+  if (a >= 0) H5Aclose(a);
+  if (o >= 0) H5Oclose(o);
+  if (f >= 0) H5Fclose(f);
+}
+
 /* A numeric attribute of an object; 0 if absent. */
 int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value) {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return 0;
-  int ok = 0;
-  hid_t o = H5Oopen(f, obj, H5P_DEFAULT);
-  if (o >= 0 && H5Aexists(o, name) > 0) {
-    hid_t a = H5Aopen(o, name, H5P_DEFAULT);
-    ok = H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
-    H5Aclose(a);
-  }
-  if (o >= 0) H5Oclose(o);
-  H5Fclose(f);
+  hid_t f, o, a = attr_open(file, obj, name, &f, &o);
+  int ok = a >= 0 && H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
+  attr_done(f, o, a);
   return ok;
 }
 
 /* A string attribute of an object into out; 0 if absent. */
 int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, char *out,
                            size_t len) {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return 0;
+  hid_t f, o, a = attr_open(file, obj, name, &f, &o);
   int ok = 0;
-  hid_t o = H5Oopen(f, obj, H5P_DEFAULT);
-  if (o >= 0 && H5Aexists(o, name) > 0) {
-    hid_t a = H5Aopen(o, name, H5P_DEFAULT), t = H5Aget_type(a);
+  if (a >= 0) {
+    hid_t t = H5Aget_type(a);
     size_t n = H5Tget_size(t);
     char *buf = malloc(n + 1);
     if (buf && H5Aread(a, t, buf) >= 0) {
@@ -508,9 +513,8 @@ int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, 
       ok = 1;
     }
     free(buf);
-    H5Tclose(t), H5Aclose(a);
+    H5Tclose(t);
   }
-  if (o >= 0) H5Oclose(o);
-  H5Fclose(f);
+  attr_done(f, o, a);
   return ok;
 }

@@ -53,26 +53,23 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
   return worst;
 }
 
+/* v += (h / m) f over [a, b): the half kick, for velocities (inv = 1/m) or spins (1/I). */
+static void kick(double *restrict vx, double *restrict vy, double *restrict vz,
+                 const double *restrict fx, const double *restrict fy,
+                 const double *restrict fz, const double *restrict inv, double h, size_t a,
+                 size_t b) {
+#pragma omp simd
+  for (size_t i = a; i < b; i++) {
+    const double k = h * inv[i];
+    vx[i] += k * fx[i], vy[i] += k * fy[i], vz[i] += k * fz[i];
+  }
+}
+
 static double second_half_range(bl_sim *sim, size_t a, size_t b) {
   bl_particles *p = &sim->p;
   const double h = 0.5 * sim->cfg.dt;
-  double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
-  const double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
-  const double *restrict inv_m = p->inv_mass;
-#pragma omp simd
-  for (size_t i = a; i < b; i++) {
-    const double im = h * inv_m[i];
-    vx[i] += im * fx[i], vy[i] += im * fy[i], vz[i] += im * fz[i];
-  }
-  if (!sim->rotation) return 0;
-  double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
-  const double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
-  const double *restrict inv_i = p->inv_inertia;
-#pragma omp simd
-  for (size_t i = a; i < b; i++) {
-    const double ii = h * inv_i[i];
-    wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
-  }
+  kick(p->vx, p->vy, p->vz, p->fx, p->fy, p->fz, p->inv_mass, h, a, b);
+  if (sim->rotation) kick(p->wx, p->wy, p->wz, p->tx, p->ty, p->tz, p->inv_inertia, h, a, b);
   return 0;
 }
 
