@@ -20,7 +20,7 @@ if(BILAYER_WERROR)
   add_compile_options(-Werror)
 endif()
 if(BILAYER_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

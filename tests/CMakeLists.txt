@@ -12,7 +12,9 @@ endforeach()
 
 add_test(NAME scenarios.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_short.sh $<TARGET_FILE:bilayer> ${CMAKE_SOURCE_DIR})
 add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/errors)
+if(NOT BILAYER_SANITIZE) # stock lua5.4 cannot load an AddressSanitizer-instrumented module
 add_test(NAME module.stock_lua COMMAND lua5.4 -e "package.cpath='$<TARGET_FILE_DIR:bilayer_module>/?.so;'..package.cpath; local b = require 'bilayer'; assert(b.version and b.new and b.baseline); print('stock lua5.4 loads bilayer ' .. b.version)")
+endif()
 add_executable(test_velocity unit/test_velocity.c)
 target_link_libraries(test_velocity PRIVATE bilayer_engine)
 add_test(NAME unit.velocity_observer COMMAND test_velocity)
