@@ -106,6 +106,7 @@ int lsim_run(lua_State *L) {
     done += k;
     if (st != BL_OK) {
       progress_draw(&pr, sim, done, 1);
+      if (st == BL_INTERRUPTED) lua_sethook(L, NULL, 0, 0); /* the host's stop hook is moot */
       if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0])
         return luaL_error(L, "%s", s->motion_err);
       return lsim_fail(L, sim);

@@ -21,10 +21,21 @@ int bl_plot_command(int argc, char **argv);
 enum { EXIT_ERROR = 1, EXIT_USAGE = 2, EXIT_INTERRUPTED = 130 };
 
 static volatile sig_atomic_t got_signal;
+static lua_State *running; /* for the signal handler, as lua.c's globalL */
+
+/* Raised at the next Lua instruction after a signal: stops scripts stuck in Lua code (a
+ * callback that never returns), as the engine's flag stops sim:run. */
+static void stop_hook(lua_State *L, lua_Debug *ar) {
+  (void)ar;
+  lua_sethook(L, NULL, 0, 0);
+  luaL_error(L, "interrupted by signal %d", (int)got_signal);
+}
 
 static void on_signal(int sig) {
   got_signal = sig;
   bl_interrupt();
+  if (running) /* lua_sethook is the one Lua call that is safe here (see lua.c) */
+    lua_sethook(running, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
 }
 
 static void usage(FILE *out) {
@@ -133,8 +144,8 @@ static int run_file(lua_State *L, const char *path) {
 }
 
 static int exit_status(int ok) {
-  if (got_signal) {
-    fprintf(stderr, "bilayer: stopped by signal %d\n", (int)got_signal);
+  if (got_signal) { /* the error line already says where it stopped */
+    if (ok) fprintf(stderr, "bilayer: stopped by signal %d\n", (int)got_signal);
     return EXIT_INTERRUPTED;
   }
   return ok ? EXIT_SUCCESS : EXIT_ERROR;
@@ -213,6 +224,7 @@ int main(int argc, char **argv) {
   sigaction(SIGTERM, &sa, NULL);
   lua_State *L = luaL_newstate();
   if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;
+  running = interactive ? NULL : L; /* at the prompt, Ctrl-C only stops sim:run */
   if (!open_state(L)) return lua_close(L), EXIT_ERROR;
   if (!set_params(L, argc - first_param, argv + first_param, script))
     return lua_close(L), EXIT_USAGE;

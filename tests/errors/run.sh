@@ -2,13 +2,15 @@
 # run.sh BILAYER DIR: runs every case of DIR/expected.txt and checks the exit status and that
 # stderr is one line containing the expected text.
 bilayer=$1 dir=$2 fails=0 count=0
-cd "$dir/cases" || exit 1
+cd "$(mktemp -d)" || exit 1 # cases that write files write them here
 while IFS='|' read -r file args status text; do
   case "$file" in \#*|"") continue ;; esac
   file=$(echo $file) args=$(echo $args) status=$(echo $status)
   text=$(echo "$text" | sed 's/^ *//;s/ *$//')
+  limit=""
+  case "$args" in TIMEOUT=*) limit="timeout --preserve-status -s INT ${args#TIMEOUT=}"; args="" ;; esac
   # shellcheck disable=SC2086
-  err=$("$bilayer" scenario "$file" $args 2>&1 >/dev/null)
+  err=$($limit "$bilayer" scenario "$dir/cases/$file" $args 2>&1 >/dev/null)
   got=$?
   count=$((count + 1))
   lines=$(printf '%s\n' "$err" | wc -l)

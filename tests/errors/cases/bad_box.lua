@@ -1,0 +1,1 @@
+local sim = bilayer.new{dt = 1e-5, box = {0.02, -1}}

@@ -1,0 +1,1 @@
+local sim = bilayer.new{seed = 3}

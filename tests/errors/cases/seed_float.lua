@@ -1,0 +1,1 @@
+local sim = bilayer.new{dt = 1e-5, seed = 1.5}
