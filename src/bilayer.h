@@ -208,6 +208,11 @@ typedef struct {
 } bl_result;
 void bl_observer_result(bl_observer *o, bl_result *r);
 
+/* ---- checkpoints: the engine's state, to continue bit-identically ---- */
+bl_status bl_sim_checkpoint(bl_sim *sim, const char *path);
+/* A new simulation from a checkpoint (observers and scripted plate motions are not saved). */
+bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen);
+
 /* ---- HDF5 output (H5MD 1.1 layout, see docs/output.md) ---- */
 typedef struct bl_output bl_output;
 /* Opens path for writing; an existing file is an error unless overwrite. Particle frames are

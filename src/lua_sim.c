@@ -7,6 +7,34 @@
 #include <string.h>
 #include <time.h>
 
+/* A new, empty simulation handle on the stack (its bl_sim is set by the caller). */
+static lsim *lsim_push(lua_State *L) {
+  lsim *s = lua_newuserdatauv(L, sizeof *s, 1);
+  memset(s, 0, sizeof *s);
+  s->motion_ref = LUA_NOREF;
+  s->ramp_time = -1;
+  luaL_setmetatable(L, BL_SIM_MT);
+  lua_newtable(L); /* keeps function observers' state alive with the sim */
+  lua_setiuservalue(L, -2, 1);
+  return s;
+}
+
+/* bilayer.restore(path): the simulation saved by sim:checkpoint, ready to continue. */
+static int module_restore(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  lsim *s = lsim_push(L);
+  char err[512];
+  if (bl_sim_restore(path, &s->sim, err, sizeof err) != BL_OK)
+    return luaL_error(L, "bilayer.restore: %s", err);
+  return 1;
+}
+
+static int sim_checkpoint(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  if (bl_sim_checkpoint(sim, luaL_checkstring(L, 2)) != BL_OK) return lsim_fail(L, sim);
+  return 0;
+}
+
 static int sim_new(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   static const char *const keys[] = {"box", "dt", "gravity", "seed", "skin", "threads", NULL};
@@ -282,6 +310,7 @@ static const luaL_Reg methods[] = {
     {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
     {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
     {"output", lsim_output},  {"close", sim_gc},         {"law", sim_law},
+    {"checkpoint", sim_checkpoint},
     {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
     {NULL, NULL}};
 
@@ -297,7 +326,8 @@ static int module_clock(lua_State *L) {
   return 1;
 }
 
-static const luaL_Reg module[] = {{"new", sim_new}, {"clock", module_clock}, {NULL, NULL}};
+static const luaL_Reg module[] = {{"new", sim_new}, {"clock", module_clock}, {"restore", module_restore},
+                                   {NULL, NULL}};
 
 int luaopen_bilayer_core(lua_State *L) {
   luaL_newmetatable(L, BL_SIM_MT);

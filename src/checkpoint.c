@@ -1,0 +1,263 @@
+/* checkpoint.c: the engine's full state to an HDF5 file and back, so that a run continues
+ * bit-identically: particles (with the forces of the last step, which velocity Verlet's next
+ * half kick uses), the Verlet list with its spring histories and its order (the order of the
+ * force sums), the plate's phase and ramp, the RNG state, time and step. Observers and scripted
+ * plate motions live in the script and are not saved. With h5md.c, the only users of hdf5.h. */
+#include "sim_internal.h"
+
+#include <hdf5.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CHECKPOINT_FORMAT 1
+
+static int put(hid_t g, const char *name, hid_t type, const void *data, hsize_t n) {
+  hsize_t dims = n ? n : 1;
+  hid_t space = H5Screate_simple(1, &dims, NULL);
+  hid_t d = H5Dcreate2(g, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  static const char zero[16] = {0};
+  herr_t st = d >= 0 ? H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, n ? data : zero) : -1;
+  if (d >= 0) H5Dclose(d);
+  H5Sclose(space);
+  return st >= 0;
+}
+
+/* Reads exactly n elements (a dataset of another size is an error). */
+static int get(hid_t g, const char *name, hid_t type, void *data, hsize_t n) {
+  hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+  if (d < 0) return 0;
+  hid_t space = H5Dget_space(d);
+  hssize_t len = H5Sget_simple_extent_npoints(space);
+  int ok = (hsize_t)len == (n ? n : 1);
+  if (ok && n) ok = H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+  H5Sclose(space), H5Dclose(d);
+  return ok;
+}
+
+/* The particle arrays saved, by name; radius, masses and inertia follow from the species. */
+#define CK_DOUBLES(X)                                                                         \
+  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz)      \
+  X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py)
+
+static int write_particles(hid_t f, const bl_particles *p) {
+  hid_t g = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  int ok = 1;
+#define PUT(a) ok = ok && put(g, #a, H5T_NATIVE_DOUBLE, p->a, p->n);
+  CK_DOUBLES(PUT)
+#undef PUT
+  ok = ok && put(g, "species", H5T_NATIVE_INT, p->species, p->n);
+  ok = ok && put(g, "glued", H5T_NATIVE_UCHAR, p->glued, p->n);
+  ok = ok && put(g, "plate_touch", H5T_NATIVE_UCHAR, p->plate_touch, p->n);
+  H5Gclose(g);
+  return ok;
+}
+
+static int write_list(hid_t f, const bl_nlist *nl, size_t n) {
+  hid_t g = H5Gcreate2(f, "neighbours", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  unsigned long long count[2] = {nl->npairs, nl->built_n};
+  double plate_z0 = nl->plate_z0;
+  int ok = put(g, "counts", H5T_NATIVE_ULLONG, count, 2) &&
+           put(g, "plate_z0", H5T_NATIVE_DOUBLE, &plate_z0, 1) &&
+           put(g, "first", H5T_NATIVE_ULLONG, nl->first, n + 1) &&
+           put(g, "nbr", H5T_NATIVE_ULLONG, nl->nbr, nl->npairs) &&
+           put(g, "ox", H5T_NATIVE_DOUBLE, nl->ox, nl->npairs) &&
+           put(g, "oy", H5T_NATIVE_DOUBLE, nl->oy, nl->npairs) &&
+           put(g, "zx", H5T_NATIVE_DOUBLE, nl->zx, nl->npairs) &&
+           put(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, nl->npairs) &&
+           put(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, nl->npairs) &&
+           put(g, "touch", H5T_NATIVE_UCHAR, nl->touch, nl->npairs);
+  H5Gclose(g);
+  return ok;
+}
+
+static int write_setup(hid_t f, const bl_sim *sim) {
+  hid_t g = H5Gcreate2(f, "simulation", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const bl_plate *pl = &sim->plate;
+  double cfg[8] = {sim->cfg.lx, sim->cfg.ly, sim->cfg.dt, sim->cfg.gravity, sim->cfg.skin,
+                   sim->time, (double)sim->threads, (double)sim->cfg.seed};
+  double plate[9] = {pl->amp, pl->freq, pl->amp_target, pl->freq_target, pl->amp_rate,
+                     pl->freq_rate, pl->phase, pl->z, pl->vz};
+  unsigned long long step = sim->step;
+  int format = CHECKPOINT_FORMAT, custom = pl->custom != NULL, ns = sim->nspecies;
+  int ok = put(g, "format", H5T_NATIVE_INT, &format, 1) &&
+           put(g, "config", H5T_NATIVE_DOUBLE, cfg, 8) &&
+           put(g, "step", H5T_NATIVE_ULLONG, &step, 1) &&
+           put(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) &&
+           put(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) &&
+           put(g, "nspecies", H5T_NATIVE_INT, &ns, 1);
+  double *sp = malloc((size_t)(ns ? ns : 1) * 2 * sizeof *sp);
+  char *names = calloc((size_t)(ns ? ns : 1), BL_NAME_MAX);
+  for (int s = 0; sp && names && s < ns; s++) {
+    sp[2 * s] = sim->species[s].mass, sp[2 * s + 1] = sim->species[s].radius;
+    memcpy(names + s * BL_NAME_MAX, sim->species[s].name, BL_NAME_MAX);
+  }
+  ok = ok && sp && names && put(g, "species", H5T_NATIVE_DOUBLE, sp, 2 * (hsize_t)ns) &&
+       put(g, "species_names", H5T_NATIVE_CHAR, names, (hsize_t)ns * BL_NAME_MAX);
+  free(sp), free(names);
+  size_t nl = (size_t)sim->laws_dim * sim->laws_dim;
+  double *laws = malloc((nl ? nl : 1) * 6 * sizeof *laws);
+  for (size_t k = 0; laws && k < nl; k++) {
+    const bl_law *l = &sim->laws[k];
+    double row[6] = {l->kn, l->gamma_n, l->kt, l->mu, l->clamp, l->set};
+    memcpy(laws + 6 * k, row, sizeof row);
+  }
+  ok = ok && laws && put(g, "laws", H5T_NATIVE_DOUBLE, laws, 6 * nl);
+  free(laws);
+  size_t rs = gsl_rng_size(sim->rng);
+  ok = ok && put(g, "rng", H5T_NATIVE_UCHAR, gsl_rng_state(sim->rng), rs);
+  H5Gclose(g);
+  return ok;
+}
+
+bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
+  if (!sim->forces_valid)
+    return bl_fail(sim, BL_EINVAL, "checkpoint: nothing has run since the scene changed; "
+                                   "run at least one step first");
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  char tmp[1100];
+  snprintf(tmp, sizeof tmp, "%s.tmp", path); /* written aside, then renamed: never half a file */
+  hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) return bl_fail(sim, BL_EIO, "checkpoint: cannot create '%s'", tmp);
+  int ok = write_setup(f, sim) && write_particles(f, &sim->p) &&
+           write_list(f, &sim->nl, sim->p.n);
+  ok = H5Fclose(f) >= 0 && ok;
+  if (!ok || rename(tmp, path) != 0) {
+    remove(tmp);
+    return bl_fail(sim, BL_EIO, "checkpoint: writing '%s' failed", path);
+  }
+  return BL_OK;
+}
+
+static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
+  hid_t g = H5Gopen2(f, "simulation", H5P_DEFAULT);
+  int format = 0, custom = 0, ns = 0;
+  double cfg[8], plate[9];
+  unsigned long long step;
+  if (g < 0 || !get(g, "format", H5T_NATIVE_INT, &format, 1) || format != CHECKPOINT_FORMAT ||
+      !get(g, "config", H5T_NATIVE_DOUBLE, cfg, 8) || !get(g, "step", H5T_NATIVE_ULLONG, &step, 1) ||
+      !get(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) ||
+      !get(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) ||
+      !get(g, "nspecies", H5T_NATIVE_INT, &ns, 1) || ns < 0 || ns > 1000) {
+    if (g >= 0) H5Gclose(g);
+    return snprintf(err, errlen, "not a bilayer checkpoint (format %d)", CHECKPOINT_FORMAT), BL_EIO;
+  }
+  bl_config c = {cfg[0], cfg[1], cfg[2], cfg[3], (unsigned long)cfg[7], cfg[4]};
+  bl_status st = bl_sim_new(&c, out, err, errlen);
+  bl_sim *sim = *out;
+  double *sp = malloc((size_t)(ns ? ns : 1) * 2 * sizeof *sp);
+  char *names = malloc((size_t)(ns ? ns : 1) * BL_NAME_MAX);
+  int ok = st == BL_OK && sp && names && get(g, "species", H5T_NATIVE_DOUBLE, sp, 2 * (hsize_t)ns) &&
+           get(g, "species_names", H5T_NATIVE_CHAR, names, (hsize_t)ns * BL_NAME_MAX);
+  for (int s = 0; ok && s < ns; s++) {
+    names[s * BL_NAME_MAX + BL_NAME_MAX - 1] = 0;
+    ok = bl_species_add(sim, names + s * BL_NAME_MAX, sp[2 * s], sp[2 * s + 1], NULL) == BL_OK;
+  }
+  free(sp), free(names);
+  size_t nl = (size_t)(ns + 1) * (ns + 1);
+  double *laws = malloc(nl * 6 * sizeof *laws);
+  ok = ok && laws && get(g, "laws", H5T_NATIVE_DOUBLE, laws, 6 * nl);
+  for (size_t k = 0; ok && k < nl; k++) {
+    const double *r = laws + 6 * k;
+    sim->laws[k] = (bl_law){r[0], r[1], r[2], r[3], (int)r[4], (int)r[5]};
+  }
+  free(laws);
+  size_t rs = ok ? gsl_rng_size(sim->rng) : 0;
+  ok = ok && get(g, "rng", H5T_NATIVE_UCHAR, gsl_rng_state(sim->rng), rs);
+  H5Gclose(g);
+  if (!ok) {
+    if (st == BL_OK) bl_sim_free(sim), *out = NULL;
+    return snprintf(err, errlen, "the checkpoint's setup is damaged"), BL_EIO;
+  }
+  sim->time = cfg[5], sim->step = step, sim->threads = (int)cfg[6];
+  bl_plate *pl = &sim->plate;
+  pl->amp = plate[0], pl->freq = plate[1], pl->amp_target = plate[2], pl->freq_target = plate[3];
+  pl->amp_rate = plate[4], pl->freq_rate = plate[5], pl->phase = plate[6];
+  pl->z = plate[7], pl->vz = plate[8];
+  (void)custom; /* a scripted motion must be given again by the script */
+  return BL_OK;
+}
+
+static int read_particles(hid_t f, bl_sim *sim) {
+  hid_t g = H5Gopen2(f, "particles", H5P_DEFAULT);
+  if (g < 0) return 0;
+  hid_t d = H5Dopen2(g, "x", H5P_DEFAULT);
+  hid_t space = d >= 0 ? H5Dget_space(d) : -1;
+  hssize_t n = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+  if (space >= 0) H5Sclose(space);
+  if (d >= 0) H5Dclose(d);
+  bl_particles *p = &sim->p;
+  int ok = n >= 0 && bl_particles_reserve(p, (size_t)n + 1) == BL_OK;
+  if (ok) p->n = (size_t)n;
+#define GET(a) ok = ok && get(g, #a, H5T_NATIVE_DOUBLE, p->a, p->n);
+  CK_DOUBLES(GET)
+#undef GET
+  ok = ok && get(g, "species", H5T_NATIVE_INT, p->species, p->n) &&
+       get(g, "glued", H5T_NATIVE_UCHAR, p->glued, p->n) &&
+       get(g, "plate_touch", H5T_NATIVE_UCHAR, p->plate_touch, p->n);
+  for (size_t i = 0; ok && i < p->n; i++) {
+    int s = p->species[i];
+    if (s < 0 || s >= sim->nspecies) ok = 0;
+    else {
+      const bl_species *sp = &sim->species[s];
+      p->radius[i] = sp->radius, p->mass[i] = sp->mass;
+      p->inv_mass[i] = 1.0 / sp->mass, p->inv_inertia[i] = 1.0 / sp->inertia;
+    }
+  }
+  H5Gclose(g);
+  return ok;
+}
+
+static int read_list(hid_t f, bl_sim *sim) {
+  hid_t g = H5Gopen2(f, "neighbours", H5P_DEFAULT);
+  bl_nlist *nl = &sim->nl;
+  unsigned long long count[2];
+  size_t n = sim->p.n;
+  int ok = g >= 0 && get(g, "counts", H5T_NATIVE_ULLONG, count, 2) &&
+           get(g, "plate_z0", H5T_NATIVE_DOUBLE, &nl->plate_z0, 1);
+  size_t np = ok ? (size_t)count[0] : 0, cap = np + 1;
+  ok = ok && (nl->first = malloc((n + 1) * sizeof *nl->first)) &&
+       (nl->nbr = malloc(cap * sizeof *nl->nbr)) && (nl->ox = malloc(cap * sizeof *nl->ox)) &&
+       (nl->oy = malloc(cap * sizeof *nl->oy)) && (nl->zx = malloc(cap * sizeof *nl->zx)) &&
+       (nl->zy = malloc(cap * sizeof *nl->zy)) && (nl->zz = malloc(cap * sizeof *nl->zz)) &&
+       (nl->touch = malloc(cap));
+  ok = ok && get(g, "first", H5T_NATIVE_ULLONG, nl->first, n + 1) &&
+       get(g, "nbr", H5T_NATIVE_ULLONG, nl->nbr, np) && get(g, "ox", H5T_NATIVE_DOUBLE, nl->ox, np) &&
+       get(g, "oy", H5T_NATIVE_DOUBLE, nl->oy, np) && get(g, "zx", H5T_NATIVE_DOUBLE, nl->zx, np) &&
+       get(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, np) && get(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, np) &&
+       get(g, "touch", H5T_NATIVE_UCHAR, nl->touch, np);
+  for (size_t k = 0; ok && k < np; k++) ok = nl->nbr[k] < n;
+  if (ok) {
+    nl->npairs = np, nl->cap = nl->shift_cap = cap, nl->first_cap = n + 1;
+    nl->built_n = (size_t)count[1], nl->valid = 1;
+    nl->cutoff = 2 * bl_max_radius(sim) + sim->cfg.skin;
+  }
+  if (g >= 0) H5Gclose(g);
+  return ok;
+}
+
+bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen) {
+  *out = NULL;
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return snprintf(err, errlen, "cannot open checkpoint '%s'", path), BL_EIO;
+  bl_sim *sim;
+  bl_status st = read_setup(f, &sim, err, errlen);
+  if (st == BL_OK && !(read_particles(f, sim) && read_list(f, sim))) {
+    snprintf(err, errlen, "checkpoint '%s' is damaged (particles or neighbour list)", path);
+    bl_sim_free(sim);
+    st = BL_EIO;
+  }
+  H5Fclose(f);
+  if (st != BL_OK) return st;
+  /* continue exactly where it stopped: the saved forces are a(t), the list is the saved one */
+  if (bl_laws_check(sim) != BL_OK || bl_particles_runs(&sim->p) != BL_OK ||
+      bl_threads_prepare(sim) != BL_OK) {
+    snprintf(err, errlen, "%s", bl_sim_error(sim));
+    bl_sim_free(sim);
+    return BL_EIO;
+  }
+  sim->forces_valid = 1;
+  *out = sim;
+  return BL_OK;
+}
