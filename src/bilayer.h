@@ -25,6 +25,7 @@ typedef enum {
   BL_EMOTION,      /* a custom plate motion failed */
   BL_EOBSERVER,    /* an observer failed (a scripted one raised an error) */
   BL_EIO,          /* an output file could not be written */
+  BL_EGUARD,       /* a guard stopped the run (bl_guards) */
   BL_INTERRUPTED   /* bl_interrupt() was called (SIGINT); the state is consistent */
 } bl_status;
 
@@ -207,6 +208,19 @@ typedef struct {
   const char *group; /* the subgroup of the arrays being added */
 } bl_result;
 void bl_observer_result(bl_observer *o, bl_result *r);
+
+/* ---- guards, checked every 64 steps (0 turns one off) ---- */
+typedef struct {
+  double overlap;       /* largest overlap, a fraction of the smaller radius (default 0.5) */
+  double speed;         /* m/s (default 10) */
+  double height;        /* m above the plate (default 1) */
+  int warn;             /* 1: count and remember, do not stop */
+  char checkpoint[512]; /* written when a guard stops the run ("": none) */
+  unsigned long warnings;
+  char message[320];    /* the last warning */
+} bl_guards;
+void bl_guards_default(bl_guards *g);
+bl_guards *bl_sim_guards(bl_sim *sim);
 
 /* ---- checkpoints: the engine's state, to continue bit-identically ---- */
 bl_status bl_sim_checkpoint(bl_sim *sim, const char *path);

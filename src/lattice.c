@@ -53,19 +53,19 @@ bl_status bl_sim_lattice(bl_sim *sim, int species, int nx, int ny, double eta) {
 /* A hash grid over the plane being filled, so each trial checks only its neighbours. */
 typedef struct {
   int nx, ny;
-  double w;
+  double wx, wy; /* cells tile the box exactly (a cell narrower than d would hide neighbours) */
   long *head, *next;
   double *x, *y;
   long n;
 } plane_grid;
 
 static int grid_cell(const plane_grid *g, double x, double y) {
-  int cx = (int)(x / g->w), cy = (int)(y / g->w);
+  int cx = (int)(x / g->wx), cy = (int)(y / g->wy);
   return (cy % g->ny) * g->nx + cx % g->nx;
 }
 
 static int grid_free(const plane_grid *g, double x, double y, double d, double lx, double ly) {
-  int cx = (int)(x / g->w), cy = (int)(y / g->w);
+  int cx = (int)(x / g->wx), cy = (int)(y / g->wy);
   for (int oy = -1; oy <= 1; oy++)
     for (int ox = -1; ox <= 1; ox++) {
       int c = ((cy + oy + g->ny) % g->ny) * g->nx + (cx + ox + g->nx) % g->nx;
@@ -100,11 +100,10 @@ bl_status bl_sim_scatter(bl_sim *sim, int species, size_t count) {
     return bl_fail(sim, BL_EINVAL, "scatter: the box is not set (create the lattice first)");
   if (count > 100000000)
     return bl_fail(sim, BL_EINVAL, "scatter: %zu particles is more than 1e8", count);
-  plane_grid g = {.w = d * 1.0001};
-  g.nx = (int)(lx / g.w), g.ny = (int)(ly / g.w);
+  plane_grid g = {0};
+  g.nx = (int)(lx / (d * 1.0001)), g.ny = (int)(ly / (d * 1.0001));
   if (g.nx < 1 || g.ny < 1) return bl_fail(sim, BL_EINVAL, "scatter: the box is too small");
-  g.w = fmax(lx / g.nx, ly / g.ny);
-  g.nx = (int)ceil(lx / g.w), g.ny = (int)ceil(ly / g.w);
+  g.wx = lx / g.nx, g.wy = ly / g.ny;
   size_t ncell = (size_t)g.nx * g.ny;
   g.head = malloc(ncell * sizeof *g.head);
   g.next = malloc((count + 1) * sizeof *g.next);

@@ -115,6 +115,14 @@ int lsim_run(lua_State *L) {
     progress_draw(&pr, sim, done, 0);
   }
   progress_draw(&pr, sim, done, 1);
+  bl_guards *g = bl_sim_guards(sim);
+  if (g->warnings > s->warnings_seen) { /* guards set to warn: one line per run */
+    lua_Debug ar;
+    int line = lua_getstack(L, 1, &ar) && lua_getinfo(L, "Sl", &ar) ? ar.currentline : -1;
+    fprintf(stderr, "bilayer: warning (%s:%d): %lu guard warning(s), the last %s\n",
+            line >= 0 ? ar.short_src : "?", line, g->warnings - s->warnings_seen, g->message);
+    s->warnings_seen = g->warnings;
+  }
   lua_pushinteger(L, (lua_Integer)done);
   return 1;
 }

@@ -256,6 +256,41 @@ static int sim_law(lua_State *L) {
   return 1;
 }
 
+/* sim:guards{overlap=, speed=, height=, action="stop"|"warn", checkpoint=} sets the guards and
+ * returns them with the warnings so far ({..., warnings=, message=}); 0 turns a guard off. */
+static int sim_guards(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  bl_guards *g = bl_sim_guards(sim);
+  if (!lua_isnoneornil(L, 2)) {
+    luaL_checktype(L, 2, LUA_TTABLE);
+    static const char *const keys[] = {"overlap", "speed", "height", "action", "checkpoint", NULL};
+    opt_only(L, 2, "sim:guards", keys);
+    double o = opt_number(L, 2, "overlap", g->overlap), v = opt_number(L, 2, "speed", g->speed);
+    double h = opt_number(L, 2, "height", g->height);
+    if (o < 0 || v < 0 || h < 0) return luaL_error(L, "sim:guards: limits must be >= 0 (0: off)");
+    g->overlap = o, g->speed = v, g->height = h;
+    if (lua_getfield(L, 2, "action") != LUA_TNIL) {
+      const char *a = lua_tostring(L, -1);
+      if (!a || (strcmp(a, "stop") && strcmp(a, "warn")))
+        return luaL_error(L, "sim:guards: action must be \"stop\" or \"warn\"");
+      g->warn = a[0] == 'w';
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, 2, "checkpoint") != LUA_TNIL) {
+      if (!lua_isstring(L, -1)) return luaL_error(L, "sim:guards: checkpoint must be a file name");
+      snprintf(g->checkpoint, sizeof g->checkpoint, "%s", lua_tostring(L, -1));
+    }
+    lua_pop(L, 1);
+  }
+  lua_createtable(L, 0, 7);
+  set_number(L, "overlap", g->overlap), set_number(L, "speed", g->speed);
+  set_number(L, "height", g->height), set_number(L, "warnings", (double)g->warnings);
+  lua_pushstring(L, g->warn ? "warn" : "stop"), lua_setfield(L, -2, "action");
+  lua_pushstring(L, g->checkpoint), lua_setfield(L, -2, "checkpoint");
+  lua_pushstring(L, g->message), lua_setfield(L, -2, "message");
+  return 1;
+}
+
 static int sim_stats(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   bl_stats st;
@@ -310,7 +345,7 @@ static const luaL_Reg methods[] = {
     {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
     {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
     {"output", lsim_output},  {"close", sim_gc},         {"law", sim_law},
-    {"checkpoint", sim_checkpoint},
+    {"checkpoint", sim_checkpoint}, {"guards", sim_guards},
     {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
     {NULL, NULL}};
 

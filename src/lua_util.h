@@ -20,6 +20,7 @@ typedef struct {
   int motion_ref;     /* LUA_NOREF when the plate is not scripted */
   char motion_err[256];
   double ramp_time;   /* seconds over which plate changes act; < 0: one plate period */
+  unsigned long warnings_seen; /* guard warnings already reported */
 } lsim;
 
 /* A handle to something inside a simulation: the sim userdata is its user value. */

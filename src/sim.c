@@ -47,6 +47,7 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
   if (!sim) return snprintf(err, errlen, "out of memory"), BL_ENOMEM;
   sim->cfg = *cfg;
   sim->threads = 1;
+  bl_guards_default(&sim->guards);
   if (sim->cfg.skin == 0) sim->cfg.skin = 0.5e-3; /* see docs/benchmarks.md */
   sim->rng = gsl_rng_alloc(gsl_rng_mt19937);
   if (!sim->rng) {
@@ -167,6 +168,13 @@ static bl_status step_after(bl_sim *sim) {
  * kicks its own particles (bl_thread_range); the barriers guard what is shared: the serial
  * middle (plate, list) and the pair loop, which reads every particle. */
 static void sim_step(bl_sim *sim, run_shared *sh, int t, int nt) {
+  if (sim->step % 64 == 0) { /* the guards, between steps: a stop leaves a resumable state */
+#pragma omp barrier
+#pragma omp master
+    sh->st = bl_guards_check(sim);
+#pragma omp barrier
+    if (sh->st != BL_OK) return;
+  }
   sh->worst[t] = bl_integrate_first_half(sim, t, nt);
 #pragma omp barrier
 #pragma omp master
@@ -197,7 +205,11 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   const int nt = sim->want_events ? 1 : sim->threads; /* events are recorded in order */
   if (sh.st == BL_OK && nsteps > 0) {
     if (nt <= 1) {
-      for (; k < nsteps && sh.st == BL_OK; k++) sim_step(sim, &sh, 0, 1);
+      while (k < nsteps) {
+        sim_step(sim, &sh, 0, 1);
+        if (sh.st != BL_OK) break;
+        k++;
+      }
     } else {
 #pragma omp parallel num_threads(nt)
       {

@@ -99,6 +99,7 @@ struct bl_sim {
   struct bl_event_s *events;   /* contact starts and ends of the current step */
   size_t nevents, events_cap;
   struct bl_output *output;
+  bl_guards guards;
   char err[BL_ERR_MAX];
 };
 
@@ -130,6 +131,9 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
 void bl_nlist_free(bl_nlist *nl);
 bl_status bl_nlist_build(bl_sim *sim);
 int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2);
+
+/* guards.c */
+bl_status bl_guards_check(bl_sim *sim);
 
 /* threads.c */
 int bl_thread_id(void);

@@ -5,4 +5,5 @@ sim:contact(a, "plate", {e = 0.7, tn = 1e-3})
 sim:add(a, {0.01, 0.01, 0.005})
 local j = sim:add(a, {0.015, 0.01, 0.005})
 sim:particle(j).position = {0.01, 0.01, 0.005}
+sim:guards{overlap = 0} -- the overlap guard would stop it first: test the NaN check itself
 sim:run{steps = 10}
