@@ -59,14 +59,7 @@ static int sim_new(lua_State *L) {
     lua_pop(L, 2);
   }
   lua_pop(L, 1);
-  lsim *s = lua_newuserdatauv(L, sizeof *s, 1);
-  memset(s, 0, sizeof *s);
-  s->motion_ref = LUA_NOREF;
-  s->ramp_time = -1;
-  luaL_setmetatable(L, BL_SIM_MT);
-  lua_newtable(L); /* keeps function observers' state alive with the sim */
-  lua_setiuservalue(L, -2, 1);
-
+  lsim *s = lsim_push(L);
   char err[256];
   if (bl_sim_new(&cfg, &s->sim, err, sizeof err) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", err);
