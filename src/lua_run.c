@@ -66,7 +66,7 @@ int lsim_run(lua_State *L) {
   bl_sim *sim = s->sim;
   luaL_checktype(L, 2, LUA_TTABLE);
   static const char *const keys[] = {"time", "steps", "every", "interval", "callback",
-                                     "progress", NULL};
+                                     "progress", "checkpoint", NULL};
   opt_only(L, 2, "sim:run", keys);
   check_params(L);
   if (opt_has(L, 2, "time") == opt_has(L, 2, "steps"))
@@ -91,6 +91,18 @@ int lsim_run(lua_State *L) {
       return luaL_error(L, "sim:run: a callback needs every= (steps) or interval= (seconds)");
     }
   }
+  /* checkpoint = {file=, interval= (simulated seconds)}: periodic, and on an interrupt */
+  const char *ck_file = NULL;
+  uint64_t ck_every = 0;
+  if (lua_getfield(L, 2, "checkpoint") != LUA_TNIL) {
+    int t = lua_gettop(L);
+    luaL_argexpected(L, lua_istable(L, t), 2, "checkpoint = {file=, interval=}");
+    if (lua_getfield(L, t, "file") != LUA_TSTRING)
+      return luaL_error(L, "sim:run: checkpoint needs file=");
+    ck_file = lua_tostring(L, -1); /* stays on the stack, so stays alive */
+    ck_every = steps_of(L, sim, opt_number(L, t, "interval", 60), "checkpoint interval");
+    if (ck_every < 1) ck_every = 1;
+  }
   progress pr = {isatty(2) && opt_boolean(L, 2, "progress", 1), wall_now(), 0,
                  bl_sim_step(sim), total};
   s->L = L;
@@ -100,6 +112,7 @@ int lsim_run(lua_State *L) {
   while (done < total) {
     uint64_t chunk = total - done;
     if (every && chunk > every - done % every) chunk = every - done % every;
+    if (ck_every && chunk > ck_every - done % ck_every) chunk = ck_every - done % ck_every;
     if (pr.on && chunk > 1000) chunk = 1000;
     uint64_t k = 0;
     bl_status st = bl_sim_run(sim, chunk, &k);
@@ -107,10 +120,19 @@ int lsim_run(lua_State *L) {
     if (st != BL_OK) {
       progress_draw(&pr, sim, done, 1);
       if (st == BL_INTERRUPTED) lua_sethook(L, NULL, 0, 0); /* the host's stop hook is moot */
+      if (st == BL_INTERRUPTED && ck_file) { /* stopped between steps: save, then say so */
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s", bl_sim_error(sim));
+        if (bl_sim_checkpoint(sim, ck_file) == BL_OK)
+          return luaL_error(L, "%s; state saved to %s (bilayer.restore)", msg, ck_file);
+        return luaL_error(L, "%s; saving %s failed: %s", msg, ck_file, bl_sim_error(sim));
+      }
       if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0])
         return luaL_error(L, "%s", s->motion_err);
       return lsim_fail(L, sim);
     }
+    if (ck_every && done % ck_every == 0 && bl_sim_checkpoint(sim, ck_file) != BL_OK)
+      return lsim_fail(L, sim);
     if (every && done % every == 0 && !callback(L, fn)) break;
     progress_draw(&pr, sim, done, 0);
   }
