@@ -179,7 +179,12 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
     return;
   }
   double *b = sim->tbuf + (size_t)t * 6 * n;
-  memset(b, 0, (sim->rotation ? 6 : 3) * n * sizeof *b);
+  /* only mobile particles' entries are zeroed and summed; writes to glued partners land in
+   * entries nobody reads (glued particles follow the plate whatever their forces) */
+  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
+    for (size_t r = 0; r < p->nmobile_runs; r++)
+      memset(b + (size_t)c * n + p->mobile_runs[2 * r], 0,
+             (p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r]) * sizeof *b);
   const size_t i0 = pair_share(sim->nl.first, n, t, nt), i1 = pair_share(sim->nl.first, n, t + 1, nt);
   pair_range(sim, i0, i1, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n);
 }
@@ -196,8 +201,12 @@ void bl_pair_reduce(bl_sim *sim, int t, int nt) {
     for (int q = 0; q < nt; q++) { /* summed in thread order: deterministic */
       const double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
       double *restrict dst = out[c];
+      for (size_t r = 0; r < p->nmobile_runs; r++) { /* the mobile particles of [lo, hi) */
+        size_t a = p->mobile_runs[2 * r] > lo ? p->mobile_runs[2 * r] : lo;
+        size_t b = p->mobile_runs[2 * r + 1] < hi ? p->mobile_runs[2 * r + 1] : hi;
 #pragma omp simd
-      for (size_t i = lo; i < hi; i++) dst[i] += src[i];
+        for (size_t i = a; i < b; i++) dst[i] += src[i];
+      }
     }
 }
 

@@ -6,13 +6,6 @@
 #include <math.h>
 #include <string.h>
 
-/* The share [lo, hi) of [a, b) of thread t of nt: a static split, deterministic. */
-static void share(size_t a, size_t b, int t, int nt, size_t *lo, size_t *hi) {
-  size_t chunk = (b - a + (size_t)nt - 1) / (size_t)nt;
-  *lo = a + (size_t)t * chunk < b ? a + (size_t)t * chunk : b;
-  *hi = *lo + chunk < b ? *lo + chunk : b;
-}
-
 /* One pass per mobile particle: kick by half a step with a(t), drift by a step, form the
  * dashpot's estimate e = v(t) + a(t) dt of v(t + dt), and reset the force to gravity (a(t) is
  * not needed after this); the spins get their half kick and their torques are reset. Returns
@@ -73,10 +66,29 @@ static double second_half_range(bl_sim *sim, size_t a, size_t b) {
   return 0;
 }
 
+/* The index before which `target` mobile particles lie. */
+static size_t mobile_boundary(const bl_particles *p, size_t target) {
+  size_t count = 0;
+  for (size_t r = 0; r < p->nmobile_runs; r++) {
+    size_t a = p->mobile_runs[2 * r], len = p->mobile_runs[2 * r + 1] - a;
+    if (count + len >= target) return a + (target - count);
+    count += len;
+  }
+  return p->n;
+}
+
 /* Thread t's particles, [lo, hi): the same partition for every per-particle loop of a step,
  * so that a thread only ever touches its own particles between the step's barriers. */
 void bl_thread_range(const bl_sim *sim, int t, int nt, size_t *lo, size_t *hi) {
-  share(0, sim->p.n, t, nt, lo, hi);
+  const bl_particles *p = &sim->p;
+  if (nt <= 1) {
+    *lo = 0, *hi = p->n;
+    return;
+  }
+  size_t mobile = 0; /* equal shares of the mobile particles: glued ones cost nothing */
+  for (size_t r = 0; r < p->nmobile_runs; r++) mobile += p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r];
+  *lo = t == 0 ? 0 : mobile_boundary(p, mobile * (size_t)t / (size_t)nt);
+  *hi = t == nt - 1 ? p->n : mobile_boundary(p, mobile * (size_t)(t + 1) / (size_t)nt);
 }
 
 /* A range function over the mobile runs within thread t's particles; returns the max. */
@@ -110,17 +122,15 @@ void bl_forces_reset(bl_sim *sim) {
   for (size_t i = 0; i < p->n; i++) p->fz[i] = p->glued[i] ? 0 : -sim->cfg.gravity * p->mass[i];
 }
 
-/* Glued particles sit at a fixed height above the plate and move with it. Their force
- * accumulators are cleared here, since the integrator never visits them. */
+/* Glued particles sit at a fixed height above the plate and move with it: only z, vz and the
+ * dashpot's ez change (bl_particle_glue zeroes the rest once). Their force accumulators are
+ * never read, so they are not cleared either: glued particles cost three stores a step. */
 void bl_glued_follow_plate(bl_sim *sim) {
   bl_particles *p = &sim->p;
   const double zp = sim->plate.z, vp = sim->plate.vz;
   BL_FOR_RUNS(p->glued_runs, p->nglued_runs, i) {
     p->z[i] = zp + p->glue_dz[i];
-    p->vx[i] = p->vy[i] = 0, p->vz[i] = vp;
-    p->ex[i] = p->ey[i] = 0, p->ez[i] = vp;
-    p->wx[i] = p->wy[i] = p->wz[i] = 0;
-    p->fx[i] = p->fy[i] = p->fz[i] = p->tx[i] = p->ty[i] = p->tz[i] = 0;
+    p->vz[i] = vp, p->ez[i] = vp;
   }
 }
 

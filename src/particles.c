@@ -137,11 +137,15 @@ bl_status bl_particle_set_position(bl_sim *sim, size_t i, const double r[3]) {
 
 bl_status bl_particle_set_velocity(bl_sim *sim, size_t i, const double v[3]) {
   bl_particles *p = &sim->p;
+  if (i < p->n && p->glued[i])
+    return bl_fail(sim, BL_EINVAL, "particle %zu is glued: its velocity is the plate's", i + 1);
   return set3(sim, i, v, p->vx, p->vy, p->vz, "velocity");
 }
 
 bl_status bl_particle_set_spin(bl_sim *sim, size_t i, const double w[3]) {
   bl_particles *p = &sim->p;
+  if (i < p->n && p->glued[i])
+    return bl_fail(sim, BL_EINVAL, "particle %zu is glued: it does not spin", i + 1);
   return set3(sim, i, w, p->wx, p->wy, p->wz, "spin");
 }
 
@@ -158,8 +162,8 @@ bl_status bl_particle_glue(bl_sim *sim, size_t i, int glued) {
   if (glued) {
     p->glue_dz[i] = p->z[i] - bl_plate_height(sim);
     p->wx[i] = p->wy[i] = p->wz[i] = 0;
-    p->vx[i] = p->vy[i] = 0;
-    p->vz[i] = bl_plate_velocity(sim);
+    p->vx[i] = p->vy[i] = p->ex[i] = p->ey[i] = 0; /* constant while glued */
+    p->vz[i] = p->ez[i] = bl_plate_velocity(sim);
     p->plate_touch[i] = 0;
     p->px[i] = p->py[i] = 0;
   }
