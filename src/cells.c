@@ -216,7 +216,7 @@ int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2) {
   if (d > half) return 1;
   /* glued particles all move with the plate: a mobile-glued pair closes by at most d + dp */
   double dp = fabs(sim->plate.z - nl->plate_z0);
-  return dp > 0 && d + dp > sim->cfg.skin && sim->p.n > (size_t)bl_particles_mobile_count(&sim->p);
+  return dp > 0 && d + dp > sim->cfg.skin && sim->p.nglued_runs > 0;
 }
 
 static int cmp_pair(const void *a, const void *b) {

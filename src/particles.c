@@ -179,11 +179,6 @@ bl_status bl_species_glue(bl_sim *sim, int s, int glued) {
   return BL_OK;
 }
 
-int bl_particles_mobile_count(const bl_particles *p) {
-  int n = 0;
-  for (size_t i = 0; i < p->n; i++) n += !p->glued[i];
-  return n;
-}
 
 /* Splits [0, n) into maximal runs of equal glue state. */
 bl_status bl_particles_runs(bl_particles *p) {

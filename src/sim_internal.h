@@ -116,7 +116,6 @@ double bl_max_radius(const bl_sim *sim);
 /* particles.c */
 bl_status bl_particles_reserve(bl_particles *p, size_t cap);
 void bl_particles_free(bl_particles *p);
-int bl_particles_mobile_count(const bl_particles *p);
 /* Recomputes the mobile and glued runs if a particle was added or glued since. */
 bl_status bl_particles_runs(bl_particles *p);
 /* Loops over the mobile (or glued) particles: for each i in the runs. */
@@ -160,7 +159,6 @@ bl_status bl_plate_evaluate(bl_sim *sim);
 
 /* h5md.c: frames and flushes due at this step */
 bl_status bl_output_tick(struct bl_output *o);
-void bl_output_detach(struct bl_output *o);
 
 /* observer.c */
 bl_status bl_observers_sample(bl_sim *sim);
