@@ -40,10 +40,6 @@ static double wrap(double x, double l) {
   return x < 0 ? x + l : (x >= l ? 0 : x);
 }
 
-static double min_image(double d, double l) {
-  return d - l * rint(d / l);
-}
-
 /* The pair (i, j) belongs in i's list: i mobile, and j glued or a mobile of higher index. */
 static int owns(const bl_particles *p, size_t i, size_t j) {
   return i != j && !p->glued[i] && (p->glued[j] || j > i);
@@ -51,8 +47,8 @@ static int owns(const bl_particles *p, size_t i, size_t j) {
 
 static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
   const bl_particles *p = &sim->p;
-  double dx = min_image(p->x[j] - p->x[i], sim->cfg.lx);
-  double dy = min_image(p->y[j] - p->y[i], sim->cfg.ly);
+  double dx = bl_min_image(p->x[j] - p->x[i], sim->cfg.lx);
+  double dy = bl_min_image(p->y[j] - p->y[i], sim->cfg.ly);
   double dz = p->z[j] - p->z[i], s = p->radius[i] + p->radius[j] + margin;
   return dx * dx + dy * dy + dz * dz < s * s;
 }
@@ -70,8 +66,8 @@ static int push(bl_sim *sim, size_t i, size_t j) {
   }
   const bl_particles *p = &sim->p;
   double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i];
-  nl->ox[nl->npairs] = min_image(dx, sim->cfg.lx) - dx;
-  nl->oy[nl->npairs] = min_image(dy, sim->cfg.ly) - dy;
+  nl->ox[nl->npairs] = bl_min_image(dx, sim->cfg.lx) - dx;
+  nl->oy[nl->npairs] = bl_min_image(dy, sim->cfg.ly) - dy;
   nl->nbr[nl->npairs] = j;
   nl->zx[nl->npairs] = nl->zy[nl->npairs] = nl->zz[nl->npairs] = 0;
   nl->touch[nl->npairs] = 0;

@@ -272,7 +272,7 @@ double bl_contact_elastic_energy(bl_sim *sim, int species) {
       size_t j = nl->nbr[k];
       if (species >= 0 && p->species[i] != species && p->species[j] != species) continue;
       double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i], dz = p->z[j] - p->z[i];
-      dx -= lx * rint(dx / lx), dy -= ly * rint(dy / ly);
+      dx = bl_min_image(dx, lx), dy = bl_min_image(dy, ly);
       double s = p->radius[i] + p->radius[j], r = sqrt(dx * dx + dy * dy + dz * dz);
       if (r >= s) continue;
       const bl_law *law = &sim->laws[p->species[i] * dim + p->species[j]];

@@ -20,8 +20,6 @@ void bl_guards_default(bl_guards *g) {
 
 bl_guards *bl_sim_guards(bl_sim *sim) { return &sim->guards; }
 
-static double min_image(double d, double l) { return d - l * rint(d / l); }
-
 /* The worst overlap of the listed pairs and with the plate, as a fraction of the smaller radius. */
 static double worst_overlap(const bl_sim *sim, size_t *wi, size_t *wj) {
   const bl_particles *p = &sim->p;
@@ -29,9 +27,10 @@ static double worst_overlap(const bl_sim *sim, size_t *wi, size_t *wj) {
   double worst = 0;
   for (size_t i = 0; nl->valid && i < p->n; i++)
     for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) {
+      if (!nl->touch[k]) continue; /* only touching pairs overlap */
       size_t j = nl->nbr[k];
-      double dx = min_image(p->x[j] - p->x[i], sim->cfg.lx);
-      double dy = min_image(p->y[j] - p->y[i], sim->cfg.ly), dz = p->z[j] - p->z[i];
+      double dx = bl_min_image(p->x[j] - p->x[i], sim->cfg.lx);
+      double dy = bl_min_image(p->y[j] - p->y[i], sim->cfg.ly), dz = p->z[j] - p->z[i];
       double s = p->radius[i] + p->radius[j], r = sqrt(dx * dx + dy * dy + dz * dz);
       double f = (s - r) / fmin(p->radius[i], p->radius[j]);
       if (f > worst) worst = f, *wi = i, *wj = j;

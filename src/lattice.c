@@ -71,7 +71,7 @@ static int grid_free(const plane_grid *g, double x, double y, double d, double l
       int c = ((cy + oy + g->ny) % g->ny) * g->nx + (cx + ox + g->nx) % g->nx;
       for (long k = g->head[c]; k >= 0; k = g->next[k]) {
         double dx = x - g->x[k], dy = y - g->y[k];
-        dx -= lx * rint(dx / lx), dy -= ly * rint(dy / ly);
+        dx = bl_min_image(dx, lx), dy = bl_min_image(dy, ly);
         if (dx * dx + dy * dy < d * d) return 0;
       }
     }

@@ -45,7 +45,7 @@ static void sample(bl_observer *o, bl_sim *sim) {
     for (size_t j = i + 1; j < p->n; j++) {
       if (!bl_observed(sim, j, o->opts.species)) continue;
       double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i];
-      dx -= lx * rint(dx / lx), dy -= ly * rint(dy / ly);
+      dx = bl_min_image(dx, lx), dy = bl_min_image(dy, ly);
       double r = sqrt(dx * dx + dy * dy);
       if (r >= rmax || r == 0) continue;
       double ex = dx / r, ey = dy / r;

@@ -59,8 +59,6 @@ static int make_histograms(bl_observer *o, velocity *v, double rms_h, double rms
   return 1;
 }
 
-static double min_image(double d, double l) { return d - l * rint(d / l); }
-
 /* The velocity of particle i: instantaneous, or the displacement over the frame. */
 static void velocity_of(const bl_sim *sim, const velocity *v, size_t k, size_t i, double fr,
                         double out[3]) {
@@ -69,8 +67,8 @@ static void velocity_of(const bl_sim *sim, const velocity *v, size_t k, size_t i
     out[0] = p->vx[i], out[1] = p->vy[i], out[2] = p->vz[i];
     return;
   }
-  out[0] = min_image(p->x[i] - v->prev[3 * k], sim->cfg.lx) / fr;
-  out[1] = min_image(p->y[i] - v->prev[3 * k + 1], sim->cfg.ly) / fr;
+  out[0] = bl_min_image(p->x[i] - v->prev[3 * k], sim->cfg.lx) / fr;
+  out[1] = bl_min_image(p->y[i] - v->prev[3 * k + 1], sim->cfg.ly) / fr;
   out[2] = (p->z[i] - v->prev[3 * k + 2]) / fr;
 }
 

@@ -56,8 +56,8 @@ bl_status bl_particle_check_free(bl_sim *sim, const double r[3], double radius) 
   double lx = sim->cfg.lx, ly = sim->cfg.ly;
   for (size_t j = 0; j < p->n; j++) {
     double dx = r[0] - p->x[j], dy = r[1] - p->y[j], dz = r[2] - p->z[j];
-    if (lx > 0) dx -= lx * rint(dx / lx);
-    if (ly > 0) dy -= ly * rint(dy / ly);
+    if (lx > 0) dx = bl_min_image(dx, lx);
+    if (ly > 0) dy = bl_min_image(dy, ly);
     double s = radius + p->radius[j];
     if (dx * dx + dy * dy + dz * dz < s * s * (1 - 1e-9))
       return bl_fail(sim, BL_EOVERLAP,

@@ -4,6 +4,7 @@
 
 #include "bilayer.h"
 #include <gsl/gsl_rng.h>
+#include <math.h>
 
 #define BL_NAME_MAX 32
 #define BL_ERR_MAX 256
@@ -102,6 +103,9 @@ struct bl_sim {
   bl_guards guards;
   char err[BL_ERR_MAX];
 };
+
+/* The minimum image of a separation d in a periodic length l. */
+static inline double bl_min_image(double d, double l) { return d - l * rint(d / l); }
 
 /* error buffer */
 bl_status bl_fail(bl_sim *sim, bl_status st, const char *fmt, ...)
