@@ -16,13 +16,16 @@ print(string.format("mixing: %d heavy + %d light, Gamma %.2f -> %.2f over %g s a
                     heavy:count(), light:count(), g0, g1, time, f))
 settle = math.min(settle, time / 2)
 bilayer.default_output(sim, "mixing")
-sim:observe("mixing", {species = heavy, partner = light, interval = 0.01})
+local mixing = sim:observe("mixing", {species = heavy, partner = light, interval = 0.01})
 sim:run{time = settle}
 plate:ramp{gamma = g1, time = time - settle}
-local function line()
+local function line() -- the mixing observer's latest sample
+  local r = mixing:result()
+  local k = #r.time
   print(string.format("  t = %6.2f s  Gamma = %.3f  <z> heavy %.3f mm, light %.3f mm  mixing %.3f",
-                      sim.time, plate.gamma_now, bilayer.mean_height(sim, heavy) * 1e3,
-                      bilayer.mean_height(sim, light) * 1e3, bilayer.mixing(sim, heavy, light)))
+                      r.time[k], plate.gamma_now, r.height_bottom[k] * 1e3, r.height_top[k] * 1e3,
+                      r.mixing[k]))
 end
+sim:run{steps = 1}
 line()
 sim:run{time = time - settle, interval = math.min(every, time - settle), callback = line}

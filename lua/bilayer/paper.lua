@@ -47,32 +47,3 @@ function bilayer.mean_height(sim, species)
   for i = 1, #z do sum = sum + z[i] end
   return #z > 0 and sum / #z or 0
 end
-
---- Mixing order parameter: the fraction of `light` centres below the mean height of `heavy`
---- plus one radius (PHYSICS.md section 3).
-function bilayer.mixing(sim, heavy, light)
-  local level = bilayer.mean_height(sim, heavy) + heavy.radius
-  local _, _, z = sim:state(light)
-  local below = 0
-  for i = 1, #z do if z[i] < level then below = below + 1 end end
-  return #z > 0 and below / #z or 0
-end
-
---- Running moments of horizontal velocity components (vx and vy pooled) of a species:
---- returns add(sim) and a summary() giving n, <v^2>, flatness F = <v^4>/<v^2>^2, T = M<v^2>.
---- A stand-in until the velocity observer: it keeps sums only.
-function bilayer.horizontal_moments(species)
-  local n, s2, s4 = 0, 0, 0
-  local function add(sim)
-    local _, _, _, vx, vy = sim:state(species)
-    for i = 1, #vx do
-      local a, b = vx[i] * vx[i], vy[i] * vy[i]
-      s2, s4, n = s2 + a + b, s4 + a * a + b * b, n + 2
-    end
-  end
-  local function summary()
-    local m2, m4 = s2 / n, s4 / n
-    return {n = n, v2 = m2, flatness = m4 / (m2 * m2), temperature = species.mass * m2}
-  end
-  return add, summary
-end
