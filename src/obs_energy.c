@@ -19,31 +19,23 @@ enum { T, KIN, ROT, POT, EL, TOT, NCOL };
 static const char *const names[NCOL] = {"time",     "kinetic", "rotational",
                                         "potential", "elastic", "total"};
 
-static bl_status init(bl_observer *o, bl_sim *sim) {
-  o->state = calloc(NCOL, sizeof(bl_series));
-  return o->state ? BL_OK : bl_fail(sim, BL_ENOMEM, "out of memory");
-}
+static bl_status init(bl_observer *o, bl_sim *sim) { return bl_columns_init(o, sim, NCOL); }
 
 static void sample(bl_observer *o, bl_sim *sim) {
-  bl_series *s = o->state;
   bl_energy e;
   bl_sim_energy(sim, o->opts.species, &e);
   double row[NCOL] = {sim->time, e.kinetic, e.rotational, e.potential, e.elastic,
                       e.kinetic + e.rotational + e.potential + e.elastic};
-  for (int c = 0; c < NCOL; c++) bl_series_push(&s[c], row[c]);
+  bl_columns_push(o, row, NCOL);
 }
 
 static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   (void)sim;
-  bl_series *s = o->state;
-  for (int c = 0; c < NCOL; c++) bl_result_series(r, names[c], &s[c]);
+  bl_columns_result(o, names, NCOL, r);
   bl_result_attr(r, "units", "J; potential is m g z of the mobile particles");
 }
 
-static void release(bl_observer *o) {
-  bl_series *s = o->state;
-  for (int c = 0; s && c < NCOL; c++) bl_series_free(&s[c]);
-}
+static void release(bl_observer *o) { bl_columns_free(o, NCOL); }
 
 const bl_observer_type bl_obs_energy = {
     .name = "energy",

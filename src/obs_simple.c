@@ -12,8 +12,7 @@ static bl_status mixing_init(bl_observer *o, bl_sim *sim) {
   if (o->opts.species < 0 || o->opts.partner < 0 || o->opts.species == o->opts.partner)
     return bl_fail(sim, BL_EINVAL,
                    "observer 'mixing' needs species= (the bottom layer) and partner= (the top)");
-  o->state = calloc(M_N, sizeof(bl_series));
-  return o->state ? BL_OK : bl_fail(sim, BL_ENOMEM, "out of memory");
+  return bl_columns_init(o, sim, M_N);
 }
 
 static double mean_height(const bl_sim *sim, int s) {
@@ -31,26 +30,16 @@ static void mixing_sample(bl_observer *o, bl_sim *sim) {
   for (size_t i = 0; i < sim->p.n; i++)
     if (sim->p.species[i] == t) below += sim->p.z[i] < level, n++;
   double row[M_N] = {sim->time, n ? below / n : 0, hb, ht};
-  bl_series *s = o->state;
-  for (int c = 0; c < M_N; c++) bl_series_push(&s[c], row[c]);
-}
-
-static void series_result(bl_observer *o, const char *const *names, int n, bl_result *r) {
-  bl_series *s = o->state;
-  for (int c = 0; c < n; c++) bl_result_series(r, names[c], &s[c]);
+  bl_columns_push(o, row, M_N);
 }
 
 static void mixing_result(bl_observer *o, bl_sim *sim, bl_result *r) {
   (void)sim;
-  series_result(o, mixing_names, M_N, r);
+  bl_columns_result(o, mixing_names, M_N, r);
   bl_result_attr(r, "mixing", "fraction of partner centres below <z_species> + R_species");
 }
 
-static void series_free(bl_observer *o, int n) {
-  bl_series *s = o->state;
-  for (int c = 0; s && c < n; c++) bl_series_free(&s[c]);
-}
-static void mixing_free(bl_observer *o) { series_free(o, M_N); }
+static void mixing_free(bl_observer *o) { bl_columns_free(o, M_N); }
 
 const bl_observer_type bl_obs_mixing = {
     .name = "mixing",

@@ -203,3 +203,23 @@ void bl_block_mean(const bl_series *s, double *mean, double *err) {
   }
   *err = gsl_stats_sd(mb, 1, nb) / sqrt((double)nb);
 }
+
+bl_status bl_columns_init(bl_observer *o, bl_sim *sim, int n) {
+  o->state = calloc((size_t)n, sizeof(bl_series));
+  return o->state ? BL_OK : bl_fail(sim, BL_ENOMEM, "out of memory");
+}
+
+void bl_columns_push(bl_observer *o, const double *row, int n) {
+  bl_series *s = o->state;
+  for (int c = 0; c < n; c++) bl_series_push(&s[c], row[c]);
+}
+
+void bl_columns_result(bl_observer *o, const char *const *names, int n, bl_result *r) {
+  bl_series *s = o->state;
+  for (int c = 0; c < n; c++) bl_result_series(r, names[c], &s[c]);
+}
+
+void bl_columns_free(bl_observer *o, int n) {
+  bl_series *s = o->state;
+  for (int c = 0; s && c < n; c++) bl_series_free(&s[c]);
+}

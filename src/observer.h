@@ -43,6 +43,13 @@ typedef struct {
 int bl_series_push(bl_series *s, double x);
 void bl_series_free(bl_series *s);
 
+/* An observer whose state is n time series (a table of columns): allocate, append a row,
+ * publish under names, free. */
+bl_status bl_columns_init(bl_observer *o, bl_sim *sim, int n);
+void bl_columns_push(bl_observer *o, const double *row, int n);
+void bl_columns_result(bl_observer *o, const char *const *names, int n, bl_result *r);
+void bl_columns_free(bl_observer *o, int n);
+
 /* Result building. */
 void bl_result_array(bl_result *r, const char *name, const double *data, size_t len);
 /* The arrays added from now on belong to a subgroup ("histograms", "events"; NULL: none). */
