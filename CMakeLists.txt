@@ -51,7 +51,7 @@ add_custom_command(OUTPUT ${EMBEDDED}
   VERBATIM DEPENDS ${LUA_LIBRARY} ${CMAKE_SOURCE_DIR}/cmake/embed_lua.cmake)
 
 set(BINDING_SOURCES src/lua_util.c src/lua_sim.c src/lua_run.c src/lua_plate.c
-  src/lua_species.c src/lua_particle.c src/lua_observer.c src/lua_output.c src/lua_bilayer.c
+  src/lua_species.c src/lua_particle.c src/lua_observer.c src/lua_output.c src/lua_bilayer.c src/lua_process.c
   ${EMBEDDED})
 add_library(bilayer_lua STATIC ${BINDING_SOURCES})
 target_link_libraries(bilayer_lua PUBLIC bilayer_engine PkgConfig::LUA)
@@ -65,6 +65,7 @@ add_library(bilayer_module MODULE ${BINDING_SOURCES})
 target_include_directories(bilayer_module PRIVATE src ${LUA_INCLUDE_DIRS})
 target_link_libraries(bilayer_module PRIVATE bilayer_engine)
 set_target_properties(bilayer_module PROPERTIES OUTPUT_NAME bilayer PREFIX "")
+target_compile_definitions(bilayer_module PRIVATE BL_BINARY="${CMAKE_BINARY_DIR}/bilayer")
 
 enable_testing()
 add_subdirectory(tests)

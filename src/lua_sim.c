@@ -368,6 +368,7 @@ int luaopen_bilayer_core(lua_State *L) {
   lparticle_register(L);
   lobserver_register(L);
   luaL_newlib(L, module);
+  lprocess_register(L);
   lua_pushliteral(L, BL_VERSION);
   lua_setfield(L, -2, "version");
   return 1;

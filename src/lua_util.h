@@ -53,6 +53,7 @@ void lplate_register(lua_State *L);
 void lspecies_register(lua_State *L);
 void lparticle_register(lua_State *L);
 void lobserver_register(lua_State *L);
+void lprocess_register(lua_State *L); /* bilayer.spawn, bilayer.wait into the table on top */
 int lplate_push(lua_State *L, int sim_idx);
 int lplate_configure(lua_State *L);
 int lspecies_push(lua_State *L, int sim_idx, int s);

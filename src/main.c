@@ -46,7 +46,7 @@ static void usage(FILE *out) {
           "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
           "       bilayer --help | --version\n"
           "\n"
-          "A bare scenario name that is not a file here is looked up in %s.\n"
+          "A relative scenario name that is not a file here is looked up in %s.\n"
           "name=value pairs set the scenario's parameters, declared in the script with\n"
           "param(\"name\", default); an undeclared name is an error.\n"
           "Exit status: 0 done, 1 error (one line on stderr), 2 usage, 130 interrupted.\n",
@@ -58,9 +58,9 @@ static int file_exists(const char *path) {
   return stat(path, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/* FILE if it exists, else the shipped scenario of that name. */
+/* FILE if it exists, else the shipped scenario of that relative name (paper/coverage.lua). */
 static const char *resolve(const char *name, char *buf, size_t len) {
-  if (file_exists(name) || strchr(name, '/')) return name;
+  if (file_exists(name) || name[0] == '/') return name;
   snprintf(buf, len, "%s/%s", BL_SCENARIO_DIR, name);
   if (file_exists(buf)) return buf;
   return name;

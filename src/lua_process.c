@@ -1,0 +1,78 @@
+/* lua_process.c: bilayer.spawn(args, {log=}) and bilayer.wait(): independent runs of the bilayer
+ * command side by side, so that a sweep's points use every core (lua/bilayer/sweep.lua). A
+ * separate process per point keeps each point's output file, parameters and failure its own. */
+#include "lua_util.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+#ifndef BL_BINARY
+#define BL_BINARY "bilayer"
+#endif
+
+/* The bilayer command: this process when it is the command, else the one built with the module
+ * (stock lua5.4 loading build/bilayer.so). */
+static const char *executable(char *buf, size_t len) {
+  ssize_t n = readlink("/proc/self/exe", buf, len - 1);
+  if (n > 0) {
+    buf[n] = 0;
+    const char *base = strrchr(buf, '/');
+    if (base && !strcmp(base + 1, "bilayer")) return buf;
+  }
+  return BL_BINARY;
+}
+
+/* bilayer.spawn({"scenario", "x.lua", "c=0.2", ...}, {log = "x.log"}): starts the bilayer command
+ * with these arguments (stdout and stderr into log when given) and returns its process id. */
+static int spawn(lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_Integer n = luaL_len(L, 1);
+  luaL_argcheck(L, n > 0 && n < 250, 1, "between 1 and 249 arguments expected");
+  char exe[4096];
+  const char *argv[256];
+  argv[0] = executable(exe, sizeof exe);
+  for (lua_Integer k = 1; k <= n; k++) {
+    lua_geti(L, 1, k);
+    if (!lua_isstring(L, -1)) return luaL_error(L, "bilayer.spawn: argument %d is not a string", (int)k);
+    argv[k] = lua_tostring(L, -1); /* kept alive by the table */
+    lua_pop(L, 1);
+  }
+  argv[n + 1] = NULL;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (lua_istable(L, 2) && lua_getfield(L, 2, "log") == LUA_TSTRING) {
+    const char *log = lua_tostring(L, -1);
+    posix_spawn_file_actions_addopen(&actions, 1, log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  }
+  pid_t pid;
+  int err = posix_spawn(&pid, argv[0], &actions, NULL, (char *const *)argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err) return luaL_error(L, "bilayer.spawn: cannot run %s: %s", argv[0], strerror(err));
+  lua_pushinteger(L, pid);
+  return 1;
+}
+
+/* bilayer.wait(): waits for any child started by bilayer.spawn; returns its pid and exit status
+ * (128 + signal when a signal ended it), or nil when none is left. */
+static int wait_child(lua_State *L) {
+  int status;
+  pid_t pid;
+  do pid = waitpid(-1, &status, 0);
+  while (pid < 0 && errno == EINTR);
+  if (pid < 0) return lua_pushnil(L), 1;
+  lua_pushinteger(L, pid);
+  lua_pushinteger(L, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+  return 2;
+}
+
+void lprocess_register(lua_State *L) {
+  static const luaL_Reg fns[] = {{"spawn", spawn}, {"wait", wait_child}, {NULL, NULL}};
+  luaL_setfuncs(L, fns, 0);
+}
