@@ -35,7 +35,7 @@ add_library(bilayer_engine STATIC
   src/sim.c src/species.c src/particles.c src/cells.c src/contact.c src/integrate.c
   src/plate.c src/lattice.c src/observer.c src/obs_energy.c src/obs_velocity.c
   src/obs_simple.c src/collision_track.c src/obs_collisions.c src/obs_first_collision.c
-  src/obs_trajectory.c src/obs_correlation.c src/h5md.c src/checkpoint.c src/guards.c src/threads.c)
+  src/obs_trajectory.c src/obs_correlation.c src/h5md.c src/checkpoint.c src/state_io.c src/guards.c src/threads.c)
 target_include_directories(bilayer_engine PUBLIC src)
 target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL PkgConfig::HDF5 OpenMP::OpenMP_C m)
 set_target_properties(bilayer_engine PROPERTIES OUTPUT_NAME bilayer)

@@ -226,6 +226,15 @@ bl_guards *bl_sim_guards(bl_sim *sim);
 bl_status bl_sim_checkpoint(bl_sim *sim, const char *path);
 /* A new simulation from a checkpoint (observers and scripted plate motions are not saved). */
 bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen);
+/* The checkpoint's state into sim, which a scenario built again with the same species, particles,
+ * box and dt and the same observers (bilayer resume); observers' accumulators included. */
+bl_status bl_sim_resume(bl_sim *sim, const char *path);
+/* Text saved with every checkpoint (the scenario, its file and parameters, for resuming). */
+bl_status bl_sim_set_meta(bl_sim *sim, const char *key, const char *value);
+/* A checkpoint's saved text for key (malloc'ed, NULL when absent), and its step. */
+char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step);
+/* Moves the clock to a later step without integrating (replaying a scenario up to a checkpoint). */
+void bl_sim_skip_to(bl_sim *sim, uint64_t step);
 
 /* ---- HDF5 output (H5MD 1.1 layout, see docs/output.md) ---- */
 typedef struct bl_output bl_output;
@@ -233,6 +242,10 @@ typedef struct bl_output bl_output;
  * written every `interval` s, observers and buffers flushed every `flush` s of wall time. */
 bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
                          double flush, bl_output **out);
+/* A resumed run's output: the existing file continued, its frames after `step` cut off (a new
+ * file when there is none). */
+bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
+                           double flush, bl_output **out);
 bl_status bl_output_attr(bl_output *o, const char *key, const char *value);
 bl_status bl_output_flush(bl_output *o);
 bl_status bl_output_close(bl_output *o); /* writes the observers' final results */

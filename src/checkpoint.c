@@ -1,8 +1,9 @@
 /* checkpoint.c: the engine's full state to an HDF5 file and back, so that a run continues
  * bit-identically: particles (with the forces of the last step, which velocity Verlet's next
  * half kick uses), the Verlet list with its spring histories and its order (the order of the
- * force sums), the plate's phase and ramp, the RNG state, time and step. Observers and scripted
- * plate motions live in the script and are not saved. With h5md.c, the only users of hdf5.h. */
+ * force sums), the plate's phase and ramp, the RNG state, time and step, the observers'
+ * accumulators (state_io.c), the output's next frame, and what `bilayer resume` needs to run the
+ * scenario again (its text, file and parameters). Scripted plate motions live in the script. */
 #include "sim_internal.h"
 
 #include <hdf5.h>
@@ -10,7 +11,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CHECKPOINT_FORMAT 1
+#define CHECKPOINT_FORMAT 2
+
+int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errlen);
+double bl_output_next_frame(const bl_output *o);
+void bl_output_set_next_frame(bl_output *o, double t);
 
 static int put(hid_t g, const char *name, hid_t type, const void *data, hsize_t n) {
   hsize_t dims = n ? n : 1;
@@ -32,6 +37,32 @@ static int get(hid_t g, const char *name, hid_t type, void *data, hsize_t n) {
   int ok = (hsize_t)len == (n ? n : 1);
   if (ok && n) ok = H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
   H5Sclose(space), H5Dclose(d);
+  return ok;
+}
+
+static void attr_text(hid_t obj, const char *name, const char *value) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, strlen(value) + 1);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  if (a >= 0) H5Awrite(a, type, value), H5Aclose(a);
+  H5Sclose(space), H5Tclose(type);
+}
+
+/* The observers, the output's next frame and the scenario's text and parameters. */
+static int write_run(hid_t f, bl_sim *sim) {
+  hid_t g = H5Gcreate2(f, "observers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  char err[256];
+  int ok = g >= 0 && bl_observers_state(sim, g, 0, err, sizeof err);
+  if (g >= 0) H5Gclose(g);
+  if (!ok) return 0;
+  hid_t r = H5Gcreate2(f, "resume", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (r < 0) return 0;
+  double next = sim->output ? bl_output_next_frame(sim->output) : -1;
+  ok = put(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1);
+  for (int k = 0; k < BL_META_MAX; k++)
+    if (sim->meta_key[k]) attr_text(r, sim->meta_key[k], sim->meta_value[k]);
+  H5Gclose(r);
   return ok;
 }
 
@@ -120,7 +151,7 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
   hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) return bl_fail(sim, BL_EIO, "checkpoint: cannot create '%s'", tmp);
   int ok = write_setup(f, sim) && write_particles(f, &sim->p) &&
-           write_list(f, &sim->nl, sim->p.n);
+           write_list(f, &sim->nl, sim->p.n) && write_run(f, sim);
   ok = H5Fclose(f) >= 0 && ok;
   if (!ok || rename(tmp, path) != 0) {
     remove(tmp);
@@ -260,4 +291,94 @@ bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errle
   sim->forces_valid = 1;
   *out = sim;
   return BL_OK;
+}
+
+/* The checkpointed state into a simulation that a scenario built again (bilayer resume): the
+ * same species, particle count, box and time step; particles, list, plate, RNG, time, step,
+ * the observers' accumulators (the same observers attached again) and the output's next frame. */
+bl_status bl_sim_resume(bl_sim *sim, const char *path) {
+  bl_sim *saved;
+  char err[512];
+  if (bl_sim_restore(path, &saved, err, sizeof err) != BL_OK)
+    return bl_fail(sim, BL_EIO, "resume: %s", err);
+  const char *why = NULL;
+  if (saved->nspecies != sim->nspecies) why = "a different number of species";
+  else if (saved->p.n != sim->p.n) why = "a different number of particles";
+  else if (saved->cfg.dt != sim->cfg.dt) why = "a different time step";
+  else if (saved->cfg.lx != sim->cfg.lx || saved->cfg.ly != sim->cfg.ly) why = "a different box";
+  for (int s = 0; !why && s < sim->nspecies; s++)
+    if (strcmp(saved->species[s].name, sim->species[s].name) ||
+        saved->species[s].mass != sim->species[s].mass ||
+        saved->species[s].radius != sim->species[s].radius)
+      why = "different species";
+  if (why) {
+    bl_sim_free(saved);
+    return bl_fail(sim, BL_EINVAL, "resume: the scenario built %s than the checkpoint '%s' holds "
+                                   "(other parameters?)", why, path);
+  }
+  bl_particles tp = sim->p;
+  sim->p = saved->p, saved->p = tp;
+  bl_nlist tn = sim->nl;
+  sim->nl = saved->nl, saved->nl = tn;
+  memcpy(sim->laws, saved->laws, (size_t)sim->laws_dim * sim->laws_dim * sizeof *sim->laws);
+  bl_motion_fn custom = sim->plate.custom;
+  void *user = sim->plate.custom_user;
+  sim->plate = saved->plate;
+  sim->plate.custom = custom, sim->plate.custom_user = user;
+  gsl_rng_memcpy(sim->rng, saved->rng);
+  sim->time = saved->time, sim->step = saved->step;
+  bl_sim_free(saved);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t g = f >= 0 ? H5Gopen2(f, "observers", H5P_DEFAULT) : -1;
+  hid_t r = f >= 0 ? H5Gopen2(f, "resume", H5P_DEFAULT) : -1;
+  int ok = g >= 0 && bl_observers_state(sim, g, 1, err, sizeof err);
+  double next = -1;
+  if (ok && r >= 0 && get(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1) && sim->output &&
+      next >= 0)
+    bl_output_set_next_frame(sim->output, next);
+  if (r >= 0) H5Gclose(r);
+  if (g >= 0) H5Gclose(g);
+  if (f >= 0) H5Fclose(f);
+  if (!ok) return bl_fail(sim, BL_EINVAL, "resume: %s", g < 0 ? "no observers in the checkpoint" : err);
+  if (bl_laws_check(sim) != BL_OK || bl_particles_runs(&sim->p) != BL_OK ||
+      bl_threads_prepare(sim) != BL_OK)
+    return BL_EINVAL;
+  sim->forces_valid = 1;
+  return BL_OK;
+}
+
+bl_status bl_sim_set_meta(bl_sim *sim, const char *key, const char *value) {
+  int k = 0;
+  while (k < BL_META_MAX && sim->meta_key[k] && strcmp(sim->meta_key[k], key)) k++;
+  if (k == BL_META_MAX) return bl_fail(sim, BL_EINVAL, "too many metadata keys");
+  char *v = strdup(value);
+  char *name = sim->meta_key[k] ? sim->meta_key[k] : strdup(key);
+  if (!v || !name) return free(v), bl_fail(sim, BL_ENOMEM, "out of memory");
+  free(sim->meta_value[k]);
+  sim->meta_key[k] = name, sim->meta_value[k] = v;
+  return BL_OK;
+}
+
+char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return NULL;
+  char *out = NULL;
+  hid_t sg = H5Gopen2(f, "simulation", H5P_DEFAULT);
+  if (step && sg >= 0 && !get(sg, "step", H5T_NATIVE_ULLONG, step, 1)) *step = 0;
+  if (sg >= 0) H5Gclose(sg);
+  hid_t r = H5Gopen2(f, "resume", H5P_DEFAULT);
+  if (r >= 0 && H5Aexists(r, key) > 0) {
+    hid_t a = H5Aopen(r, key, H5P_DEFAULT);
+    hid_t type = H5Aget_type(a);
+    size_t n = H5Tget_size(type);
+    out = calloc(n + 1, 1);
+    hid_t mem = H5Tcopy(H5T_C_S1);
+    H5Tset_size(mem, n);
+    if (out && H5Aread(a, mem, out) < 0) free(out), out = NULL;
+    H5Tclose(mem), H5Tclose(type), H5Aclose(a);
+  }
+  if (r >= 0) H5Gclose(r);
+  H5Fclose(f);
+  return out;
 }

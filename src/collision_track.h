@@ -31,5 +31,7 @@ bl_status bl_tracker_init(bl_tracker *t, bl_sim *sim, int species);
 void bl_tracker_event(bl_tracker *t, bl_sim *sim, const bl_event *ev, bl_collision_fn fn,
                       void *ctx);
 void bl_tracker_free(bl_tracker *t);
+/* The open contacts, for checkpoints (state_io.c). */
+void bl_io_tracker(bl_state_io *io, const char *name, bl_tracker *t);
 
 #endif

@@ -195,7 +195,86 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   return BL_OK;
 }
 
+/* Frames of one time series group beyond `step` are cut off; returns the frames kept. */
+static hsize_t cut_frames(hid_t g, uint64_t step) {
+  hid_t d = H5Dopen2(g, "step", H5P_DEFAULT);
+  if (d < 0) return 0;
+  hid_t sp = H5Dget_space(d);
+  hssize_t n = H5Sget_simple_extent_npoints(sp);
+  H5Sclose(sp);
+  long long *steps = malloc((size_t)(n > 0 ? n : 1) * sizeof *steps);
+  hsize_t keep = 0;
+  if (steps && n > 0 && H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps) >= 0)
+    while (keep < (hsize_t)n && steps[keep] <= (long long)step) keep++;
+  free(steps);
+  H5Dclose(d);
+  static const char *const names[3] = {"step", "time", "value"};
+  for (int k = 0; k < 3; k++) {
+    hid_t ds = H5Dopen2(g, names[k], H5P_DEFAULT);
+    if (ds < 0) continue;
+    hid_t fs = H5Dget_space(ds);
+    hsize_t dims[3] = {0, 0, 0};
+    H5Sget_simple_extent_dims(fs, dims, NULL);
+    dims[0] = keep;
+    H5Dset_extent(ds, dims);
+    H5Sclose(fs), H5Dclose(ds);
+  }
+  return keep;
+}
+
+bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
+                           double flush, bl_output **out) {
+  *out = NULL;
+  FILE *probe = fopen(path, "r");
+  if (!probe) return bl_output_open(sim, path, 0, interval, flush, out);
+  fclose(probe);
+  if (sim->output) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
+  if (!(interval > 0) || !(flush > 0))
+    return bl_fail(sim, BL_EINVAL, "output: interval and flush must be positive");
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  bl_output *o = calloc(1, sizeof *o);
+  if (!o) return bl_fail(sim, BL_ENOMEM, "out of memory");
+  o->sim = sim;
+  snprintf(o->path, sizeof o->path, "%s", path);
+  o->file = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+  o->nsp = sim->nspecies;
+  o->sp = calloc((size_t)o->nsp + 1, sizeof *o->sp);
+  o->buf = malloc(3 * (sim->p.n + 1) * sizeof *o->buf);
+  hid_t parts = o->file >= 0 ? H5Gopen2(o->file, "particles", H5P_DEFAULT) : -1;
+  int ok = parts >= 0 && o->sp && o->buf;
+  for (int s = 0; ok && s < o->nsp; s++) {
+    size_t n = 0;
+    for (size_t i = 0; i < sim->p.n; i++) n += sim->p.species[i] == s;
+    hid_t g = H5Gopen2(parts, sim->species[s].name, H5P_DEFAULT);
+    if (g < 0) { ok = 0; break; }
+    hsize_t frames = 0;
+    static const char *const groups[3] = {"position", "velocity", "spin"};
+    for (int q = 0; q < 3; q++) {
+      hid_t tg = H5Gopen2(g, groups[q], H5P_DEFAULT);
+      if (tg < 0) { ok = 0; continue; }
+      frames = cut_frames(tg, step);
+      H5Gclose(tg);
+    }
+    o->sp[s] = (species_out){g, n, frames};
+  }
+  if (parts >= 0) H5Gclose(parts);
+  if (!ok) {
+    for (int s = 0; o->sp && s < o->nsp; s++) if (o->sp[s].group > 0) H5Gclose(o->sp[s].group);
+    if (o->file >= 0) H5Fclose(o->file);
+    free(o->buf), free(o->sp), free(o);
+    return bl_fail(sim, BL_EIO, "output: cannot continue '%s' (not this run's output?)", path);
+  }
+  o->interval = interval, o->flush = flush, o->next_frame = sim->time;
+  o->last_flush_wall = wall();
+  now_iso(o->started, sizeof o->started);
+  sim->output = o;
+  *out = o;
+  return BL_OK;
+}
+
 bl_output *bl_sim_output(const bl_sim *sim) { return sim->output; }
+double bl_output_next_frame(const bl_output *o) { return o->next_frame; }
+void bl_output_set_next_frame(bl_output *o, double t) { o->next_frame = t; }
 
 bl_status bl_output_attr(bl_output *o, const char *key, const char *value) {
   hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);

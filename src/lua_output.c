@@ -5,9 +5,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-/* The scenario's text, for provenance; empty when run interactively. */
-static void push_scenario_text(lua_State *L) {
+/* The scenario's text, for provenance; empty when run interactively. The text that ran (set by
+ * the command, also when resuming) when there is one, else the file's. */
+void lprovenance_scenario(lua_State *L) {
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  if (lua_getfield(L, -1, "_script_text") == LUA_TSTRING) {
+    lua_remove(L, -2);
+    return;
+  }
+  lua_pop(L, 1);
   lua_getfield(L, -1, "_script");
   const char *path = lua_tostring(L, -1);
   luaL_Buffer b;
@@ -25,7 +31,7 @@ static void push_scenario_text(lua_State *L) {
 }
 
 /* "name=value" lines of the command-line parameters. */
-static void push_params(lua_State *L) {
+void lprovenance_params(lua_State *L) {
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   lua_getfield(L, -1, "_params");
   luaL_Buffer b;
@@ -43,6 +49,17 @@ static void push_params(lua_State *L) {
   lua_pop(L, 1);
 }
 
+/* bilayer resume: the checkpoint's step while the script is replayed up to it (1), else 0. */
+int lresume_pending(lua_State *L, uint64_t *step) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_getfield(L, -1, "_resume");
+  lua_getfield(L, -2, "_resume_step");
+  int pending = lua_isstring(L, -2);
+  *step = pending ? (uint64_t)lua_tointeger(L, -1) : 0;
+  lua_pop(L, 3);
+  return pending;
+}
+
 int lsim_output(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
@@ -53,12 +70,15 @@ int lsim_output(lua_State *L) {
   const char *file = lua_tostring(L, -1);
   double interval = opt_number(L, 2, "interval", 0.01), flush = opt_number(L, 2, "flush", 10);
   bl_output *out;
-  if (bl_output_open(sim, file, opt_boolean(L, 2, "overwrite", 0), interval, flush, &out) !=
-      BL_OK)
-    return lsim_fail(L, sim);
-  push_scenario_text(L);
+  uint64_t resume_step;
+  bl_status st = lresume_pending(L, &resume_step)
+                     ? bl_output_reopen(sim, file, resume_step, interval, flush, &out)
+                     : bl_output_open(sim, file, opt_boolean(L, 2, "overwrite", 0), interval,
+                                      flush, &out);
+  if (st != BL_OK) return lsim_fail(L, sim);
+  lprovenance_scenario(L);
   bl_output_attr(out, "scenario", lua_tostring(L, -1));
-  push_params(L);
+  lprovenance_params(L);
   bl_output_attr(out, "command_line_parameters", lua_tostring(L, -1));
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   lua_getfield(L, -1, "_script");

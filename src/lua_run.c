@@ -103,12 +103,33 @@ int lsim_run(lua_State *L) {
     ck_every = steps_of(L, sim, opt_number(L, t, "interval", 60), "checkpoint interval");
     if (ck_every < 1) ck_every = 1;
   }
+  uint64_t done = 0;
+  /* bilayer resume: runs that ended before the checkpoint are skipped (the clock moves on), the
+   * run during which it was written restores it and goes on from there */
+  uint64_t resume_step;
+  if (lresume_pending(L, &resume_step)) {
+    uint64_t start = bl_sim_step(sim);
+    if (resume_step < start) return luaL_error(L, "resume: the checkpoint is older than this run");
+    if (start + total < resume_step) {
+      bl_sim_skip_to(sim, start + total);
+      lua_pushinteger(L, (lua_Integer)total);
+      return 1;
+    }
+    lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+    lua_getfield(L, -1, "_resume");
+    bl_sim_skip_to(sim, resume_step);
+    if (bl_sim_resume(sim, lua_tostring(L, -1)) != BL_OK) return lsim_fail(L, sim);
+    fprintf(stderr, "bilayer: resumed at t = %.6g s (step %llu) from %s\n", bl_sim_time(sim),
+            (unsigned long long)bl_sim_step(sim), lua_tostring(L, -1));
+    lua_pushnil(L), lua_setfield(L, -3, "_resume");
+    lua_pop(L, 2);
+    done = resume_step - start;
+  }
   progress pr = {isatty(2) && opt_boolean(L, 2, "progress", 1), wall_now(), 0,
-                 bl_sim_step(sim), total};
+                 bl_sim_step(sim) - done, total};
   s->L = L;
   s->motion_err[0] = 0;
   bl_interrupt_clear();
-  uint64_t done = 0;
   while (done < total) {
     uint64_t chunk = total - done;
     if (every && chunk > every - done % every) chunk = every - done % every;
@@ -124,7 +145,8 @@ int lsim_run(lua_State *L) {
         char msg[512];
         snprintf(msg, sizeof msg, "%s", bl_sim_error(sim));
         if (bl_sim_checkpoint(sim, ck_file) == BL_OK)
-          return luaL_error(L, "%s; state saved to %s (bilayer.restore)", msg, ck_file);
+          return luaL_error(L, "%s; state saved to %s (continue with: bilayer resume %s)", msg,
+                            ck_file, ck_file);
         return luaL_error(L, "%s; saving %s failed: %s", msg, ck_file, bl_sim_error(sim));
       }
       if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0])

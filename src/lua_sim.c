@@ -66,6 +66,15 @@ static int sim_new(lua_State *L) {
   lua_Integer threads = opt_integer(L, 1, "threads", 1);
   if (bl_sim_set_threads(s->sim, threads < 1 || threads > 256 ? -1 : (int)threads) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", bl_sim_error(s->sim));
+  /* what `bilayer resume` needs, saved with every checkpoint of this simulation */
+  lprovenance_scenario(L);
+  bl_sim_set_meta(s->sim, "scenario", lua_tostring(L, -1));
+  lprovenance_params(L);
+  bl_sim_set_meta(s->sim, "parameters", lua_tostring(L, -1));
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_getfield(L, -1, "_script");
+  bl_sim_set_meta(s->sim, "scenario_file", lua_isstring(L, -1) ? lua_tostring(L, -1) : "");
+  lua_pop(L, 4);
   return 1;
 }
 

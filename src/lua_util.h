@@ -53,6 +53,11 @@ void lplate_register(lua_State *L);
 void lspecies_register(lua_State *L);
 void lparticle_register(lua_State *L);
 void lobserver_register(lua_State *L);
+/* Provenance pushed as strings: the scenario's text, its "name=value" parameter lines. */
+void lprovenance_scenario(lua_State *L);
+void lprovenance_params(lua_State *L);
+/* bilayer resume: 1 (and the checkpoint's step) while the script is replayed up to it. */
+int lresume_pending(lua_State *L, uint64_t *step);
 void lprocess_register(lua_State *L); /* bilayer.spawn, bilayer.wait into the table on top */
 int lplate_push(lua_State *L, int sim_idx);
 int lplate_configure(lua_State *L);

@@ -42,6 +42,7 @@ static void usage(FILE *out) {
   fprintf(out,
           "usage: bilayer scenario FILE.lua [name=value ...]   run a scenario\n"
           "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
+          "       bilayer resume CHECKPOINT.h5 [name=value ...]   continue a checkpointed run\n"
           "       bilayer export FILE.h5 [OUT.dump]              LAMMPS text dump (OVITO)\n"
           "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
           "       bilayer --help | --version\n"
@@ -128,8 +129,35 @@ static int open_state(lua_State *L) {
   return 1;
 }
 
-static int run_file(lua_State *L, const char *path) {
-  if (luaL_loadfilex(L, path, "t") != LUA_OK) { /* text only: bytecode can crash Lua */
+/* A whole file as a malloc'ed string (NULL if unreadable). */
+static char *read_text(const char *path, size_t *len) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  size_t cap = 1 << 16, n = 0, k;
+  char *text = malloc(cap);
+  while (text && (k = fread(text + n, 1, cap - n - 1, f)) > 0) {
+    n += k;
+    if (n + 1 == cap) {
+      char *more = realloc(text, cap *= 2);
+      if (!more) free(text);
+      text = more;
+    }
+  }
+  fclose(f);
+  if (text) text[n] = 0, *len = n;
+  return text;
+}
+
+/* Runs a scenario's text, named `path` in messages; the text is kept as the provenance that
+ * outputs and checkpoints store (bilayer resume runs it again). */
+static int run_text(lua_State *L, const char *text, size_t len, const char *path) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_pushlstring(L, text, len);
+  lua_setfield(L, -2, "_script_text");
+  lua_pop(L, 1);
+  char chunk[1100];
+  snprintf(chunk, sizeof chunk, "@%s", path);
+  if (luaL_loadbufferx(L, text, len, chunk, "t") != LUA_OK) { /* text only: bytecode can crash Lua */
     const char *msg = lua_tostring(L, -1);
     int named = strstr(msg, path) != NULL; /* syntax errors already say file:line */
     fprintf(stderr, "bilayer: %s%s%s\n", named ? "" : path, named ? "" : ": ", msg);
@@ -141,6 +169,15 @@ static int run_file(lua_State *L, const char *path) {
   lua_getfield(L, -1, "check_params");
   lua_remove(L, -2);
   return pcall_report(L, 0, 0) == LUA_OK;
+}
+
+static int run_file(lua_State *L, const char *path) {
+  size_t len = 0;
+  char *text = read_text(path, &len);
+  if (!text) return fprintf(stderr, "bilayer: cannot read '%s'\n", path), 0;
+  int ok = run_text(L, text, len, path);
+  free(text);
+  return ok;
 }
 
 static int exit_status(int ok) {
@@ -200,13 +237,75 @@ static int export_command(int argc, char **argv) {
   return EXIT_SUCCESS;
 }
 
+static void install_signals(void) {
+  struct sigaction sa = {0};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
+/* bilayer resume CHECKPOINT.h5 [name=value ...]: the checkpointed scenario runs again with its
+ * parameters (those given here override them); its runs before the checkpoint are skipped, and
+ * the one during which it was written restores the state and continues (lua_run.c). */
+static int resume_command(lua_State *L, int argc, char **argv) {
+  if (argc < 3) return fprintf(stderr, "usage: bilayer resume CHECKPOINT.h5 [name=value ...]\n"), EXIT_USAGE;
+  const char *ck = argv[2];
+  unsigned long long step = 0;
+  char *text = bl_checkpoint_meta(ck, "scenario", &step);
+  char *file = bl_checkpoint_meta(ck, "scenario_file", NULL);
+  char *params = bl_checkpoint_meta(ck, "parameters", NULL);
+  int status = EXIT_ERROR;
+  char **args = NULL;
+  if (!text || !*text) {
+    fprintf(stderr, "bilayer: resume: '%s' is not a checkpoint with a scenario in it (written by "
+                    "`bilayer scenario`, format 2)\n", ck);
+    goto done;
+  }
+  int n = 0;
+  args = calloc((size_t)argc + strlen(params ? params : "") / 2 + 2, sizeof *args);
+  if (!args) goto done;
+  for (char *save = NULL, *line = params ? strtok_r(params, "\n", &save) : NULL; line;
+       line = strtok_r(NULL, "\n", &save))
+    args[n++] = line;
+  for (int k = 3; k < argc; k++) args[n++] = argv[k]; /* later ones win */
+  if (!set_params(L, n, args, file && *file ? file : ck)) { status = EXIT_USAGE; goto done; }
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_pushstring(L, ck);
+  lua_setfield(L, -2, "_resume");
+  lua_pushinteger(L, (lua_Integer)step);
+  lua_setfield(L, -2, "_resume_step");
+  lua_pop(L, 1);
+  fprintf(stderr, "bilayer: resuming %s from %s (step %llu)\n", file && *file ? file : "?", ck, step);
+  int ok = run_text(L, text, strlen(text), file && *file ? file : ck);
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  if (ok && lua_getfield(L, -1, "_resume") != LUA_TNIL) {
+    fprintf(stderr, "bilayer: resume: the scenario ended before reaching step %llu of the "
+                    "checkpoint (other parameters?)\n", step);
+    ok = 0;
+  }
+  status = exit_status(ok);
+done:
+  free(args), free(text), free(file), free(params);
+  return status;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) return usage(stderr), EXIT_USAGE;
   if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) return usage(stdout), 0;
   if (!strcmp(argv[1], "--version")) return printf("bilayer %s\n", BL_VERSION), 0;
   if (!strcmp(argv[1], "export")) return export_command(argc, argv);
   if (!strcmp(argv[1], "plot")) return bl_plot_command(argc, argv);
-  int interactive = !strcmp(argv[1], "-i");
+  int interactive = !strcmp(argv[1], "-i"), resuming = !strcmp(argv[1], "resume");
+  if (resuming) {
+    install_signals();
+    lua_State *L = luaL_newstate();
+    if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;
+    running = L;
+    if (!open_state(L)) return lua_close(L), EXIT_ERROR;
+    int status = resume_command(L, argc, argv);
+    lua_close(L);
+    return status;
+  }
   if (!interactive && strcmp(argv[1], "scenario"))
     return fprintf(stderr, "bilayer: unknown command '%s' (try --help)\n", argv[1]), EXIT_USAGE;
   const char *script = NULL;
@@ -218,10 +317,7 @@ int main(int argc, char **argv) {
   if (script && !file_exists(script))
     return fprintf(stderr, "bilayer: cannot open scenario '%s': no such file here or in %s\n",
                    argv[2], BL_SCENARIO_DIR), EXIT_ERROR;
-  struct sigaction sa = {0};
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  install_signals();
   lua_State *L = luaL_newstate();
   if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;
   running = interactive ? NULL : L; /* at the prompt, Ctrl-C only stops sim:run */

@@ -98,10 +98,21 @@ static void release(bl_observer *o) {
   free(c->run), free(c->seen);
 }
 
+static void state(bl_observer *o, bl_state_io *io) {
+  collisions *c = o->state;
+  bl_io_tracker(io, "track", &c->track);
+  bl_io_series_n(io, "log", c->log, L_N);
+  bl_io_doubles(io, "counts", c->counts, 64 + 1);
+  bl_io_doubles(io, "between", c->between, MAX_RUN);
+  bl_io_doubles(io, "t_first", &c->t_first, 1);
+  bl_io_bytes(io, "run", c->run, c->track.n * sizeof *c->run);
+  bl_io_bytes(io, "seen", c->seen, c->track.n);
+}
+
 const bl_observer_type bl_obs_collisions = {
     .name = "collisions",
     .doc = "collisions of species= by partner: counts, rates, other-species collisions between "
            "same-species ones, event log with v and v*",
     .needs_events = 1,
-    .init = init, .event = event, .result = result, .free = release,
+    .init = init, .event = event, .result = result, .free = release, .state = state,
 };

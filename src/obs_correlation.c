@@ -94,9 +94,20 @@ static void release(bl_observer *o) {
   free(c->out);
 }
 
+static void state(bl_observer *o, bl_state_io *io) {
+  correlation *c = o->state;
+  bl_io_doubles(io, "n", c->n, c->nb);
+  bl_io_doubles(io, "spar", c->spar, c->nb);
+  bl_io_doubles(io, "sperp", c->sperp, c->nb);
+  bl_io_doubles(io, "qpar", c->qpar, c->nb);
+  bl_io_doubles(io, "qperp", c->qperp, c->nb);
+  bl_io_doubles(io, "v2", &c->v2, 1);
+  bl_io_doubles(io, "nv", &c->nv, 1);
+}
+
 const bl_observer_type bl_obs_correlation = {
     .name = "correlation",
     .doc = "C_par(r), C_perp(r) of species= in the xy plane, in units of <vx^2>",
     .default_interval = 0.01,
-    .init = init, .sample = sample, .result = result, .free = release,
+    .init = init, .sample = sample, .result = result, .free = release, .state = state,
 };

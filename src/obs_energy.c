@@ -37,8 +37,10 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
 
 static void release(bl_observer *o) { bl_columns_free(o, NCOL); }
 
+static void state(bl_observer *o, bl_state_io *io) { bl_columns_state(o, io, NCOL); }
+
 const bl_observer_type bl_obs_energy = {
     .name = "energy",
     .doc = "kinetic, rotational, potential (m g z) and elastic (contact springs) energy, J",
-    .init = init, .sample = sample, .result = result, .free = release,
+    .init = init, .sample = sample, .result = result, .free = release, .state = state,
 };

@@ -169,11 +169,19 @@ static void release(bl_observer *o) {
   free(f->out);
 }
 
+static void state(bl_observer *o, bl_state_io *io) {
+  first_collision *f = o->state;
+  bl_io_tracker(io, "track", &f->track);
+  bl_io_series_n(io, "z", f->z, NK);
+  bl_io_doubles(io, "t2", f->t2, 2);
+  bl_io_doubles(io, "nt", &f->nt, 1);
+}
+
 const bl_observer_type bl_obs_first_collision = {
     .name = "first_collision",
     .doc = "P(z), z = v . v* at collisions of species= with itself and with partner=, "
            "horizontal and 3D, with the predicted exponential tail",
     .needs_events = 1,
     .default_interval = 1.3e-3,
-    .init = init, .sample = sample, .event = event, .result = result, .free = release,
+    .init = init, .sample = sample, .event = event, .result = result, .free = release, .state = state,
 };

@@ -41,12 +41,15 @@ static void mixing_result(bl_observer *o, bl_sim *sim, bl_result *r) {
 
 static void mixing_free(bl_observer *o) { bl_columns_free(o, M_N); }
 
+static void mixing_state(bl_observer *o, bl_state_io *io) { bl_columns_state(o, io, M_N); }
+
 const bl_observer_type bl_obs_mixing = {
     .name = "mixing",
     .doc = "mixing order parameter (top-layer fraction below the bottom layer's mean height + "
            "R) and both mean heights (species= bottom, partner= top)",
     .default_interval = 0.01,
     .init = mixing_init, .sample = mixing_sample, .result = mixing_result, .free = mixing_free,
+    .state = mixing_state,
 };
 
 /* ---- snapshot: the latest state of the observed particles ---- */
@@ -89,12 +92,20 @@ static void snapshot_free(bl_observer *o) {
   for (int c = 0; s && c < P_N; c++) bl_series_free(&s->col[c]);
 }
 
+static void snapshot_state(bl_observer *o, bl_state_io *io) {
+  snapshot *s = o->state;
+  bl_io_series_n(io, "column", s->col, P_N);
+  double tf[2] = {s->time, s->frames};
+  bl_io_doubles(io, "time_frames", tf, 2);
+  if (bl_io_loading(io)) s->time = tf[0], s->frames = tf[1];
+}
+
 const bl_observer_type bl_obs_snapshot = {
     .name = "snapshot",
     .doc = "the full state (positions, velocities, spins) of every particle at the last sample",
     .default_interval = 0.01,
     .init = snapshot_init, .sample = snapshot_sample, .result = snapshot_result,
-    .free = snapshot_free,
+    .free = snapshot_free, .state = snapshot_state,
 };
 
 /* ---- function: calls a callback ---- */

@@ -75,9 +75,15 @@ static void release(bl_observer *o) {
   free(t->followed);
 }
 
+static void state(bl_observer *o, bl_state_io *io) {
+  trajectory *t = o->state;
+  bl_io_series_n(io, "path", t->path, NT);
+  bl_io_series_n(io, "mark", t->mark, NC);
+}
+
 const bl_observer_type bl_obs_trajectory = {
     .name = "trajectory",
     .doc = "positions of particles= at an interval, with their collision points by partner",
     .needs_events = 1,
-    .init = init, .sample = sample, .event = event, .result = result, .free = release,
+    .init = init, .sample = sample, .event = event, .result = result, .free = release, .state = state,
 };

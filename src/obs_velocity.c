@@ -191,10 +191,28 @@ static void release(bl_observer *o) {
   free(v->out);
 }
 
+static void state(bl_observer *o, bl_state_io *io) {
+  velocity *v = o->state;
+  bl_io_series_n(io, "series", v->s, NS);
+  bl_io_histogram(io, "hh", &v->hh, (size_t)o->opts.nbins);
+  bl_io_histogram(io, "hz", &v->hz, (size_t)o->opts.nbins);
+  double counts[6] = {v->under_h, v->over_h, v->under_z, v->over_z, v->count_h, v->count_z};
+  bl_io_doubles(io, "counts", counts, 6);
+  if (bl_io_loading(io)) {
+    v->under_h = counts[0], v->over_h = counts[1], v->under_z = counts[2];
+    v->over_z = counts[3], v->count_h = counts[4], v->count_z = counts[5];
+  }
+  bl_io_rstat(io, "rstat", v->rstat);
+  bl_io_buffer(io, "prev", (void **)&v->prev, 3 * o->sim->p.n * sizeof *v->prev);
+  double frame[2] = {v->in_frame, v->frame_start};
+  bl_io_doubles(io, "frame", frame, 2);
+  if (bl_io_loading(io)) v->in_frame = (int)frame[0], v->frame_start = frame[1];
+}
+
 const bl_observer_type bl_obs_velocity = {
     .name = "velocity",
     .doc = "velocity histograms in units of v0 with the Gaussian, flatness F per component "
            "with block errors, granular temperature series (species=, frame= for a camera)",
     .default_interval = 1.3e-3,
-    .init = init, .sample = sample, .result = result, .free = release,
+    .init = init, .sample = sample, .result = result, .free = release, .state = state,
 };

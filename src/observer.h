@@ -5,6 +5,8 @@
 
 #include "sim_internal.h"
 
+#include <gsl/gsl_histogram.h>
+#include <gsl/gsl_rstat.h>
 #include <stdlib.h>
 
 /* A contact that started or ended this step; j == BL_NONE: with the plate. */
@@ -13,6 +15,8 @@ typedef struct bl_event_s {
   int start;
   size_t i, j;
 } bl_event;
+
+typedef struct bl_state_io bl_state_io;
 
 typedef struct {
   const char *name, *doc;
@@ -23,6 +27,8 @@ typedef struct {
   void (*event)(bl_observer *o, bl_sim *sim, const bl_event *ev); /* after the step */
   void (*result)(bl_observer *o, bl_sim *sim, bl_result *r);
   void (*free)(bl_observer *o);
+  /* Lists the accumulators for checkpoints (state_io.c); NULL: nothing accumulates. */
+  void (*state)(bl_observer *o, bl_state_io *io);
 } bl_observer_type;
 
 struct bl_observer {
@@ -49,6 +55,19 @@ bl_status bl_columns_init(bl_observer *o, bl_sim *sim, int n);
 void bl_columns_push(bl_observer *o, const double *row, int n);
 void bl_columns_result(bl_observer *o, const char *const *names, int n, bl_result *r);
 void bl_columns_free(bl_observer *o, int n);
+
+/* Checkpointing an observer's accumulators (state_io.c): each call stores the field, or, when
+ * loading, fills it. Series are resized; buffers and histograms made on first use allocated. */
+int bl_io_loading(const bl_state_io *io);
+void bl_io_doubles(bl_state_io *io, const char *name, double *v, size_t n);
+void bl_io_bytes(bl_state_io *io, const char *name, void *p, size_t n);
+void bl_io_series(bl_state_io *io, const char *name, bl_series *s);
+void bl_io_series_n(bl_state_io *io, const char *prefix, bl_series *s, int n);
+void bl_io_buffer(bl_state_io *io, const char *name, void **p, size_t bytes);
+void bl_io_histogram(bl_state_io *io, const char *name, gsl_histogram **h, size_t nbins);
+void bl_io_rstat(bl_state_io *io, const char *name, gsl_rstat_workspace *w);
+/* The columns of a bl_columns observer. */
+void bl_columns_state(bl_observer *o, bl_state_io *io, int n);
 
 /* Result building. */
 void bl_result_array(bl_result *r, const char *name, const double *data, size_t len);

@@ -69,7 +69,14 @@ void bl_sim_free(bl_sim *sim) {
   free(sim->species);
   free(sim->laws);
   free(sim->tbuf);
+  for (int k = 0; k < BL_META_MAX; k++) free(sim->meta_key[k]), free(sim->meta_value[k]);
   free(sim);
+}
+
+void bl_sim_skip_to(bl_sim *sim, uint64_t step) {
+  if (step <= sim->step) return;
+  sim->step = step;
+  sim->time = (double)sim->step * sim->cfg.dt;
 }
 
 double bl_sim_time(const bl_sim *sim) { return sim->time; }

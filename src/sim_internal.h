@@ -75,6 +75,8 @@ typedef struct {
 
 struct bl_observer;
 
+#define BL_META_MAX 8
+
 struct bl_sim {
   bl_config cfg;
   double time;
@@ -101,6 +103,7 @@ struct bl_sim {
   size_t nevents, events_cap;
   struct bl_output *output;
   bl_guards guards;
+  char *meta_key[BL_META_MAX], *meta_value[BL_META_MAX]; /* saved in checkpoints (resume) */
   char err[BL_ERR_MAX];
 };
 
