@@ -278,7 +278,7 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   fprintf(stderr, "bilayer: resuming %s from %s (step %llu)\n", file && *file ? file : "?", ck, step);
   int ok = run_text(L, text, strlen(text), file && *file ? file : ck);
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
-  if (ok && lua_getfield(L, -1, "_resume") != LUA_TNIL) {
+  if (lua_getfield(L, -1, "_resume") != LUA_TNIL) {
     fprintf(stderr, "bilayer: resume: the scenario ended before reaching step %llu of the "
                     "checkpoint (other parameters?)\n", step);
     ok = 0;

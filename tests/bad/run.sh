@@ -1,6 +1,7 @@
 #!/bin/sh
 # run.sh BILAYER DIR: runs every case of DIR/expected.txt and checks the exit status and that
-# stderr is one line containing the expected text.
+# stderr is one line containing the expected text. A case named CMD is a bare command line (its
+# arguments after `bilayer`); any other runs `bilayer scenario DIR/cases/FILE ARGS`.
 bilayer=$1 dir=$2 fails=0 count=0
 cd "$(mktemp -d)" || exit 1 # cases that write files write them here
 while IFS='|' read -r file args status text; do
@@ -10,7 +11,11 @@ while IFS='|' read -r file args status text; do
   limit=""
   case "$args" in TIMEOUT=*) limit="timeout --preserve-status -s INT ${args#TIMEOUT=}"; args="" ;; esac
   # shellcheck disable=SC2086
-  err=$($limit "$bilayer" scenario "$dir/cases/$file" $args 2>&1 >/dev/null)
+  if [ "$file" = CMD ]; then
+    err=$(cd "$dir/cases" && $limit "$bilayer" $args 2>&1 >/dev/null)
+  else
+    err=$($limit "$bilayer" scenario "$dir/cases/$file" $args 2>&1 >/dev/null)
+  fi
   got=$?
   count=$((count + 1))
   lines=$(printf '%s\n' "$err" | wc -l)
