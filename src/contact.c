@@ -66,14 +66,6 @@ static inline double edge_correction(const bl_law *law, double vn, double inside
   return law->gamma_n * vn * u + 0.5 * law->kn * fabs(vn) * dt * u * u;
 }
 
-static inline vec3 at(const double *x, const double *y, const double *z, size_t i) {
-  return v3(x[i], y[i], z[i]);
-}
-
-static inline void accumulate(double *x, double *y, double *z, size_t i, vec3 f) {
-  x[i] += f.x, y[i] += f.y, z[i] += f.z;
-}
-
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
  * otherwise alias everything and force reloads. */
@@ -174,8 +166,8 @@ static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
 void bl_pair_forces(bl_sim *sim, int t, int nt) {
   bl_particles *p = &sim->p;
   const size_t n = p->n;
-  if (nt <= 1) {
-    pair_range(sim, 0, n, p->fx, p->fy, p->fz, p->tx, p->ty, p->tz);
+  if (nt <= 1 || n == 0) { /* (no particles: no thread buffers either) */
+    if (t == 0) pair_range(sim, 0, n, p->fx, p->fy, p->fz, p->tx, p->ty, p->tz);
     return;
   }
   double *b = sim->tbuf + (size_t)t * 6 * n;
@@ -191,7 +183,7 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
 
 /* Adds the threads' buffers to the forces, thread t summing its share of the particles. */
 void bl_pair_reduce(bl_sim *sim, int t, int nt) {
-  if (nt <= 1) return;
+  if (nt <= 1 || sim->p.n == 0) return;
   bl_particles *p = &sim->p;
   const size_t n = p->n;
   size_t lo, hi;

@@ -126,7 +126,11 @@ void push_vec3(lua_State *L, const double v[3]) {
 
 int check_species(lua_State *L, int idx, bl_sim *sim, int allow_plate) {
   lhandle *h = luaL_testudata(L, idx, BL_SPECIES_MT);
-  if (h) return (int)h->index;
+  if (h) { /* a handle of another simulation (or of a closed one) names nothing here */
+    if (h->owner->sim != sim || (int)h->index >= bl_species_count(sim))
+      return luaL_argerror(L, idx, "species of another simulation");
+    return (int)h->index;
+  }
   if (lua_type(L, idx) != LUA_TSTRING)
     return luaL_argerror(L, idx, lua_pushfstring(L, "species expected, got %s",
                                                  luaL_typename(L, idx)));

@@ -50,8 +50,10 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
   bl_guards_default(&sim->guards);
   if (sim->cfg.skin == 0) sim->cfg.skin = 0.5e-3; /* see docs/benchmarks.md */
   sim->rng = gsl_rng_alloc(gsl_rng_mt19937);
-  if (!sim->rng) {
-    free(sim);
+  /* the particle arrays exist from the start, so that a scene without particles (it may run)
+   * never hands NULL to memcpy */
+  if (!sim->rng || bl_particles_reserve(&sim->p, 16) != BL_OK) {
+    bl_sim_free(sim);
     return snprintf(err, errlen, "out of memory"), BL_ENOMEM;
   }
   gsl_rng_set(sim->rng, cfg->seed);
