@@ -10,6 +10,10 @@ foreach(t ${PHYSICS})
   set_tests_properties(physics.${name} PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
 endforeach()
 
+# the stress suite's short version (tests/stress/run_full.sh runs it all: docs/stability.md)
+add_test(NAME stress.short COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress.lua short=true)
+set_tests_properties(stress.short PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+
 add_test(NAME scenarios.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_short.sh $<TARGET_FILE:bilayer> ${CMAKE_SOURCE_DIR})
 add_test(NAME bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 if(NOT BILAYER_SANITIZE) # stock lua5.4 cannot load an AddressSanitizer-instrumented module

@@ -9,13 +9,15 @@ M.types = {
   {"heavy", "plate", 0.7}, {"light", "plate", 0.7},
 }
 
---- A scene with the baseline species and one contact law; no gravity, a fixed plate.
-function M.scene(a, b, law, dt, gravity)
+--- A scene with the baseline species (or masses = {heavy=, light=}) and one contact law; no
+--- gravity, a fixed plate.
+function M.scene(a, b, law, dt, gravity, masses)
   local P = bilayer.paper
+  masses = masses or {heavy = P.heavy_mass, light = P.light_mass}
   local sim = bilayer.new{box = {0.05, 0.05}, dt = dt, gravity = gravity or 0, seed = 1}
   local sp = {
-    heavy = sim:species{name = "heavy", mass = P.heavy_mass, radius = P.radius},
-    light = sim:species{name = "light", mass = P.light_mass, radius = P.radius},
+    heavy = sim:species{name = "heavy", mass = masses.heavy, radius = P.radius},
+    light = sim:species{name = "light", mass = masses.light, radius = P.radius},
   }
   -- every pair needs a law; the ones not under test are irrelevant but must exist
   for _, x in ipairs{"heavy", "light"} do
@@ -29,8 +31,8 @@ end
 local function crossing(t0, o0, t1, o1) return t0 + (t1 - t0) * (0 - o0) / (o1 - o0) end
 
 --- Runs a head-on collision of a with b at closing speed v; returns e, t_c.
-function M.head_on(a, b, law, dt, v)
-  local sim = M.scene(a, b, law, dt)
+function M.head_on(a, b, law, dt, v, masses)
+  local sim = M.scene(a, b, law, dt, 0, masses)
   local R, gap = bilayer.paper.radius, 2e-5
   local overlap, vrel
   if b == "plate" then
