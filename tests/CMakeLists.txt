@@ -10,6 +10,10 @@ foreach(t ${PHYSICS})
   set_tests_properties(physics.${name} PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
 endforeach()
 
+# the baseline's light-layer F and T_g pinned to the long run of docs/reproduction.md
+add_test(NAME regression.baseline_light COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/regression/baseline_pin.lua)
+set_tests_properties(regression.baseline_light PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+
 # the stress suite's short version (tests/stress/run_full.sh runs it all: docs/stability.md)
 add_test(NAME stress.short COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress.lua short=true)
 set_tests_properties(stress.short PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")

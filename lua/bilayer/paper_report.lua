@@ -106,7 +106,7 @@ function bilayer.sweep_figures(prefix, xlabel, curves, x, extra)
   script[#script + 1] = "set ylabel 'flatness F = <v^4>/<v^2>^2 of vx, vy (light layer)'"
   script[#script + 1] = "plot " .. table.concat(plots_f, ", ") .. ", 3 w l dt 2 lc rgb 'black' t 'Gaussian'"
   script[#script + 1] = "set output '" .. prefix .. "_temperature.png'"
-  script[#script + 1] = "set ylabel 'granular temperature T_g of the light layer (J)'"
+  script[#script + 1] = "set format y '%.2g'\nset ylabel 'granular temperature T_g of the light layer (J)'"
   script[#script + 1] = "plot " .. table.concat(plots_t, ", ")
   bilayer.gnuplot(table.concat(script, "\n") .. "\n")
   print("wrote " .. prefix .. "_flatness.png, " .. prefix .. "_temperature.png")

@@ -85,7 +85,7 @@ if first.summary then
   plots[#plots + 1] = "exp(-x*x/2)/sqrt(2*pi) w l dt 2 lc rgb 'black' t 'Gaussian'"
   script[#script + 1] = "plot " .. table.concat(plots, ", ")
   script[#script + 1] = "unset logscale y\nset autoscale\nset output '" .. o.figures ..
-                        "/transient.png'\nset xlabel 't (s)'\nset ylabel 'T_g of the light layer (J)'"
+                        "/transient.png'\nset format y '%.2g'\nset xlabel 't (s)'\nset ylabel 'T_g of the light layer (J)'"
   local rows = {}
   local z = s.light_from_zero
   for i = 1, #z.time do rows[i] = {z.time[i], z.temperature[i]} end

@@ -18,6 +18,16 @@ for f in "$src"/scenarios/*.lua; do
     fails=$((fails + 1))
   fi
 done
+# every scenario of scenarios/paper in its short version (paper/all.lua short=true), each
+# leaving its markdown table and figures
+if out=$("$bilayer" scenario paper/all.lua short=true dir=paper figures=paper_figures 2>&1) &&
+   [ "$(grep -c '| ok |' paper_figures/rebuild.md)" = 11 ] && [ -s paper_figures/fig2_distributions.png ] &&
+   [ -s paper_figures/coverage_flatness.png ] && [ -s paper_figures/mixing_onset.png ] &&
+   grep -q '| 0.10 |' paper_figures/coverage.md; then
+  echo "ok    paper/all.lua short=true: 10 scenarios, $(ls paper_figures/*.png | wc -l) figures"
+else
+  echo "FAIL  paper/all.lua short=true: $(printf '%s' "$out" | tail -5)"; fails=$((fails + 1))
+fi
 # the interactive prompt reads statements and expressions, and keeps going after an error
 out=$(printf 'x = 6 * 7\nx\nerror("oops")\nsim = bilayer.new{dt = 1e-5}\nsim.dt\n' | "$bilayer" -i 2>&1)
 if printf '%s' "$out" | grep -q '^.*42' && printf '%s' "$out" | grep -q 'oops' &&
