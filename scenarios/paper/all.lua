@@ -15,7 +15,7 @@ local short_args = {
   restitution = {"time=0.2", "transient=0.1", "values=0.5,0.7"},
   coverage = {"time=0.2", "transient=0.1", "values=0.1,0.3"},
   mass_ratio = {"time=0.2", "transient=0.1", "values=0.25,1", "coverages=0.2"},
-  glued = {"time=0.2", "transient=0.1"},
+  glued = {"time=0.2", "transient=0.1", "checks=false"},
   frequency = {"time=0.2", "transient=0.1", "values=50,90"},
   friction = {"time=0.2", "transient=0.1", "values=0,1"},
   mixing = {"ramp=0.1", "hold0=0.05", "hold1=0.05", "hold2=0.05", "high=3"},
