@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -49,6 +50,21 @@ static uint64_t steps_of(lua_State *L, bl_sim *sim, double t, const char *what) 
   double n = floor(t / bl_sim_dt(sim) + 0.5);
   if (n > 1e15) luaL_error(L, "sim:run: %s = %f s is too many steps", what, t);
   return (uint64_t)n;
+}
+
+/* Where an interrupted run without checkpoint= saves its state: SCENARIO.ck.h5 in the current
+ * folder (bilayer.ck.h5 at the prompt). */
+static const char *default_checkpoint(lua_State *L, char *buf, size_t len) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_getfield(L, -1, "_script");
+  const char *script = lua_tostring(L, -1);
+  const char *base = script && *script ? script : "bilayer";
+  if (strrchr(base, '/')) base = strrchr(base, '/') + 1;
+  size_t n = strlen(base);
+  if (n > 4 && !strcmp(base + n - 4, ".lua")) n -= 4;
+  snprintf(buf, len, "%.*s.ck.h5", (int)n, base);
+  lua_pop(L, 2);
+  return buf;
 }
 
 /* Runs the callback; returns 0 when it asked to stop (returned false). */
@@ -141,6 +157,8 @@ int lsim_run(lua_State *L) {
     if (st != BL_OK) {
       progress_draw(&pr, sim, done, 1);
       if (st == BL_INTERRUPTED) lua_sethook(L, NULL, 0, 0); /* the host's stop hook is moot */
+      char default_ck[1100];
+      if (st == BL_INTERRUPTED && !ck_file) ck_file = default_checkpoint(L, default_ck, sizeof default_ck);
       if (st == BL_INTERRUPTED && ck_file) { /* stopped between steps: save, then say so */
         char msg[512];
         snprintf(msg, sizeof msg, "%s", bl_sim_error(sim));

@@ -15,4 +15,4 @@ bilayer.sweep_figures(o.figures .. "/coverage", "coverage c of the light layer",
                       {{title = "bilayer, Gamma = 2, f = 50 Hz", results = results}}, x,
                       "set object 1 rect from graph 0, first 2.95 to graph 1, first 3.05 " ..
                       "fc rgb '#dddddd' fs solid 0.5 behind\n" ..
-                      "set label 1 'experiment: |F - 3| <= 0.05' at graph 0.02, first 3.07")
+                      "set label 1 'experiment: |F - 3| <= 0.05' at graph 0.45, first 3.025")
