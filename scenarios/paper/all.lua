@@ -18,7 +18,7 @@ local short_args = {
   glued = {"time=0.2", "transient=0.1", "checks=false"},
   frequency = {"time=0.2", "transient=0.1", "values=50,90"},
   friction = {"time=0.2", "transient=0.1", "values=0,1"},
-  mixing = {"ramp=0.1", "hold0=0.05", "hold1=0.05", "hold2=0.05", "high=3"},
+  mixing = {"ramp=0.1", "hold0=0.05", "hold1=0.05", "hold2=0.05", "high=3", "long_hold=0.1"},
   mixing_onset = {"time=0.1", "gammas=2.2,3", "frequencies=50"},
   finite_size = {"time=0.1", "transient=0.05", "sizes=20,30"},
 }
