@@ -1,13 +1,13 @@
 -- paper/mixing_onset.lua: beyond the paper: the onset of mixing against Gamma and f. Each point
 -- drives the bilayer at a constant Gamma from the start for `time` s; the order parameter is
 -- averaged over the last 0.5 s.
---   bilayer scenario paper/mixing_onset.lua [gammas=2.2,2.4,2.6,2.8,3,3.2] [frequencies=50,70,90]
+--   bilayer scenario paper/mixing_onset.lua [gammas=2.2,2.4,2.6,2.8,3,3.4,3.8,4.2,4.6] [frequencies=50,70,90]
 --     [time=3] [jobs=2] [dir=results/paper] [figures=docs/reproduction]
 local dir = param("dir", "results/paper")
 local figures = param("figures", "docs/reproduction")
 local jobs = param("jobs", 2)
 local time = param("time", 3)
-local gammas = param("gammas", "2.2,2.4,2.6,2.8,3,3.2")
+local gammas = param("gammas", "2.2,2.4,2.6,2.8,3,3.4,3.8,4.2,4.6")
 local frequencies = param("frequencies", "50,70,90")
 local seed = param("seed", 1)
 bilayer.mkdir(figures)
