@@ -175,6 +175,18 @@ for _, f in ipairs(short and {0.2, 0.6} or {0.01, 0.05, 0.1, 0.2, 0.6}) do
   end
 end
 
+-- what the guards stop: a particle thrown at 50 m/s (speed guard, 10 m/s), a non-finite velocity
+for _, case in ipairs{{"speed", 50}, {"non-finite", 0 / 0}} do
+  local sim, heavy, light = bilayer.baseline{nx = 16, ny = 16}
+  sim:guards{checkpoint = "stress_guard.ck.h5"}
+  sim:run{steps = 100}
+  local ok, err = pcall(function() sim:particle(sim.n).velocity = {case[2], 0, 0} end)
+  if ok then ok, err = pcall(sim.run, sim, {steps = 200}) end
+  row("guards", case[1], nil, nil, nil, nil, ok and "ran (not stopped)" or
+      ("stopped: " .. tostring(err):gsub("^.-: ", ""):sub(1, 140)))
+  if short then C.check(not ok, "%s: refused or stopped: %s", case[1], tostring(err)) end
+end
+
 -- a densely packed light layer
 for _, c in ipairs{1} do
   local F, outcome = bilayer_run{c = c}
