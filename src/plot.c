@@ -135,47 +135,74 @@ static void correlation(plotter *p, const char *g, const char *name) {
                  "1:4:5 w e t 'C_perp', 0 t ''\n");
 }
 
-/* Writes the path of the first followed particle, broken where it wraps around the box. */
-static int path_block(plotter *p, const char *g, double *first) {
-  char pp[160], px[160], py[160];
-  snprintf(pp, sizeof pp, "%s/particle", g), snprintf(px, sizeof px, "%s/x", g);
-  snprintf(py, sizeof py, "%s/y", g);
-  double *id = NULL, *x = NULL, *y = NULL;
-  size_t n = bl_h5_read_doubles(p->file, pp, &id);
-  if (bl_h5_read_doubles(p->file, px, &x) < n || bl_h5_read_doubles(p->file, py, &y) < n) n = 0;
-  if (n) {
-    *first = id[0];
-    fprintf(p->gp, "$J << EOD\n");
-    double lx = 0, ly = 0;
-    for (size_t k = 0; k < n; k++) lx = fmax(lx, x[k]), ly = fmax(ly, y[k]);
-    for (size_t k = 0, last = SIZE_MAX; k < n; k++) {
-      if (id[k] != *first) continue;
-      if (last != SIZE_MAX && (fabs(x[k] - x[last]) > lx / 2 || fabs(y[k] - y[last]) > ly / 2))
-        fprintf(p->gp, "\n");
-      fprintf(p->gp, "%.9g %.9g\n", x[k], y[k]);
-      last = k;
-    }
-    fprintf(p->gp, "EOD\n");
-  }
-  free(id), free(x), free(y);
-  return n > 0;
+/* The periodic box's edges, from the first species' box group (0 when absent). */
+static void box_edges(plotter *p, double *lx, double *ly) {
+  char species[4][64], path[160];
+  double *e = NULL;
+  *lx = *ly = 0;
+  if (bl_h5_list(p->file, "/particles", species, 4) <= 0) return;
+  snprintf(path, sizeof path, "/particles/%s/box/edges", species[0]);
+  if (bl_h5_read_doubles(p->file, path, &e) >= 2) *lx = e[0], *ly = e[1];
+  free(e);
 }
 
-/* Fig. 5: a light particle's horizontal path with its collision points by partner. */
+static double nearest_image(double d, double l) { return l > 0 ? d - l * round(d / l) : d; }
+
+/* Fig. 5: a light particle's horizontal path with its collision points by partner, unwrapped
+ * across the periodic edges and drawn in mm from its start (a path crossing an edge would
+ * otherwise span the whole box). */
 static void trajectory(plotter *p, const char *g, const char *name) {
-  static const char *const marks[] = {"mark_particle", "mark_x", "mark_y", "mark_partner"};
-  double first = 0;
-  if (!path_block(p, g, &first)) return;
-  char eg[160];
-  snprintf(eg, sizeof eg, "%s/events", g);
-  int m = block(p, "K", eg, marks, 4);
-  out(p, name, "trajectory of the first followed particle (top view), collision points by "
-               "partner species (1, 2, ...; the plate last)");
-  fprintf(p->gp, "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nplot $J u 1:2 w l "
-                 "lc rgb 'gray40' t 'path'");
-  if (m)
-    fprintf(p->gp, ", $K u ($1==%g?$2:1/0):3:4 w p pt 7 ps 1.2 lc variable t 'collisions'", first);
-  fprintf(p->gp, "\nset size noratio\n");
+  static const char *const cols[] = {"particle", "time", "x", "y"};
+  static const char *const mcols[] = {"mark_particle", "mark_time", "mark_x", "mark_y",
+                                      "mark_partner"};
+  double *c[4] = {0}, *m[5] = {0}, lx, ly;
+  char path[200];
+  size_t n = (size_t)-1, nm = (size_t)-1;
+  for (int k = 0; k < 4; k++) {
+    snprintf(path, sizeof path, "%s/%s", g, cols[k]);
+    size_t len = bl_h5_read_doubles(p->file, path, &c[k]);
+    if (len < n) n = len;
+  }
+  for (int k = 0; k < 5; k++) {
+    snprintf(path, sizeof path, "%s/events/%s", g, mcols[k]);
+    size_t len = bl_h5_read_doubles(p->file, path, &m[k]);
+    if (len < nm) nm = len;
+  }
+  box_edges(p, &lx, &ly);
+  if (n > 0 && n != (size_t)-1) {
+    double first = c[0][0], ux = 0, uy = 0, px = c[2][0], py = c[3][0];
+    double *wx = malloc(n * sizeof *wx), *wy = malloc(n * sizeof *wy);
+    size_t kept = 0;
+    fprintf(p->gp, "$J << EOD\n");
+    for (size_t k = 0; wx && wy && k < n; k++) {
+      if (c[0][k] != first) continue;
+      ux += nearest_image(c[2][k] - px, lx), uy += nearest_image(c[3][k] - py, ly);
+      px = c[2][k], py = c[3][k];
+      c[1][kept] = c[1][k], c[2][kept] = c[2][k], c[3][kept] = c[3][k]; /* this particle only */
+      wx[kept] = ux, wy[kept] = uy, kept++;
+      fprintf(p->gp, "%.6g %.6g\n", 1e3 * ux, 1e3 * uy);
+    }
+    fprintf(p->gp, "EOD\n$K << EOD\n");
+    for (size_t q = 0, k = 0; wx && wy && nm != (size_t)-1 && q < nm; q++) {
+      if (m[0][q] != first) continue;
+      while (k + 1 < kept && c[1][k + 1] <= m[1][q]) k++; /* the path sample at its time */
+      fprintf(p->gp, "%.6g %.6g %g\n", 1e3 * (wx[k] + nearest_image(m[2][q] - c[2][k], lx)),
+              1e3 * (wy[k] + nearest_image(m[3][q] - c[3][k], ly)), m[4][q]); /* 1-based partner */
+    }
+    fprintf(p->gp, "EOD\n");
+    free(wx), free(wy);
+    out(p, name, "path of a followed particle seen from above, from its start, with its collisions");
+    fprintf(p->gp, "set size ratio -1\nset xlabel 'x (mm)'\nset ylabel 'y (mm)'\nplot $J u 1:2 "
+                   "w l lc rgb 'gray40' t 'path'");
+    char species[8][64];
+    int ns = bl_h5_list(p->file, "/particles", species, 8);
+    for (int q = 0; q <= ns; q++) /* partner categories: the species in order, the plate last */
+      fprintf(p->gp, ", $K u ($3==%d?$1:1/0):2 w p pt 7 ps 1.2 t 'collision with %s'", q + 1,
+              q < ns ? species[q] : "the plate");
+    fprintf(p->gp, "\nset size noratio\n");
+  }
+  for (int k = 0; k < 4; k++) free(c[k]);
+  for (int k = 0; k < 5; k++) free(m[k]);
 }
 
 /* Fig. 1: the last frame seen from above. */
