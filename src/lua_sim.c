@@ -29,6 +29,14 @@ static int module_restore(lua_State *L) {
   return 1;
 }
 
+/* sim:restore(path): the checkpoint's state into this simulation, which must hold the same
+ * scene (species, particles, box, dt) and the same observers; their accumulators are loaded. */
+static int sim_restore(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  if (bl_sim_resume(sim, luaL_checkstring(L, 2)) != BL_OK) return lsim_fail(L, sim);
+  return 0;
+}
+
 static int sim_checkpoint(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   if (bl_sim_checkpoint(sim, luaL_checkstring(L, 2)) != BL_OK) return lsim_fail(L, sim);
@@ -347,7 +355,7 @@ static const luaL_Reg methods[] = {
     {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
     {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
     {"output", lsim_output},  {"close", sim_gc},         {"law", sim_law},
-    {"checkpoint", sim_checkpoint}, {"guards", sim_guards},
+    {"checkpoint", sim_checkpoint}, {"restore", sim_restore}, {"guards", sim_guards},
     {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
     {NULL, NULL}};
 

@@ -31,7 +31,23 @@ b:run{steps = 2500}
 C.check(fingerprint(a) == fingerprint(b), "2500 steps after the checkpoint: bit-identical " ..
         "positions, velocities and spins (%d particles, Gamma now %.3f)", a.n, pa.gamma_now)
 C.check(a:particle(3).glued and b:particle(3).glued, "the glued particle is still glued")
+-- sim:restore loads the state, observers included, into a simulation built the same way
+local c, pc = scene()
+local vc = c:observe("velocity", {species = "light", interval = 1e-4})
+c:checkpoint(path)
+c:run{steps = 2500}
+local d = scene()
+local vd = d:observe("velocity", {species = "light", interval = 1e-4})
+d:run{steps = 700} -- elsewhere in its own history: restore replaces it
+d:restore(path)
+d:run{steps = 2500}
+C.check(fingerprint(c) == fingerprint(d) and vc:result().F_h == vd:result().F_h and
+        #vc:result().time == #vd:result().time, "sim:restore: bit-identical state and observer " ..
+        "(%d samples, F = %.4f) 2500 steps on", #vd:result().time, vd:result().F_h)
+local e = bilayer.baseline{nx = 10, ny = 10}
+local ok, err = pcall(e.restore, e, path)
+C.check(not ok and err:find("different number of particles"), "restore into another scene: %s", err)
 os.remove(path)
-local ok, err = pcall(bilayer.restore, "/nonexistent.h5")
+ok, err = pcall(bilayer.restore, "/nonexistent.h5")
 C.check(not ok and err:find("cannot open checkpoint"), "a missing checkpoint: %s", err)
 C.finish()
