@@ -12,7 +12,7 @@ bl_status bl_tracker_init(bl_tracker *t, bl_sim *sim, int species) {
   t->species = species;
   t->n = sim->p.n;
   t->dropped = 0;
-  t->open = malloc(t->n * BL_TRACK_SLOTS * sizeof *t->open);
+  t->open = calloc(t->n * BL_TRACK_SLOTS, sizeof *t->open); /* all bytes defined: checkpointed */
   if (!t->open) return bl_fail(sim, BL_ENOMEM, "out of memory");
   for (size_t k = 0; k < t->n * BL_TRACK_SLOTS; k++) t->open[k].partner = FREE_SLOT;
   return BL_OK;

@@ -75,7 +75,7 @@ static void velocity_of(const bl_sim *sim, const velocity *v, size_t k, size_t i
 /* Frame mode: the first call of a pair stores positions and asks to be called back. */
 static int frame_begin(bl_observer *o, bl_sim *sim, velocity *v) {
   if (o->opts.frame == 0 || v->in_frame) return 0;
-  if (!v->prev) v->prev = malloc(3 * sim->p.n * sizeof *v->prev);
+  if (!v->prev) v->prev = calloc(3 * sim->p.n, sizeof *v->prev); /* defined: checkpointed */
   if (!v->prev) return 1;
   size_t k = 0;
   for (size_t i = 0; i < sim->p.n; i++)

@@ -112,9 +112,25 @@ void bl_io_rstat(bl_state_io *io, const char *name, gsl_rstat_workspace *w) {
   raw(io, key, H5T_NATIVE_DOUBLE, m, 6);
   snprintf(key, sizeof key, "%s.n", name);
   raw(io, key, H5T_NATIVE_ULLONG, &n, 1);
+  /* the median's P^2 workspace field by field (as bytes it would carry its padding) */
+  gsl_rstat_quantile_workspace *q = w->median_workspace_p;
+  double qd[16] = {q->p};
+  memcpy(qd + 1, q->q, sizeof q->q), memcpy(qd + 6, q->np, sizeof q->np);
+  memcpy(qd + 11, q->dnp, sizeof q->dnp);
+  int npos[5];
+  memcpy(npos, q->npos, sizeof npos);
+  unsigned long long qn = q->n;
   snprintf(key, sizeof key, "%s.median", name);
-  raw(io, key, H5T_NATIVE_UCHAR, w->median_workspace_p, sizeof *w->median_workspace_p);
+  raw(io, key, H5T_NATIVE_DOUBLE, qd, 16);
+  snprintf(key, sizeof key, "%s.median_npos", name);
+  raw(io, key, H5T_NATIVE_INT, npos, 5);
+  snprintf(key, sizeof key, "%s.median_n", name);
+  raw(io, key, H5T_NATIVE_ULLONG, &qn, 1);
   if (io->loading && io->ok) {
+    q->p = qd[0];
+    memcpy(q->q, qd + 1, sizeof q->q), memcpy(q->np, qd + 6, sizeof q->np);
+    memcpy(q->dnp, qd + 11, sizeof q->dnp), memcpy(q->npos, npos, sizeof npos);
+    q->n = (size_t)qn;
     w->min = m[0], w->max = m[1], w->mean = m[2], w->M2 = m[3], w->M3 = m[4], w->M4 = m[5];
     w->n = (size_t)n;
   }
