@@ -179,7 +179,14 @@ bl_status bl_nlist_build(bl_sim *sim) {
     if (!resize((void **)&nl->first, p->n + 1, sizeof(size_t))) goto oom;
     nl->first_cap = p->n + 1;
   }
-  nl->ncx = (int)(lx / nl->cutoff), nl->ncy = (int)(ly / nl->cutoff);
+  /* cells at least one interaction range wide, and not more of them than about 4 per particle
+   * (a huge sparse box would otherwise allocate a huge grid; larger cells stay correct) */
+  double fx = lx / nl->cutoff, fy = ly / nl->cutoff, most = 4.0 * (double)p->n + 64;
+  if (fx * fy > most) {
+    double shrink = sqrt(most / (fx * fy));
+    fx *= shrink, fy *= shrink;
+  }
+  nl->ncx = (int)fx, nl->ncy = (int)fy;
   int cells = nl->ncx >= 3 && nl->ncy >= 3;
   if (cells) {
     nl->cw_x = lx / nl->ncx, nl->cw_y = ly / nl->ncy;

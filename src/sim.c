@@ -33,6 +33,9 @@ static bl_status config_check(const bl_config *c, char *err, size_t len) {
     return snprintf(err, len, "seed must be a positive integer (GSL maps 0 to 4357)"), BL_EINVAL;
   if (!(c->lx >= 0 && c->ly >= 0) || !isfinite(c->lx) || !isfinite(c->ly))
     return snprintf(err, len, "box lengths must be positive"), BL_EINVAL;
+  if (c->lx > BL_BOX_MAX || c->ly > BL_BOX_MAX)
+    return snprintf(err, len, "box lengths must be at most %g m (got %g, %g)", BL_BOX_MAX, c->lx,
+                    c->ly), BL_EINVAL;
   if (!(c->skin >= 0) || !isfinite(c->skin))
     return snprintf(err, len, "skin must be >= 0 (got %g)", c->skin), BL_EINVAL;
   return BL_OK;
@@ -95,6 +98,9 @@ void bl_sim_box(const bl_sim *sim, double *lx, double *ly) {
 bl_status bl_sim_set_box(bl_sim *sim, double lx, double ly) {
   if (!(lx > 0 && ly > 0) || !isfinite(lx) || !isfinite(ly))
     return bl_fail(sim, BL_EINVAL, "box lengths must be positive (got %g, %g)", lx, ly);
+  if (lx > BL_BOX_MAX || ly > BL_BOX_MAX)
+    return bl_fail(sim, BL_EINVAL, "box lengths must be at most %g m (got %g, %g)", BL_BOX_MAX,
+                   lx, ly);
   sim->cfg.lx = lx;
   sim->cfg.ly = ly;
   sim->nl.valid = 0;

@@ -76,6 +76,7 @@ typedef struct {
 struct bl_observer;
 
 #define BL_META_MAX 8
+#define BL_BOX_MAX 1e3 /* m: a bound that keeps the cell grid's size finite */
 
 struct bl_sim {
   bl_config cfg;
