@@ -140,7 +140,7 @@ bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, dou
 }
 
 int bl_contact_get(const bl_sim *sim, int a, int b, bl_contact_law *law) {
-  if (!valid_species(sim, a) || !valid_species(sim, b)) return 0;
+  if (!sim->laws || !valid_species(sim, a) || !valid_species(sim, b)) return 0; /* no species yet */
   const bl_law *l = bl_law_at_const(sim, a, b);
   if (!l->set) return 0;
   if (law) *law = (bl_contact_law){l->kn, l->gamma_n, l->kt, l->mu, l->clamp};

@@ -12,6 +12,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 int luaopen_bilayer(lua_State *L);
@@ -109,11 +110,16 @@ size_t bl_script_from_bytes(const uint8_t *data, size_t size, char *out, size_t 
   return len;
 }
 
-/* A long sim:run is stopped as Ctrl-C would stop it: a script may ask for 1e14 steps. */
-static void on_alarm(int sig) {
+/* A long sim:run is stopped as Ctrl-C would stop it: a script may ask for 1e14 steps. The
+ * timer is the process's CPU-time one (SIGVTALRM): libFuzzer keeps SIGALRM for its timeouts. */
+static void on_timer(int sig) {
   (void)sig;
-  bl_interrupt();
-  alarm(1); /* and each later run within a second: sim:run clears the flag when it starts */
+  bl_interrupt(); /* every second: sim:run clears the flag when it starts */
+}
+
+static void set_timer(double first, double every) {
+  struct itimerval t = {{(time_t)every, 0}, {(time_t)first, 0}};
+  setitimer(ITIMER_VIRTUAL, &t, NULL);
 }
 
 static void budget(lua_State *L, lua_Debug *ar) {
@@ -131,12 +137,13 @@ int bl_script_run(const char *script) {
   lua_pop(L, 1);
   lua_sethook(L, budget, LUA_MASKCOUNT, 2000000);
   struct sigaction sa = {0};
-  sa.sa_handler = on_alarm;
-  sigaction(SIGALRM, &sa, NULL);
-  alarm(2);
+  sa.sa_handler = on_timer;
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGVTALRM, &sa, NULL);
+  set_timer(2, 1);
   if (luaL_loadbufferx(L, script, strlen(script), "=fuzz", "t") == LUA_OK)
     lua_pcall(L, 0, 0, 0);
-  alarm(0);
+  set_timer(0, 0);
   lua_close(L);
   return 0;
 }
