@@ -42,19 +42,30 @@ void lresult_push(lua_State *L, const bl_result *r) {
   lua_setfield(L, -2, "attributes");
 }
 
+/* The observer of the handle at idx; an error once its simulation is closed (sim:close frees
+ * the observers, while the handle, and the simulation's userdata it keeps, live on). */
+static bl_observer *check_observer(lua_State *L, int idx) {
+  lobserver *h = luaL_checkudata(L, idx, BL_OBSERVER_MT);
+  lua_getiuservalue(L, idx, 1);
+  lsim *s = luaL_testudata(L, -1, BL_SIM_MT);
+  lua_pop(L, 1);
+  if (!s || !s->sim) luaL_error(L, "observer: the simulation has been closed");
+  return h->obs;
+}
+
 static int observer_result(lua_State *L) {
-  lobserver *h = luaL_checkudata(L, 1, BL_OBSERVER_MT);
+  bl_observer *o = check_observer(L, 1);
   bl_result r;
-  bl_observer_result(h->obs, &r);
+  bl_observer_result(o, &r);
   lresult_push(L, &r);
   return 1;
 }
 
 static int observer_index(lua_State *L) {
-  lobserver *h = luaL_checkudata(L, 1, BL_OBSERVER_MT);
+  luaL_checkudata(L, 1, BL_OBSERVER_MT);
   const char *key = luaL_checkstring(L, 2);
   if (strcmp(key, "result") == 0) lua_pushcfunction(L, observer_result);
-  else if (strcmp(key, "name") == 0) lua_pushstring(L, bl_observer_name(h->obs));
+  else if (strcmp(key, "name") == 0) lua_pushstring(L, bl_observer_name(check_observer(L, 1)));
   else return luaL_error(L, "observer has no field '%s'", key);
   return 1;
 }

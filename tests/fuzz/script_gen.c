@@ -114,11 +114,12 @@ size_t bl_script_from_bytes(const uint8_t *data, size_t size, char *out, size_t 
  * timer is the process's CPU-time one (SIGVTALRM): libFuzzer keeps SIGALRM for its timeouts. */
 static void on_timer(int sig) {
   (void)sig;
-  bl_interrupt(); /* every second: sim:run clears the flag when it starts */
+  bl_interrupt(); /* every 0.25 s of CPU: sim:run clears the flag when it starts */
 }
 
 static void set_timer(double first, double every) {
-  struct itimerval t = {{(time_t)every, 0}, {(time_t)first, 0}};
+  struct itimerval t = {{(time_t)every, (suseconds_t)(1e6 * (every - (time_t)every))},
+                        {(time_t)first, (suseconds_t)(1e6 * (first - (time_t)first))}};
   setitimer(ITIMER_VIRTUAL, &t, NULL);
 }
 
@@ -140,7 +141,7 @@ int bl_script_run(const char *script) {
   sa.sa_handler = on_timer;
   sa.sa_flags = SA_RESTART;
   sigaction(SIGVTALRM, &sa, NULL);
-  set_timer(2, 1);
+  set_timer(0.5, 0.25);
   if (luaL_loadbufferx(L, script, strlen(script), "=fuzz", "t") == LUA_OK)
     lua_pcall(L, 0, 0, 0);
   set_timer(0, 0);
