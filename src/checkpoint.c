@@ -146,6 +146,9 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
     return bl_fail(sim, BL_EINVAL, "checkpoint: nothing has run since the scene changed; "
                                    "run at least one step first");
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  /* the output first: every frame before the checkpoint is then on disk, so a run resumed from
+   * it after a crash has no gap in its frames */
+  if (sim->output && bl_output_flush(sim->output) != BL_OK) return BL_EIO;
   char tmp[1100];
   snprintf(tmp, sizeof tmp, "%s.tmp", path); /* written aside, then renamed: never half a file */
   hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);

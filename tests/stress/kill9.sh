@@ -1,7 +1,8 @@
 #!/bin/sh
 # kill9.sh: SIGKILL a writing run at a random moment, ROUNDS times; after each, the output file
 # must be readable (bilayer export reads every frame) and the run must resume from its last
-# periodic checkpoint (bilayer resume: 100 more steps, the output file continued and readable).
+# periodic checkpoint (bilayer resume: 100 more steps, the output file continued, readable, and
+# holding every frame up to the checkpoint).
 #   tests/stress/kill9.sh [BUILD_DIR]   env: ROUNDS=20
 build=${1:-build}
 bilayer=$(cd "$build" && pwd)/bilayer
@@ -23,8 +24,11 @@ for r in $(seq "$ROUNDS"); do
   pid=$!
   sleep "$(awk -v s="$r" 'BEGIN {srand(s); printf "%.2f", 1 + 3 * rand()}')"
   kill -9 "$pid"; wait "$pid" 2>/dev/null
+  # and no frame before the checkpoint is missing: frames every 0.005 s up to the resumed time
   if "$bilayer" export run.h5 run.dump > /dev/null 2>&1 && frames=$(grep -c TIMESTEP run.dump) &&
-     out=$("$bilayer" resume run.ck.h5 stop=10 2>&1) && "$bilayer" export run.h5 run.dump > /dev/null 2>&1; then
+     out=$("$bilayer" resume run.ck.h5 stop=10 2>&1) && "$bilayer" export run.h5 run.dump > /dev/null 2>&1 &&
+     t=$(echo "$out" | sed -n 's/.*resumed at t = \([0-9.e+-]*\) s.*/\1/p') &&
+     [ "$(grep -c TIMESTEP run.dump)" -ge "$(awk -v t="$t" 'BEGIN {printf "%d", t / 0.005 + 1 - 1e-6}')" ]; then
     echo "ok    round $r: run.h5 readable ($frames frames), $(echo "$out" | grep resumed | sed 's/bilayer: //'), continued to $(grep -c TIMESTEP run.dump) frames"
   else
     echo "FAIL  round $r: $(ls -la run.h5 run.ck.h5 2>&1 | tr '\n' ' ') $out"
