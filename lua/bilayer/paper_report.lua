@@ -111,3 +111,25 @@ function bilayer.sweep_figures(prefix, xlabel, curves, x, extra)
   bilayer.gnuplot(table.concat(script, "\n") .. "\n")
   print("wrote " .. prefix .. "_flatness.png, " .. prefix .. "_temperature.png")
 end
+
+--- PATH: the light layer's horizontal velocity distributions of several points on a log scale
+--- against the unit Gaussian (Fig. 2 style). curves: {{title=, layer=summary.light}...}.
+function bilayer.distributions_figure(path, curves)
+  local script = {"set terminal pngcairo size 900,650 noenhanced", "set grid", "set logscale y",
+                  "set xlabel 'v / v0 (vx, vy pooled; v0 = sqrt(<vx^2>))'",
+                  "set ylabel 'P(v / v0)'", "set xrange [-5:5]", "set yrange [1e-5:1]",
+                  "set output '" .. path .. "'"}
+  local plots = {}
+  for k, c in ipairs(curves) do
+    local rows = {}
+    for i = 1, #c.layer.x_h do
+      if c.layer.p_h[i] > 0 then rows[#rows + 1] = {c.layer.x_h[i], c.layer.p_h[i]} end
+    end
+    script[#script + 1] = bilayer.gnuplot_data("P" .. k, rows)
+    plots[#plots + 1] = string.format("$P%d u 1:2 w l lw 2 t '%s'", k, c.title)
+  end
+  plots[#plots + 1] = "exp(-x*x/2)/sqrt(2*pi) w l dt 2 lc rgb 'magenta' t 'Gaussian'"
+  script[#script + 1] = "plot " .. table.concat(plots, ", ")
+  bilayer.gnuplot(table.concat(script, "\n") .. "\n")
+  print("wrote " .. path)
+end

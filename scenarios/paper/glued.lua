@@ -20,25 +20,12 @@ end
 local results = bilayer.paper_points(o, "glued", points, function(p)
   return label(p):gsub("[ ,=]+", "_") end)
 bilayer.write_text(o.figures .. "/glued.md", bilayer.layers_table(results, "heavy layer", label))
-local script = {"set terminal pngcairo size 900,650 noenhanced", "set grid", "set logscale y",
-                "set xlabel 'v / v0 (vx, vy pooled)'", "set ylabel 'P(v / v0)'",
-                "set xrange [-5:5]", "set yrange [1e-5:1]",
-                "set output '" .. o.figures .. "/glued_distributions.png'"}
-local plots = {}
-for k, r in ipairs(results) do
+local curves = {}
+for _, r in ipairs(results) do
   local s = r.summary
   if s and not r.point.mu and (not r.point.seed or r.point.seed == o.seed) then
-    local rows = {}
-    for i = 1, #s.light.x_h do
-      if s.light.p_h[i] > 0 then rows[#rows + 1] = {s.light.x_h[i], s.light.p_h[i]} end
-    end
-    script[#script + 1] = bilayer.gnuplot_data("P" .. k, rows)
-    plots[#plots + 1] = string.format("$P%d u 1:2 w l lw 2 t 'heavy %s: F = %.3f +- %.3f'", k,
-                                      r.point.glued and "glued" or "free", s.light.F_h,
-                                      s.light.F_h_err)
+    curves[#curves + 1] = {layer = s.light, title = string.format("heavy %s: F = %.3f +- %.3f",
+                           r.point.glued and "glued" or "free", s.light.F_h, s.light.F_h_err)}
   end
 end
-plots[#plots + 1] = "exp(-x*x/2)/sqrt(2*pi) w l dt 2 lc rgb 'magenta' t 'Gaussian'"
-script[#script + 1] = "plot " .. table.concat(plots, ", ")
-bilayer.gnuplot(table.concat(script, "\n") .. "\n")
-print("wrote " .. o.figures .. "/glued_distributions.png")
+bilayer.distributions_figure(o.figures .. "/glued_distributions.png", curves)

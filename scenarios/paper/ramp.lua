@@ -29,24 +29,20 @@ local drive = sim:observe(function(s) gammas[#gammas + 1] = {s.time, plate.gamma
 print(string.format("ramp: %d heavy + %d light, f = %g Hz: Gamma %g (%g s), -> %g over %g s, " ..
                     "hold %g s%s", heavy:count(), light:count(), f, gamma0, hold0, gamma1, ramp,
                     hold1, back and string.format(", back over %g s, hold %g s", ramp, hold2) or ""))
-sim:run{time = hold0}
-if ramp > 0 then
-  plate:ramp{gamma = gamma1, time = ramp}
-  sim:run{time = ramp}
-else
-  plate.gamma = gamma1
-end
-sim:run{time = hold1}
-local t_top = sim.time
-if back then
+-- to Gamma g linearly over `ramp` s (at once when ramp = 0), then `hold` s there
+local function go(g, hold)
   if ramp > 0 then
-    plate:ramp{gamma = gamma0, time = ramp}
+    plate:ramp{gamma = g, time = ramp}
     sim:run{time = ramp}
   else
-    plate.gamma = gamma0
+    plate.gamma = g
   end
-  sim:run{time = hold2}
+  sim:run{time = hold}
 end
+sim:run{time = hold0}
+go(gamma1, hold1)
+local t_top = sim.time
+if back then go(gamma0, hold2) end
 local r = mixing:result()
 local function mean_between(a, b)
   local sum, n = 0, 0

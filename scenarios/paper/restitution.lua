@@ -16,24 +16,11 @@ bilayer.sweep_figures(o.figures .. "/restitution", "restitution e_n (hl, ll, hp,
                       function(p) return p.e end)
 
 -- Fig. 2: P(vx/v0) of the light layer on a log scale against the unit Gaussian
-local script = {"set terminal pngcairo size 900,650 noenhanced", "set grid", "set logscale y",
-                "set xlabel 'v / v0 (vx, vy pooled; v0 = sqrt(<vx^2>))'",
-                "set ylabel 'P(v / v0)'", "set xrange [-5:5]", "set yrange [1e-5:1]",
-                "set output '" .. o.figures .. "/fig2_distributions.png'"}
-local plots = {}
-for k, r in ipairs(results) do
-  local s = r.summary
-  if s then
-    local rows = {}
-    for i = 1, #s.light.x_h do
-      if s.light.p_h[i] > 0 then rows[#rows + 1] = {s.light.x_h[i], s.light.p_h[i]} end
-    end
-    script[#script + 1] = bilayer.gnuplot_data("P" .. k, rows)
-    plots[#plots + 1] = string.format("$P%d u 1:2 w l lw 2 t 'e_n = %.1f (F = %.3f)'", k, r.point.e,
-                                      s.light.F_h)
+local curves = {}
+for _, r in ipairs(results) do
+  if r.summary then
+    curves[#curves + 1] = {layer = r.summary.light, title = string.format("e_n = %.1f (F = %.3f)",
+                           r.point.e, r.summary.light.F_h)}
   end
 end
-plots[#plots + 1] = "exp(-x*x/2)/sqrt(2*pi) w l dt 2 lc rgb 'magenta' t 'Gaussian'"
-script[#script + 1] = "plot " .. table.concat(plots, ", ")
-bilayer.gnuplot(table.concat(script, "\n") .. "\n")
-print("wrote " .. o.figures .. "/fig2_distributions.png")
+bilayer.distributions_figure(o.figures .. "/fig2_distributions.png", curves)
