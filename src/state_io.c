@@ -76,24 +76,27 @@ void bl_io_series_n(bl_state_io *io, const char *prefix, bl_series *s, int n) {
   }
 }
 
-/* A buffer allocated on first use (NULL until then): a flag, then its bytes. */
-void bl_io_buffer(bl_state_io *io, const char *name, void **p, size_t bytes) {
+/* The "made on first use" flag of a lazily allocated field: stored, or read back; returns
+ * whether the field's contents follow. */
+static int present(bl_state_io *io, const char *name, int made) {
   char key[96];
   snprintf(key, sizeof key, "%s.present", name);
-  unsigned char present = *p != NULL;
-  raw(io, key, H5T_NATIVE_UCHAR, &present, 1);
-  if (!io->ok || !present) return;
+  unsigned char flag = made != 0;
+  raw(io, key, H5T_NATIVE_UCHAR, &flag, 1);
+  return io->ok && flag;
+}
+
+/* A buffer allocated on first use (NULL until then): a flag, then its bytes. */
+void bl_io_buffer(bl_state_io *io, const char *name, void **p, size_t bytes) {
+  if (!present(io, name, *p != NULL)) return;
   if (io->loading && !*p && !(*p = malloc(bytes ? bytes : 1))) { io->ok = 0; return; }
   raw(io, name, H5T_NATIVE_UCHAR, *p, bytes);
 }
 
 /* A GSL histogram made at the first sample (NULL before): ranges and bins. */
 void bl_io_histogram(bl_state_io *io, const char *name, gsl_histogram **h, size_t nbins) {
+  if (!present(io, name, *h != NULL)) return;
   char key[96];
-  snprintf(key, sizeof key, "%s.present", name);
-  unsigned char present = *h != NULL;
-  raw(io, key, H5T_NATIVE_UCHAR, &present, 1);
-  if (!io->ok || !present) return;
   if (io->loading && !*h && !(*h = gsl_histogram_alloc(nbins))) { io->ok = 0; return; }
   if ((*h)->n != nbins) { io->ok = 0; return; }
   snprintf(key, sizeof key, "%s.range", name);

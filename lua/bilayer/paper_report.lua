@@ -20,6 +20,15 @@ function bilayer.paper_options(defaults)
   return o
 end
 
+--- The numbers of a comma-separated parameter ("0.1,0.2,0.4"; a single number works too).
+function bilayer.numbers(text)
+  local out = {}
+  for v in tostring(text):gmatch("[^,]+") do
+    out[#out + 1] = tonumber(v) or error("not a number in the list '" .. tostring(text) .. "': " .. v, 2)
+  end
+  return out
+end
+
 local function fmt_value(v, err, digits)
   digits = digits or 3
   if v == nil or v ~= v then return "-" end

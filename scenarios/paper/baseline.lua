@@ -8,7 +8,7 @@
 local o = bilayer.paper_options()
 local seeds = param("seeds", "1,2")
 local points = {}
-for v in tostring(seeds):gmatch("[^,]+") do points[#points + 1] = {full = true, seed = tonumber(v)} end
+for _, v in ipairs(bilayer.numbers(seeds)) do points[#points + 1] = {full = true, seed = v} end
 local results = bilayer.paper_points(o, "baseline", points,
                                      function(p) return string.format("seed%d", p.seed) end)
 local F = bilayer.fmt_value

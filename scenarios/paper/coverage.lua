@@ -5,7 +5,7 @@
 local o = bilayer.paper_options()
 local values = param("values", "0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8")
 local points = {}
-for v in tostring(values):gmatch("[^,]+") do points[#points + 1] = {c = tonumber(v)} end
+for _, v in ipairs(bilayer.numbers(values)) do points[#points + 1] = {c = v} end
 local results = bilayer.paper_points(o, "coverage", points,
                                      function(p) return string.format("c%.2f", p.c) end)
 local x = function(p) return p.c end

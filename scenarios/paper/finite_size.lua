@@ -5,7 +5,7 @@
 local o = bilayer.paper_options{time = 4}
 local sizes = param("sizes", "50,100,158")
 local points = {}
-for v in tostring(sizes):gmatch("[^,]+") do points[#points + 1] = {nx = tonumber(v), ny = tonumber(v)} end
+for _, v in ipairs(bilayer.numbers(sizes)) do points[#points + 1] = {nx = v, ny = v} end
 local results = bilayer.paper_points(o, "finite_size", points,
                                      function(p) return string.format("n%d", p.nx) end)
 bilayer.write_text(o.figures .. "/finite_size.md", bilayer.layers_table(results, "heavy lattice (particles)",

@@ -6,7 +6,7 @@ local o = bilayer.paper_options()
 local values = param("values", "50,60,70,80,90")
 local c = param("c", 0.2)
 local points = {}
-for v in tostring(values):gmatch("[^,]+") do points[#points + 1] = {f = tonumber(v), c = c} end
+for _, v in ipairs(bilayer.numbers(values)) do points[#points + 1] = {f = v, c = c} end
 local results = bilayer.paper_points(o, "frequency", points,
                                      function(p) return string.format("f%g", p.f) end)
 bilayer.write_text(o.figures .. "/frequency.md", bilayer.layers_table(results, "f (Hz)",

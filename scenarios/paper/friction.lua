@@ -5,7 +5,7 @@
 local o = bilayer.paper_options()
 local values = param("values", "0,0.25,0.5,1")
 local points = {}
-for v in tostring(values):gmatch("[^,]+") do points[#points + 1] = {mu = tonumber(v)} end
+for _, v in ipairs(bilayer.numbers(values)) do points[#points + 1] = {mu = v} end
 local results = bilayer.paper_points(o, "friction", points,
                                      function(p) return string.format("mu%.2f", p.mu) end)
 bilayer.write_text(o.figures .. "/friction.md", bilayer.layers_table(results, "mu",

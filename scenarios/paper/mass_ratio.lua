@@ -6,9 +6,9 @@ local o = bilayer.paper_options()
 local values = param("values", "0.1,0.2476,0.5,1")
 local coverages = param("coverages", "0.2,0.4")
 local points, by_c = {}, {}
-for c in tostring(coverages):gmatch("[^,]+") do
-  for v in tostring(values):gmatch("[^,]+") do
-    points[#points + 1] = {c = tonumber(c), mass_ratio = tonumber(v)}
+for _, c in ipairs(bilayer.numbers(coverages)) do
+  for _, v in ipairs(bilayer.numbers(values)) do
+    points[#points + 1] = {c = c, mass_ratio = v}
   end
 end
 local results = bilayer.paper_points(o, "mass_ratio", points, function(p)

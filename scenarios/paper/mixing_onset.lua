@@ -12,11 +12,11 @@ local frequencies = param("frequencies", "50,70,90")
 local seed = param("seed", 1)
 bilayer.mkdir(figures)
 local points, fs = {}, {}
-for f in tostring(frequencies):gmatch("[^,]+") do
-  fs[#fs + 1] = tonumber(f)
-  for g in tostring(gammas):gmatch("[^,]+") do
-    points[#points + 1] = {gamma0 = tonumber(g), gamma1 = tonumber(g), ramp = 0, hold0 = time,
-                           hold1 = 0, back = false, f = tonumber(f), seed = seed}
+for _, f in ipairs(bilayer.numbers(frequencies)) do
+  fs[#fs + 1] = f
+  for _, g in ipairs(bilayer.numbers(gammas)) do
+    points[#points + 1] = {gamma0 = g, gamma1 = g, ramp = 0, hold0 = time,
+                           hold1 = 0, back = false, f = f, seed = seed}
   end
 end
 print(string.format("mixing onset: %d points, %g s each, %d at a time", #points, time, jobs))

@@ -6,7 +6,7 @@
 local o = bilayer.paper_options()
 local values = param("values", "0.4,0.5,0.6,0.7,0.8")
 local points = {}
-for v in tostring(values):gmatch("[^,]+") do points[#points + 1] = {e = tonumber(v)} end
+for _, v in ipairs(bilayer.numbers(values)) do points[#points + 1] = {e = v} end
 local results = bilayer.paper_points(o, "restitution", points,
                                      function(p) return string.format("e%.2f", p.e) end)
 bilayer.write_text(o.figures .. "/restitution.md", bilayer.layers_table(results, "e_n",
