@@ -43,7 +43,7 @@ add_library(bilayer_engine STATIC
   src/sim.c src/species.c src/particles.c src/cells.c src/contact.c src/integrate.c
   src/plate.c src/lattice.c src/observer.c src/obs_energy.c src/obs_velocity.c
   src/obs_simple.c src/collision_track.c src/obs_collisions.c src/obs_first_collision.c
-  src/obs_trajectory.c src/obs_correlation.c src/h5md.c src/checkpoint.c src/state_io.c src/guards.c src/threads.c)
+  src/obs_trajectory.c src/obs_correlation.c src/h5md.c src/checkpoint.c src/state_io.c src/guards.c src/threads.c src/thermo.c)
 target_include_directories(bilayer_engine PUBLIC src)
 target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL PkgConfig::HDF5 OpenMP::OpenMP_C m)
 set_target_properties(bilayer_engine PROPERTIES OUTPUT_NAME bilayer)
@@ -64,7 +64,7 @@ set(BINDING_SOURCES src/lua_util.c src/lua_sim.c src/lua_run.c src/lua_plate.c
 add_library(bilayer_lua STATIC ${BINDING_SOURCES})
 target_link_libraries(bilayer_lua PUBLIC bilayer_engine PkgConfig::LUA)
 
-add_executable(bilayer src/main.c src/plot.c)
+add_executable(bilayer src/main.c src/repl.c src/plot.c)
 target_compile_definitions(bilayer PRIVATE BL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_link_libraries(bilayer PRIVATE bilayer_lua ${READLINE})
 

@@ -65,6 +65,7 @@ int bl_threads_available(void);
 /* Async-signal-safe: asks the running bl_sim_run to stop after the current step. */
 void bl_interrupt(void);
 void bl_interrupt_clear(void);
+int bl_interrupt_pending(void);
 
 /* ---- species ---- */
 bl_status bl_species_add(bl_sim *sim, const char *name, double mass, double radius, int *index);
@@ -154,6 +155,20 @@ typedef struct {
   size_t list_pairs;       /* pairs in the current list */
 } bl_stats;
 void bl_sim_stats(const bl_sim *sim, bl_stats *st);
+
+/* The thermo line of sim:run{thermo=}: energies of the mobile particles (kinetic includes
+ * rotation), per species (the first BL_THERMO_SPECIES) T_g = <m (vx^2 + vy^2) / 2> and the mean
+ * height of the centres, contacts now and list rebuilds so far. */
+#define BL_THERMO_SPECIES 8
+typedef struct {
+  double time, kinetic, elastic;
+  int nspecies;
+  size_t count[BL_THERMO_SPECIES];
+  double temperature[BL_THERMO_SPECIES], height[BL_THERMO_SPECIES];
+  size_t contacts, plate_contacts;
+  uint64_t rebuilds;
+} bl_thermo;
+void bl_sim_thermo(bl_sim *sim, bl_thermo *t);
 
 /* ---- observers ---- */
 typedef struct bl_observer bl_observer;

@@ -61,7 +61,8 @@ int lresume_pending(lua_State *L, uint64_t *step) {
 }
 
 int lsim_output(lua_State *L) {
-  bl_sim *sim = lsim_sim(L, 1);
+  lsim *ls = lsim_check(L, 1);
+  bl_sim *sim = ls->sim;
   luaL_checktype(L, 2, LUA_TTABLE);
   static const char *const keys[] = {"file", "interval", "flush", "overwrite", NULL};
   opt_only(L, 2, "sim:output", keys);
@@ -76,6 +77,7 @@ int lsim_output(lua_State *L) {
                      : bl_output_open(sim, file, opt_boolean(L, 2, "overwrite", 0), interval,
                                       flush, &out);
   if (st != BL_OK) return lsim_fail(L, sim);
+  snprintf(ls->output_path, sizeof ls->output_path, "%s", file);
   lprovenance_scenario(L);
   bl_output_attr(out, "scenario", lua_tostring(L, -1));
   lprovenance_params(L);

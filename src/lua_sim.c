@@ -317,6 +317,15 @@ static int sim_species_get(lua_State *L) {
   return lspecies_push(L, 1, check_species(L, 2, sim, 0));
 }
 
+/* sim:all_species(): every species, in the order they were made. */
+static int sim_all_species(lua_State *L) {
+  bl_sim *sim = lsim_sim(L, 1);
+  int n = bl_species_count(sim);
+  lua_createtable(L, n, 0);
+  for (int s = 0; s < n; s++) lspecies_push(L, 1, s), lua_rawseti(L, -2, s + 1);
+  return 1;
+}
+
 static int sim_index(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   const char *key = luaL_checkstring(L, 2);
@@ -356,7 +365,8 @@ static const luaL_Reg methods[] = {
     {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
     {"output", lsim_output},  {"close", sim_gc},         {"law", sim_law},
     {"checkpoint", sim_checkpoint}, {"restore", sim_restore}, {"guards", sim_guards},
-    {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
+    {"stats", sim_stats},     {"get_species", sim_species_get},
+    {"all_species", sim_all_species}, {"plate", lplate_configure},
     {NULL, NULL}};
 
 static const luaL_Reg meta[] = {{"__index", sim_index}, {"__gc", sim_gc}, {"__close", sim_gc},

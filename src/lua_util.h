@@ -21,6 +21,7 @@ typedef struct {
   char motion_err[256];
   double ramp_time;   /* seconds over which plate changes act; < 0: one plate period */
   unsigned long warnings_seen; /* guard warnings already reported */
+  char output_path[1024];      /* sim:output's file ("" without one): names the checkpoint */
 } lsim;
 
 /* A handle to something inside a simulation: the sim userdata is its user value. */

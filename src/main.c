@@ -1,13 +1,11 @@
-/* main.c: the bilayer command: scenario runner, interactive prompt, help. Modelled on lua.c:
- * everything runs under lua_pcall, and SIGINT only sets the engine's interrupt flag. */
+/* main.c: the bilayer command: scenario runner, resume, export, help (the prompt is repl.c).
+ * Modelled on lua.c: everything runs under lua_pcall, and SIGINT only sets the engine's
+ * interrupt flag and a hook that stops Lua code at its next instruction. */
 #include "bilayer.h"
+#include "cli.h"
 #include "lua_util.h"
 
-int bl_plot_command(int argc, char **argv);
-
 #include <lualib.h>
-#include <readline/history.h>
-#include <readline/readline.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,19 +18,30 @@ int bl_plot_command(int argc, char **argv);
 
 enum { EXIT_ERROR = 1, EXIT_USAGE = 2, EXIT_INTERRUPTED = 130 };
 
-static volatile sig_atomic_t got_signal;
+volatile sig_atomic_t cli_signal, cli_reading;
+static volatile sig_atomic_t got_signal; /* as cli_signal, but never cleared: the exit status */
 static lua_State *running; /* for the signal handler, as lua.c's globalL */
 
-/* Raised at the next Lua instruction after a signal: stops scripts stuck in Lua code (a
- * callback that never returns), as the engine's flag stops sim:run. */
+/* Raised at the next Lua instruction after a signal: stops code stuck in Lua (a loop at the
+ * prompt, a callback that never returns), as the engine's flag stops sim:run. The message names
+ * the line it stopped at. */
 static void stop_hook(lua_State *L, lua_Debug *ar) {
-  (void)ar;
   lua_sethook(L, NULL, 0, 0);
-  luaL_error(L, "interrupted by signal %d", (int)got_signal);
+  const char *name = cli_signal == SIGTERM ? "SIGTERM" : "SIGINT";
+  lua_Debug up;
+  int found = lua_getinfo(L, "Sl", ar) && ar->currentline > 0;
+  for (int level = 1; !found && lua_getstack(L, level, &up); level++) /* stopped in a C function */
+    if (lua_getinfo(L, "Sl", &up) && up.currentline > 0) *ar = up, found = 1;
+  if (found)
+    lua_pushfstring(L, "%s:%d: interrupted (%s)", ar->short_src, ar->currentline, name);
+  else
+    lua_pushfstring(L, "interrupted (%s)", name);
+  lua_error(L);
 }
 
 static void on_signal(int sig) {
-  got_signal = sig;
+  cli_signal = sig, got_signal = sig;
+  if (cli_reading) return; /* the prompt's select() returns EINTR and drops the line */
   bl_interrupt();
   if (running) /* lua_sethook is the one Lua call that is safe here (see lua.c) */
     lua_sethook(running, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
@@ -67,15 +76,66 @@ static const char *resolve(const char *name, char *buf, size_t len) {
   return name;
 }
 
-/* Message handler: one line, the error as Lua reported it (file:line: message). */
-static int on_error(lua_State *L) {
-  if (!lua_isstring(L, 1)) {
-    luaL_tolstring(L, 1, NULL);
+/* The chunk whose locals become globals (post-mortem, and after bilayer -i FILE). */
+static const char *keep_source;
+
+/* Copies the locals of the frame `ar` into globals and notes their names in bilayer._kept_locals. */
+static void keep_locals(lua_State *L, lua_Debug *ar) {
+  luaL_Buffer names;
+  luaL_buffinit(L, &names);
+  const char *name;
+  int n = 0;
+  for (int k = 1; (name = lua_getlocal(L, ar, k)) != NULL; k++) {
+    if (name[0] == '(') { /* a temporary */
+      lua_pop(L, 1);
+      continue;
+    }
+    lua_setglobal(L, name);
+    if (n++) luaL_addstring(&names, ", ");
+    luaL_addstring(&names, name);
   }
+  luaL_pushresult(&names);
+  lua_getglobal(L, "bilayer");
+  if (lua_istable(L, -1) && n) lua_pushvalue(L, -2), lua_setfield(L, -2, "_kept_locals");
+  lua_pop(L, 2);
+}
+
+/* The frame of the kept chunk on the stack, from level `from` up; 1 if found. */
+static int find_kept_frame(lua_State *L, int from, lua_Debug *ar) {
+  for (int level = from; keep_source && lua_getstack(L, level, ar); level++)
+    if (lua_getinfo(L, "S", ar) && strcmp(ar->what, "main") == 0 && strcmp(ar->source, keep_source) == 0)
+      return 1;
+  return 0;
+}
+
+/* When the kept chunk returns, its locals are still alive: keep them. */
+static void return_hook(lua_State *L, lua_Debug *ar) {
+  if (ar->event != LUA_HOOKRET || !lua_getinfo(L, "S", ar)) return;
+  if (strcmp(ar->what, "main") == 0 && keep_source && strcmp(ar->source, keep_source) == 0) {
+    keep_locals(L, ar);
+    keep_source = NULL;
+    lua_sethook(L, NULL, 0, 0);
+  }
+}
+
+/* Message handler: one line, the error as Lua reported it (file:line: message), or for an error
+ * object that is not a string, what lua.c says. The kept chunk's locals are saved first. */
+static int on_error(lua_State *L) {
+  lua_Debug ar;
+  if (find_kept_frame(L, 1, &ar)) keep_locals(L, &ar), keep_source = NULL;
+  if (lua_isstring(L, 1)) return 1;
+  if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
+  for (int level = 1; lua_getstack(L, level, &ar); level++) /* where error() was called */
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+      lua_pushfstring(L, "%s:%d: (error object is a %s value)", ar.short_src, ar.currentline,
+                      luaL_typename(L, 1));
+      return 1;
+    }
+  lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
   return 1;
 }
 
-static int pcall_report(lua_State *L, int nargs, int nres) {
+int cli_pcall(lua_State *L, int nargs, int nres) {
   int base = lua_gettop(L) - nargs;
   lua_pushcfunction(L, on_error);
   lua_insert(L, base);
@@ -85,6 +145,15 @@ static int pcall_report(lua_State *L, int nargs, int nres) {
     fprintf(stderr, "bilayer: %s\n", lua_tostring(L, -1));
     lua_pop(L, 1);
   }
+  return st;
+}
+
+int cli_pcall_keeping_locals(lua_State *L, const char *source) {
+  keep_source = source;
+  lua_sethook(L, return_hook, LUA_MASKRET, 0);
+  int st = cli_pcall(L, 0, 0);
+  keep_source = NULL;
+  if (lua_gethook(L) == return_hook) lua_sethook(L, NULL, 0, 0);
   return st;
 }
 
@@ -122,7 +191,7 @@ static int open_state(lua_State *L) {
   lua_pop(L, 1);
   lua_getglobal(L, "require");
   lua_pushliteral(L, "bilayer");
-  if (pcall_report(L, 1, 1) != LUA_OK) return 0;
+  if (cli_pcall(L, 1, 1) != LUA_OK) return 0;
   lua_getfield(L, -1, "param");
   lua_setglobal(L, "param");
   lua_setglobal(L, "bilayer");
@@ -150,6 +219,8 @@ static char *read_text(const char *path, size_t *len) {
 
 /* Runs a scenario's text, named `path` in messages; the text is kept as the provenance that
  * outputs and checkpoints store (bilayer resume runs it again). */
+static int interactive_run; /* bilayer -i FILE: keep the file's locals */
+
 static int run_text(lua_State *L, const char *text, size_t len, const char *path) {
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   lua_pushlstring(L, text, len);
@@ -164,11 +235,12 @@ static int run_text(lua_State *L, const char *text, size_t len, const char *path
     lua_pop(L, 1);
     return 0;
   }
-  if (pcall_report(L, 0, 0) != LUA_OK) return 0;
+  if ((interactive_run ? cli_pcall_keeping_locals(L, chunk) : cli_pcall(L, 0, 0)) != LUA_OK)
+    return 0;
   lua_getglobal(L, "bilayer");
   lua_getfield(L, -1, "check_params");
   lua_remove(L, -2);
-  return pcall_report(L, 0, 0) == LUA_OK;
+  return cli_pcall(L, 0, 0) == LUA_OK;
 }
 
 static int run_file(lua_State *L, const char *path) {
@@ -186,42 +258,6 @@ static int exit_status(int ok) {
     return EXIT_INTERRUPTED;
   }
   return ok ? EXIT_SUCCESS : EXIT_ERROR;
-}
-
-/* One line at the prompt: as an expression first (printing its values), then as a statement. */
-static void repl_line(lua_State *L, const char *line) {
-  int top = lua_gettop(L);
-  lua_pushfstring(L, "return %s", line);
-  int st = luaL_loadbufferx(L, lua_tostring(L, -1), lua_rawlen(L, -1), "=stdin", "t");
-  lua_remove(L, -2);
-  if (st != LUA_OK) {
-    lua_pop(L, 1);
-    st = luaL_loadbufferx(L, line, strlen(line), "=stdin", "t");
-  }
-  if (st != LUA_OK) {
-    fprintf(stderr, "%s\n", lua_tostring(L, -1));
-    lua_settop(L, top);
-    return;
-  }
-  if (pcall_report(L, 0, LUA_MULTRET) == LUA_OK && lua_gettop(L) > top) {
-    lua_getglobal(L, "print");
-    lua_insert(L, top + 1);
-    pcall_report(L, lua_gettop(L) - top - 1, 0);
-  }
-  lua_settop(L, top);
-  got_signal = 0;
-}
-
-static int repl(lua_State *L) {
-  printf("bilayer %s interactive (Lua 5.4). `sim = bilayer.new{dt=1e-5}` to start; Ctrl-C "
-         "stops a running sim:run, Ctrl-D quits.\n", BL_VERSION);
-  char *line;
-  while ((line = readline("bilayer> ")) != NULL) {
-    if (*line) add_history(line), repl_line(L, line);
-    free(line);
-  }
-  printf("\n");
-  return EXIT_SUCCESS;
 }
 
 /* bilayer export FILE.h5 [OUT]: every frame of the file as a LAMMPS text dump. */
@@ -320,14 +356,21 @@ int main(int argc, char **argv) {
   install_signals();
   lua_State *L = luaL_newstate();
   if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;
-  running = interactive ? NULL : L; /* at the prompt, Ctrl-C only stops sim:run */
+  running = L;
+  interactive_run = interactive;
   if (!open_state(L)) return lua_close(L), EXIT_ERROR;
   if (!set_params(L, argc - first_param, argv + first_param, script))
     return lua_close(L), EXIT_USAGE;
   int ok = 1;
   if (script) ok = run_file(L, script);
   int status = exit_status(ok);
-  if (interactive && (ok || !script)) status = repl(L);
+  if (interactive) { /* after an error too: the objects are there to look at (post-mortem) */
+    if (!ok) fprintf(stderr, "bilayer: the scenario stopped; its objects are at hand\n");
+    got_signal = 0, cli_signal = 0;
+    lua_sethook(L, NULL, 0, 0);
+    bl_interrupt_clear();
+    status = cli_repl(L);
+  }
   lua_close(L);
   return status;
 }

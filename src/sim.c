@@ -13,6 +13,7 @@ static volatile sig_atomic_t interrupt_requested; /* the one mutable global: set
 
 void bl_interrupt(void) { interrupt_requested = 1; }
 void bl_interrupt_clear(void) { interrupt_requested = 0; }
+int bl_interrupt_pending(void) { return interrupt_requested != 0; }
 
 bl_status bl_fail(bl_sim *sim, bl_status st, const char *fmt, ...) {
   va_list ap;
@@ -151,14 +152,15 @@ static bl_status nonfinite(bl_sim *sim) {
 #define BL_MAX_THREADS 256
 typedef struct {
   bl_status st;
+  int stop; /* an interrupt seen in the serial middle: the step completes, then the run stops */
   double worst[BL_MAX_THREADS];
 } run_shared;
 
-/* The serial middle of a step: time, plate, glued particles, guards, list rebuild. */
-static bl_status step_serial(bl_sim *sim, double disp2) {
-  if (interrupt_requested)
-    return bl_fail(sim, BL_INTERRUPTED, "interrupted at t = %.6g s (step %llu)", sim->time,
-                   (unsigned long long)sim->step);
+/* The serial middle of a step: time, plate, glued particles, guards, list rebuild. An interrupt
+ * is noted here, where every thread will see it after the next barrier, and acted on once the
+ * step is complete: a run stopped by a signal leaves the same state as one that ended there. */
+static bl_status step_serial(bl_sim *sim, run_shared *sh, double disp2) {
+  if (interrupt_requested) sh->stop = 1;
   sim->step++;
   sim->time = (double)sim->step * sim->cfg.dt;
   bl_status st = bl_plate_advance(sim, sim->cfg.dt);
@@ -197,7 +199,7 @@ static void sim_step(bl_sim *sim, run_shared *sh, int t, int nt) {
     double disp2 = 0;
     for (int q = 0; q < nt; q++) /* the largest, NaN kept */
       disp2 = sh->worst[q] > disp2 || sh->worst[q] != sh->worst[q] ? sh->worst[q] : disp2;
-    sh->st = step_serial(sim, disp2);
+    sh->st = step_serial(sim, sh, disp2);
   }
 #pragma omp barrier
   if (sh->st != BL_OK) return;
@@ -215,12 +217,12 @@ static void sim_step(bl_sim *sim, run_shared *sh, int t, int nt) {
 
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
-  run_shared sh = {sim_prepare(sim), {0}};
+  run_shared sh = {sim_prepare(sim), 0, {0}};
   if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
   const int nt = sim->want_events ? 1 : sim->threads; /* events are recorded in order */
   if (sh.st == BL_OK && nsteps > 0) {
     if (nt <= 1) {
-      while (k < nsteps) {
+      while (k < nsteps && !sh.stop) {
         sim_step(sim, &sh, 0, 1);
         if (sh.st != BL_OK) break;
         k++;
@@ -233,12 +235,16 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
           sim_step(sim, &sh, t, nt);
           if (sh.st != BL_OK) break; /* every thread sees it after the step's last barrier */
           if (t == 0) k = j + 1;
+          if (sh.stop) break; /* set before a barrier of this step: every thread sees it */
         }
       }
     }
   }
   /* a step that failed in its serial middle did not complete; one that failed after it did */
   if (sh.st == BL_OK && k && !bl_state_finite(sim)) sh.st = nonfinite(sim);
+  if (sh.st == BL_OK && sh.stop)
+    sh.st = bl_fail(sim, BL_INTERRUPTED, "interrupted at t = %.6g s (step %llu)", sim->time,
+                    (unsigned long long)sim->step);
   if (done) *done = k;
   return sh.st;
 }

@@ -43,3 +43,7 @@ if(BILAYER_FUZZ)
   target_link_libraries(fuzz_lua_api PRIVATE bilayer_lua)
   target_link_options(fuzz_lua_api PRIVATE -fsanitize=fuzzer)
 endif()
+# SIGINT and SIGTERM at several moments of a Gamma ramp, then bilayer resume: bit-identical
+add_test(NAME checkpoint.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/interrupt.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
+# the prompt on a pseudo-terminal: values, multi-line, help, Tab, Ctrl-C, post-mortem, history
+add_test(NAME prompt.workbench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prompt/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,135 @@
+-- api.lua: the declarations of the Lua API, one entry per function and field: help(x) at the
+-- prompt, tab completion and docs/api.md (bilayer.api_markdown(), kept current by a test) all
+-- read this table. Keep it in step with the bindings: tests/scenarios/api_test.lua checks that
+-- every method the bindings have is declared here.
+local bilayer = ...
+
+local function entries(list)
+  local out = {}
+  for _, e in ipairs(list) do out[#out + 1] = {name = e[1], kind = e[2], sig = e[3], doc = e[4]} end
+  return out
+end
+
+-- Types, in the order docs/api.md shows them; `kind` is "function", "method" or "field".
+bilayer.api = {
+  {type = "bilayer", title = "the module", entries = entries{
+    {"new", "function", "bilayer.new{dt=, box={lx, ly}, gravity=9.81, seed=1, skin=5e-4, threads=1}",
+     "A new, empty simulation. box may be left out when a lattice sizes it; seed is a positive integer (GSL mt19937); threads are OpenMP threads (deterministic for a given count)."},
+    {"baseline", "function", "bilayer.baseline{c=, gamma=, frequency=, mu=, e=, e_hh=, mass_ratio=, nx=, ny=, dt=, tn=, seed=, clamp=, threads=, skin=}",
+     "The paper's baseline scene with overrides: returns sim, heavy, light, plate."},
+    {"restore", "function", "bilayer.restore(path)",
+     "A simulation from a checkpoint, ready to continue bit-identically (observers and a scripted motion are attached again by the caller)."},
+    {"clock", "function", "bilayer.clock()", "Wall-clock seconds (monotonic), for timing runs."},
+    {"param", "function", "param(name, default)",
+     "The command-line value name=value of a scenario parameter, converted to the default's type, else the default. Declare every parameter before the first sim:run."},
+    {"measure_layers", "function", "bilayer.measure_layers(sim, {species...}, {time=, transient=, interval=})",
+     "Runs time seconds with a velocity observer per species (the first transient seconds unmeasured) and prints F, its error, T_g and the mean height of each."},
+    {"mean_height", "function", "bilayer.mean_height(sim, species)", "Mean height of a species' centres, m."},
+    {"default_output", "function", "bilayer.default_output(sim, name)",
+     "The shipped scenarios' output: parameters output= (NAME.h5, none for no file) and overwrite=."},
+    {"sweep", "function", "bilayer.sweep{scenario=, points=, dir=, jobs=2, stem=, cost=}",
+     "Runs a scenario at each point (a table of name=value), jobs processes at a time, and returns each point's status, wall time and summary."},
+    {"spawn", "function", "bilayer.spawn(args, {log=})", "Starts one bilayer process; bilayer.wait() reaps one."},
+    {"save_table", "function", "bilayer.save_table(path, t)", "Writes a table that dofile reads back."},
+    {"numbers", "function", "bilayer.numbers(\"0.1,0.2\")", "A comma-separated parameter as a list of numbers."},
+    {"gnuplot", "function", "bilayer.gnuplot(script)", "Runs a gnuplot script (figures)."},
+    {"paper", "field", "bilayer.paper", "The baseline's numbers (masses, radius, lattice, Gamma, f, t_n, e_n, mu)."},
+    {"version", "field", "bilayer.version", "The program's version."},
+  }},
+  {type = "bilayer.sim", title = "a simulation (`sim`)", entries = entries{
+    {"species", "method", "sim:species{name=, mass=, radius=}", "Adds a species and returns it."},
+    {"contact", "method", "sim:contact(a, b, {e=, tn=, mu=0.5, kt_kn=2/7, clamp=false} or {kn=, gamma=, kt=, mu=})",
+     "Sets the contact law of a pair of species; b may be \"plate\"; species may be given by name."},
+    {"law", "method", "sim:law(a, b)", "The contact law in use: {kn=, gamma=, kt=, mu=, clamp=, tn=}."},
+    {"plate", "method", "sim:plate{gamma=, frequency=} or {amplitude=, frequency=} or {motion=function(t)} or {}",
+     "Sets the plate's motion and returns the plate."},
+    {"lattice", "method", "sim:lattice(species, {nx=, ny=, packing=0.9})",
+     "A triangular layer resting on the plate; sizes the box when it is the first; returns the count placed."},
+    {"scatter", "method", "sim:scatter(species, {count=} or {coverage=})",
+     "Particles at random, non-overlapping, at rest, one diameter above everything else."},
+    {"add", "method", "sim:add(species, {x, y, z}, {vx, vy, vz})", "Adds one particle; returns its index."},
+    {"particle", "method", "sim:particle(i)", "Particle i (1-based): position, velocity, spin, glued, species, index."},
+    {"glue", "method", "sim:glue(i)", "Particle i moves rigidly with the plate (not integrated)."},
+    {"unglue", "method", "sim:unglue(i)", "Particle i is free again."},
+    {"state", "method", "sim:state([species])", "Six arrays: x, y, z, vx, vy, vz."},
+    {"run", "method", "sim:run{time= or steps=, callback=, every= or interval=, thermo=, checkpoint=, progress=}",
+     "Advances the simulation. callback(sim) every every= steps or interval= s (false stops); thermo= s prints a line of energies, T_g and height per species, contacts and rebuilds; checkpoint={file=, interval=60, wall=30} or false. Returns the steps of the run and the steps integrated."},
+    {"observe", "method", "sim:observe(name or function, {interval=, every=, start=, species=, partner=, bins=, ...})",
+     "Attaches an observer (energy, velocity, collisions, first_collision, trajectory, correlation, mixing, snapshot) and returns it."},
+    {"output", "method", "sim:output{file=, interval=0.01, flush=10, overwrite=false}",
+     "Writes the run to an HDF5 file (H5MD): frames every interval s, results and a flush every flush s of wall time."},
+    {"energy", "method", "sim:energy([species])", "Kinetic, rotational, potential and elastic energy now, J."},
+    {"checkpoint", "method", "sim:checkpoint(path)", "Writes the full state, observers included, to an HDF5 checkpoint."},
+    {"restore", "method", "sim:restore(path)", "Loads a checkpoint into a simulation built the same way."},
+    {"guards", "method", "sim:guards{overlap=0.5, speed=10, height=1, action=\"stop\", checkpoint=}",
+     "Sets the physical guards checked every 64 steps; returns the settings and warnings."},
+    {"stats", "method", "sim:stats()", "List rebuilds, pair checks, listed pairs."},
+    {"get_species", "method", "sim:get_species(name)", "The species of that name."},
+    {"all_species", "method", "sim:all_species()", "Every species, in the order they were made."},
+    {"close", "method", "sim:close()", "Ends the output and frees the simulation."},
+    {"time", "field", "sim.time", "Simulated time, s."},
+    {"step", "field", "sim.step", "Steps since the start."},
+    {"dt", "field", "sim.dt", "The time step, s."},
+    {"n", "field", "sim.n", "Number of particles."},
+    {"box", "field", "sim.box", "{lx, ly}, m (periodic in x and y)."},
+    {"skin", "field", "sim.skin", "Verlet-list skin, m."},
+    {"threads", "field", "sim.threads", "OpenMP threads of the run."},
+    {"plate_object", "field", "sim.plate_object", "The plate."},
+  }},
+  {type = "bilayer.species", title = "a species", entries = entries{
+    {"name", "field", "s.name", "Its name."},
+    {"mass", "field", "s.mass", "Mass, kg."},
+    {"radius", "field", "s.radius", "Radius, m."},
+    {"index", "field", "s.index", "Its index (1-based, in order of creation)."},
+    {"count", "method", "s:count()", "How many particles it has."},
+    {"glue", "method", "s:glue()", "Glues every particle of the species to the plate."},
+    {"unglue", "method", "s:unglue()", "Frees them again."},
+  }},
+  {type = "bilayer.plate", title = "the plate", entries = entries{
+    {"gamma", "field", "plate.gamma", "Target Gamma = A (2 pi f)^2 / g (settable: ramps over ramp_time)."},
+    {"frequency", "field", "plate.frequency", "Target frequency, Hz (settable, keeps Gamma)."},
+    {"amplitude", "field", "plate.amplitude", "Target amplitude, m (settable)."},
+    {"gamma_now", "field", "plate.gamma_now", "Gamma now (during a ramp)."},
+    {"frequency_now", "field", "plate.frequency_now", "Frequency now, Hz."},
+    {"height", "field", "plate.height", "Plate height now, m."},
+    {"velocity", "field", "plate.velocity", "Plate velocity now, m/s."},
+    {"phase", "field", "plate.phase", "Accumulated phase, rad."},
+    {"ramp_time", "field", "plate.ramp_time", "Seconds over which a change of gamma, frequency or amplitude acts (default one period)."},
+    {"motion", "field", "plate.motion", "A function(t) returning z (and v): a scripted plate (write only)."},
+    {"ramp", "method", "plate:ramp{gamma=, frequency=, time=}", "Ramps to new values over time seconds."},
+  }},
+  {type = "bilayer.particle", title = "a particle (`sim:particle(i)`)", entries = entries{
+    {"position", "field", "p.position", "{x, y, z}, m (settable)."},
+    {"velocity", "field", "p.velocity", "{vx, vy, vz}, m/s (settable)."},
+    {"spin", "field", "p.spin", "{wx, wy, wz}, rad/s (settable)."},
+    {"x", "field", "p.x", "Also y, z, vx, vy, vz, wx, wy, wz as numbers."},
+    {"species", "field", "p.species", "Its species."},
+    {"glued", "field", "p.glued", "Whether it rides the plate (settable)."},
+    {"index", "field", "p.index", "Its index (1-based, stable)."},
+  }},
+  {type = "bilayer.observer", title = "an observer (`sim:observe`)", entries = entries{
+    {"result", "method", "obs:result()", "Its arrays and numbers as a table (attributes: the conventions in words)."},
+    {"name", "field", "obs.name", "Its type."},
+  }},
+}
+
+--- The declarations of one type ("bilayer.sim", ...), or nil.
+function bilayer.api_type(name)
+  for _, t in ipairs(bilayer.api) do if t.type == name then return t end end
+end
+
+--- docs/api.md, made from the declarations.
+function bilayer.api_markdown()
+  local out = {"# The Lua API", "",
+               "Made from `lua/bilayer/api.lua` (the same declarations `help()` prints at the " ..
+               "prompt); regenerate with `bilayer scenario tests/scenarios/api_test.lua write=true`.", ""}
+  for _, t in ipairs(bilayer.api) do
+    out[#out + 1] = "## " .. t.title
+    out[#out + 1] = ""
+    for _, e in ipairs(t.entries) do
+      out[#out + 1] = string.format("- **`%s`** (%s): %s", e.sig, e.kind, e.doc)
+    end
+    out[#out + 1] = ""
+  end
+  return table.concat(out, "\n")
+end

@@ -1,0 +1,51 @@
+#!/bin/sh
+# interrupt.sh: a run stopped by SIGINT or SIGTERM (the checkpoint it writes on the way out) and
+# continued by `bilayer resume` is bit-identical to a run never stopped: final state, observers'
+# results and the whole output file (h5diff). Stops at several moments of a Gamma ramp, from the
+# engine (a signal during sim:run) and from Lua code (the callback signals its own process).
+#   tests/resume/interrupt.sh BILAYER_BINARY TESTS_DIR
+bilayer=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+here=$(cd "$2" && pwd)
+cd "$(mktemp -d)" || exit 1
+cp "$here/interrupt.lua" .
+fail() { echo "FAIL: $*"; exit 1; }
+start=$(date +%s.%N)
+full=$("$bilayer" scenario interrupt.lua tag=full) || fail "uninterrupted run"
+wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+echo "uninterrupted ($wall s): $full"
+# one cut: tag, signal, seconds of wall time before it (fractions of the uninterrupted run)
+cut() {
+  tag=$1 sig=$2 frac=$3
+  "$bilayer" scenario interrupt.lua tag="$tag" > "$tag.out" 2> "$tag.err" &
+  pid=$!
+  sleep "$(awk -v w="$wall" -v f="$frac" 'BEGIN { print w * f }')"
+  kill -"$sig" $pid
+  wait $pid
+  st=$?
+  [ $st = 130 ] || fail "$tag: status $st after SIG$sig (want 130): $(cat "$tag.err")"
+  grep -q "interrupt.lua:[0-9]*: interrupted at t = .*continue with: bilayer resume $tag.ck.h5" "$tag.err" ||
+    fail "$tag: the message does not say where and how to go on: $(cat "$tag.err")"
+  check "$tag" ""
+}
+# resume the cut run and compare with the uninterrupted one
+check() {
+  tag=$1
+  resumed=$("$bilayer" resume "$tag.ck.h5" $2 2> "$tag.resume.err") || fail "$tag: resume: $(cat "$tag.resume.err")"
+  at=$(grep -o "resumed at t = [0-9.e-]* s (step [0-9]*)" "$tag.resume.err")
+  echo "$tag: $(head -c 200 "$tag.err" | tr '\n' ' ' | sed 's/.*interrupted/interrupted/; s/;.*//'); $at"
+  [ "$full" = "$resumed" ] || fail "$tag: final state or results differ: $resumed"
+  h5diff -q full.h5 "$tag.h5" /particles || fail "$tag: particle frames differ"
+  h5diff -q full.h5 "$tag.h5" /observables || fail "$tag: observer results differ"
+}
+cut int_early INT 0.2
+cut int_mid INT 0.45
+cut term_mid TERM 0.6
+cut int_late INT 0.85
+# from Lua code: the callback sends SIGTERM to its own process at t = 1.2345 s, mid ramp
+"$bilayer" scenario interrupt.lua tag=lua sigat=1.2345 > lua.out 2> lua.err
+st=$?
+[ $st = 130 ] || fail "lua: status $st (want 130): $(cat lua.err)"
+grep -q "interrupt.lua:[0-9]*: interrupted (SIGTERM), in the callback at t = 1.235 s.*continue with: bilayer resume lua.ck.h5" lua.err ||
+  fail "lua: the message does not say where and how to go on: $(cat lua.err)"
+check lua sigat=0
+echo "ok: bit-identical after SIGINT and SIGTERM at 5 moments (state, observers, output file)"
