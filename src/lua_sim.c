@@ -43,6 +43,18 @@ static int sim_checkpoint(lua_State *L) {
   return 0;
 }
 
+/* seed=: a positive integer (GSL's mt19937 makes seed 0 an alias of 4357). */
+static unsigned long check_seed(lua_State *L) {
+  lua_Integer seed = 1;
+  int ok = lua_getfield(L, 1, "seed") == LUA_TNIL;
+  if (!ok) seed = lua_tointegerx(L, -1, &ok);
+  if (!ok || seed <= 0)
+    luaL_error(L, "bilayer.new: seed must be a positive integer (got %s)",
+               luaL_tolstring(L, -1, NULL));
+  lua_pop(L, 1);
+  return (unsigned long)seed;
+}
+
 static int sim_new(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   static const char *const keys[] = {"box", "dt", "gravity", "seed", "skin", "threads", NULL};
@@ -50,10 +62,7 @@ static int sim_new(lua_State *L) {
   bl_config cfg = {0};
   cfg.dt = req_number(L, 1, "dt", "bilayer.new");
   cfg.gravity = opt_number(L, 1, "gravity", 9.81);
-  lua_Integer seed = opt_integer(L, 1, "seed", 1);
-  if (seed <= 0) return luaL_error(L, "bilayer.new: seed must be a positive integer (got %d)",
-                                   (int)seed);
-  cfg.seed = (unsigned long)seed;
+  cfg.seed = check_seed(L);
   cfg.skin = opt_number(L, 1, "skin", 0);
   if (lua_getfield(L, 1, "box") != LUA_TNIL) {
     if (!lua_istable(L, -1)) return luaL_error(L, "bilayer.new: box must be {lx, ly}");

@@ -16,11 +16,13 @@ bilayer.paper = {
   coverage = 0.2,
 }
 
---- sim, heavy, light, plate = bilayer.baseline{c=, gamma=, frequency=, mu=, e=, e_hh=,
----   mass_ratio=, nx=, ny=, dt=, tn=, seed=, clamp=, threads=, skin=}: the paper's baseline
----   with overrides.
-function bilayer.baseline(o)
-  o = o or {}
+local baseline_options = {c = "nonnegative", gamma = "nonnegative", frequency = "positive",
+                          mu = "nonnegative", e = "restitution", e_hh = "restitution",
+                          mass_ratio = "positive", nx = "count", ny = "count", dt = "positive",
+                          tn = "positive", seed = "seed", clamp = "boolean", threads = "count",
+                          skin = "nonnegative"}
+
+local function baseline(o)
   local P = bilayer.paper
   local sim = bilayer.new{dt = o.dt or P.dt, seed = o.seed or 1, gravity = 9.81,
                           threads = o.threads, skin = o.skin}
@@ -38,6 +40,13 @@ function bilayer.baseline(o)
   sim:lattice(heavy, {nx = o.nx or P.nx, ny = o.ny or P.ny, packing = P.packing})
   sim:scatter(light, {coverage = o.c or P.coverage})
   return sim, heavy, light, plate
+end
+
+--- sim, heavy, light, plate = bilayer.baseline{c=, gamma=, frequency=, mu=, e=, e_hh=,
+---   mass_ratio=, nx=, ny=, dt=, tn=, seed=, clamp=, threads=, skin=}: the paper's baseline
+---   with overrides (each checked; an engine error names the caller's line).
+function bilayer.baseline(o)
+  return bilayer.protect(baseline, bilayer.check_options("bilayer.baseline", o, baseline_options))
 end
 
 --- Mean height of a species' centres.

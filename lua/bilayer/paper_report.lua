@@ -8,7 +8,8 @@ local bilayer = ...
 --- (simulated seconds of each point, the transient unmeasured), seed=.
 --- `defaults` may change the defaults of time= and transient=.
 function bilayer.paper_options(defaults)
-  defaults = defaults or {}
+  defaults = bilayer.check_options("bilayer.paper_options", defaults,
+                                   {time = "positive", transient = "nonnegative"})
   local o = {dir = bilayer.param("dir", "results/paper"),
              figures = bilayer.param("figures", "docs/reproduction"),
              jobs = bilayer.param("jobs", 2),
@@ -24,7 +25,7 @@ end
 function bilayer.numbers(text)
   local out = {}
   for v in tostring(text):gmatch("[^,]+") do
-    out[#out + 1] = tonumber(v) or error("not a number in the list '" .. tostring(text) .. "': " .. v, 2)
+    out[#out + 1] = tonumber(v) or bilayer.raise("not a number in the list '" .. tostring(text) .. "': " .. v)
   end
   return out
 end
@@ -40,7 +41,15 @@ bilayer.fmt_value = fmt_value
 --- Runs paper/point.lua at every point (tables of its parameters; time, transient and seed
 --- from o unless a point sets them) in o.dir/<name>/, o.jobs at a time; returns the results
 --- of bilayer.sweep. Particle count sets the order (the costliest first).
+local point_options = {dir = "string", figures = "string", jobs = "count", time = "positive",
+                       transient = "nonnegative", seed = "seed"}
+
 function bilayer.paper_points(o, name, points, stem)
+  bilayer.check_options("bilayer.paper_points", o, point_options,
+                        {"dir", "jobs", "time", "transient", "seed"})
+  if type(points) ~= "table" then
+    bilayer.raise("bilayer.paper_points: points must be a list of tables (got " .. type(points) .. ")")
+  end
   for _, p in ipairs(points) do
     p.time = p.time or o.time
     p.transient = p.transient or o.transient
@@ -97,6 +106,8 @@ function bilayer.sweep_figures(prefix, xlabel, curves, x, extra)
                   "set xlabel '" .. xlabel .. "'", extra or ""}
   local plots_f, plots_t = {}, {}
   for k, curve in ipairs(curves) do
+    bilayer.check_options("bilayer.sweep_figures: curve " .. k, curve,
+                          {title = "string", results = "table"}, {"title", "results"})
     local rows_f, rows_t = {}, {}
     for _, r in ipairs(curve.results) do
       if r.summary then
@@ -130,6 +141,8 @@ function bilayer.distributions_figure(path, curves)
                   "set output '" .. path .. "'"}
   local plots = {}
   for k, c in ipairs(curves) do
+    bilayer.check_options("bilayer.distributions_figure: curve " .. k, c,
+                          {title = "string", layer = "table"}, {"title", "layer"})
     local rows = {}
     for i = 1, #c.layer.x_h do
       if c.layer.p_h[i] > 0 then rows[#rows + 1] = {c.layer.x_h[i], c.layer.p_h[i]} end

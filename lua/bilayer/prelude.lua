@@ -1,8 +1,11 @@
 -- prelude.lua: scenario parameters. param(name, default) reads name=value from the command
--- line (converted to the default's type); check_params rejects names nobody declared.
+-- line (converted to the default's type); check_params rejects names nobody declared. It runs
+-- at the first sim:run (and in bilayer.default_output, before the file is made); a parameter
+-- declared after that is refused, since a typo of it could no longer be told from a new name.
 local bilayer = ...
 
 local declared, order = {}, {}
+local checked = false -- check_params has run: the set of names is closed
 
 local function script()
   local s = bilayer._script
@@ -28,7 +31,14 @@ end
 --- param("c", 0.2): the command-line value of c if given, else 0.2.
 function bilayer.param(name, default)
   if type(name) ~= "string" then error("param: the name must be a string", 2) end
-  if not declared[name] then order[#order + 1] = name end
+  if not declared[name] then
+    if checked then
+      bilayer.raise(string.format("param '%s' declared after the first sim:run: declare " ..
+                                  "parameters before running, so that a typo on the command " ..
+                                  "line is caught before the run", name))
+    end
+    order[#order + 1] = name
+  end
   declared[name] = true
   local given = (bilayer._params or {})[name]
   if given == nil then return default end
@@ -37,6 +47,7 @@ end
 
 --- Raises an error naming any command-line parameter the scenario never declared.
 function bilayer.check_params()
+  checked = true
   local unknown = {}
   for name in pairs(bilayer._params or {}) do
     if not declared[name] then unknown[#unknown + 1] = name end

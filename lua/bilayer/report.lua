@@ -6,31 +6,75 @@ local function clock() return bilayer.clock() end
 
 --- The output file a shipped scenario writes: param output= (default NAME.h5 in the current
 --- folder, "none" for no file) and overwrite= (default false: an existing file is an error).
+--- The command line is checked first (bilayer.check_params), so that a typo leaves no file.
 function bilayer.default_output(sim, name, interval)
   local file = bilayer.param("output", name .. ".h5")
   local overwrite = bilayer.param("overwrite", false)
-  if file ~= "none" then
-    sim:output{file = file, overwrite = overwrite, interval = interval or 0.05}
+  bilayer.check_params()
+  if file == "none" then return file end
+  local existing = io.open(file, "r")
+  if existing then existing:close() end
+  if existing and not overwrite then
+    bilayer.raise(string.format("output: '%s' exists; remove it, choose another output=, or " ..
+                                "rerun with overwrite=true", file))
   end
+  bilayer.protect(sim.output, sim, {file = file, overwrite = overwrite, interval = interval or 0.05})
   return file
 end
 
---- Runs `time` seconds (the first `transient` unmeasured) with a velocity observer on each
---- species, and prints F of vx, vy pooled (block-averaged error), T_g and the mean height.
+--- bilayer.check_measured(fn, s, r, span, interval): r, the velocity result of species s over
+--- `span` seconds sampled every `interval`; an error naming fn when it measured nothing (no
+--- F = nan printed), a line on stderr when the observer dropped sample times (it starts at
+--- the layer's first motion).
+function bilayer.check_measured(fn, s, r, span, interval)
+  local expected = math.floor(span / interval + 1e-9)
+  if r.samples == 0 or r.F_h ~= r.F_h then
+    bilayer.raise(string.format("%s: nothing measured for '%s': %d samples " ..
+      "with horizontal motion in the %g s after the transient (about %d sample times; the " ..
+      "velocity observer skips those that find the layer at rest): run longer", fn, s.name,
+      math.tointeger(r.samples) or r.samples, span, expected))
+  end
+  if r.samples < expected - 1 then
+    io.stderr:write(string.format("%s: '%s': %d of about %d sample times " ..
+      "dropped (the layer was still at rest: the velocity observer starts at its first motion)\n",
+      fn, s.name, expected - math.tointeger(r.samples), expected))
+  end
+  return r
+end
+
+local measure_options = {time = "positive", transient = "nonnegative", interval = "positive"}
+
+--- Runs `time` seconds (the first `transient` unmeasured, default 0; a transient not shorter
+--- than time becomes time/2, said on stderr) with a velocity observer on each species, and
+--- prints F of vx, vy pooled (block-averaged error), T_g and the mean height. A species that
+--- was never sampled moving is an error: nothing is printed as F = nan.
 function bilayer.measure_layers(sim, species, o)
-  local time, transient, interval = o.time, o.transient, o.interval or 1.3e-3
-  if transient >= time then transient = time / 2 end
+  o = bilayer.check_options("bilayer.measure_layers", o, measure_options, {"time"})
+  if type(species) ~= "table" or #species == 0 then
+    bilayer.raise("bilayer.measure_layers: species must be a list of species (got " .. type(species) .. ")")
+  end
+  local time, transient, interval = o.time, o.transient or 0, o.interval or 1.3e-3
+  if transient >= time then
+    io.stderr:write(string.format("bilayer.measure_layers: transient = %g s is not shorter than " ..
+      "time = %g s: the first %g s are dropped instead\n", transient, time, time / 2))
+    transient = time / 2
+  end
   local t0 = clock()
   local steps0 = sim.step
   local obs = {}
   for k, s in ipairs(species) do
-    obs[k] = sim:observe("velocity", {species = s, interval = interval, start = sim.time + transient})
+    obs[k] = bilayer.protect(sim.observe, sim, "velocity",
+                             {species = s, interval = interval, start = sim.time + transient})
   end
-  sim:run{time = time}
+  bilayer.protect(sim.run, sim, {time = time})
   local wall = clock() - t0
-  local out = {}
+  local out, results = {}, {}
+  for k, s in ipairs(species) do 
+    results[k] = bilayer.check_measured("bilayer.measure_layers", s, obs[k]:result(),
+                                        time - transient, interval)
+  end
   for k, s in ipairs(species) do
-    local r = obs[k]:result()
+    local r = results[k]
     r.height = bilayer.mean_height(sim, s)
     out[s.name] = r
     print(string.format("  %-6s %5d particles: F = %.3f +- %.3f (vx, vy pooled; %d samples), " ..

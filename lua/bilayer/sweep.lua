@@ -56,7 +56,11 @@ bilayer.mkdir = quiet_mkdir
 --- with its log in DIR/STEM.log. Returns, in the points' order, {point=, stem=, file=, status=,
 --- wall=, summary=} (summary: the table the point saved, nil when it failed). A failed point is
 --- reported with the end of its log and does not stop the others.
+local sweep_options = {scenario = "string", points = "table", dir = "string", jobs = "count",
+                       args = "table", stem = "function", cost = "function"}
+
 function bilayer.sweep(o)
+  o = bilayer.check_options("bilayer.sweep", o, sweep_options, {"scenario", "points", "dir"})
   local jobs = o.jobs or 2
   quiet_mkdir(o.dir)
   local order, results = {}, {}

@@ -53,6 +53,11 @@ if full then
                                               start = time - 0.25})
 end
 sim:run{time = time}
+-- a point that measured nothing fails (its sweep says so) rather than leaving F = nan
+bilayer.check_measured("paper/point.lua", light, obs.light:result(), time - transient, 1.3e-3)
+if not glued then -- a glued layer never moves horizontally
+  bilayer.check_measured("paper/point.lua", heavy, obs.heavy:result(), time - transient, 1.3e-3)
+end
 
 -- numbers and the arrays the figures need; no event logs (they stay in the HDF5 file)
 local keep = {x_h = 1, p_h = 1, gauss_h = 1, x_z = 1, p_z = 1, gauss_z = 1, time = 1,
