@@ -121,7 +121,7 @@ function bilayer.gnuplot(script)
   local gp = assert(io.popen("gnuplot 2>&1", "w"))
   gp:write(script)
   local ok, _, code = gp:close()
-  if not ok then error("gnuplot failed (status " .. tostring(code) .. ")", 2) end
+  if not ok then bilayer.raise("gnuplot failed (status " .. tostring(code) .. ")") end
 end
 
 --- The inline data block `name` for gnuplot from rows of numbers.

@@ -46,6 +46,15 @@ if [ -f baseline.h5 ] && ! "$bilayer" scenario baseline.lua time=0.01 2>err.txt 
 else
   echo "FAIL  output file handling: $(cat err.txt)"; fails=$((fails + 1))
 fi
+# a typo on the command line is caught before the output is made: no file left behind, and
+# the corrected run then works
+if ! "$bilayer" scenario baseline.lua tim=1 output=typo.h5 2>err.txt && grep -q "unknown parameter 'tim'" err.txt &&
+   [ ! -e typo.h5 ] && [ ! -e typo.xmf ] &&
+   "$bilayer" scenario baseline.lua time=0.04 transient=0.02 c=0.1 output=typo.h5 >/dev/null 2>&1; then
+  echo "ok    a misspelt parameter leaves no output file; the corrected run writes it"
+else
+  echo "FAIL  misspelt parameter with output=: $(cat err.txt; ls typo.*)"; fails=$((fails + 1))
+fi
 if "$bilayer" export baseline.h5 >/dev/null && grep -q "ITEM: ATOMS id type x y z vx vy vz radius" baseline.dump; then
   echo "ok    bilayer export writes a LAMMPS dump ($(grep -c TIMESTEP baseline.dump) frames)"
 else

@@ -1,0 +1,2 @@
+-- jobs must be a whole number of processes
+bilayer.sweep{scenario = "baseline.lua", dir = "sweep", points = {}, jobs = 1.5}
