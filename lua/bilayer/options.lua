@@ -59,7 +59,9 @@ end
 --- for nil). Errors name fn and come from the user's line.
 function bilayer.check_options(fn, o, spec, required)
   if o == nil then o = {} end
-  if type(o) ~= "table" then bilayer.raise(fn .. ": the options must be a table (got " .. type(o) .. ")") end
+  if type(o) ~= "table" then
+    bilayer.raise(fn .. ": the options must be a table (got " .. type(o) .. ")")
+  end
   local unknown, given = {}, {}
   for key in pairs(o) do
     if type(key) == "string" and spec[key] then given[#given + 1] = key
@@ -77,7 +79,8 @@ function bilayer.check_options(fn, o, spec, required)
   for _, key in ipairs(given) do
     local kind = kinds[spec[key]]
     if not kind[2](o[key]) then
-      bilayer.raise(string.format("%s: option '%s' must be %s (got %s)", fn, key, kind[1], shown(o[key])))
+      bilayer.raise(string.format("%s: option '%s' must be %s (got %s)", fn, key, kind[1],
+                                  shown(o[key])))
     end
   end
   for _, name in ipairs(required or {}) do

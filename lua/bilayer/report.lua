@@ -18,7 +18,8 @@ function bilayer.default_output(sim, name, interval)
     bilayer.raise(string.format("output: '%s' exists; remove it, choose another output=, or " ..
                                 "rerun with overwrite=true", file))
   end
-  bilayer.protect(sim.output, sim, {file = file, overwrite = overwrite, interval = interval or 0.05})
+  bilayer.protect(sim.output, sim, {file = file, overwrite = overwrite,
+                                    interval = interval or 0.05})
   return file
 end
 
@@ -51,7 +52,8 @@ local measure_options = {time = "positive", transient = "nonnegative", interval 
 function bilayer.measure_layers(sim, species, o)
   o = bilayer.check_options("bilayer.measure_layers", o, measure_options, {"time"})
   if type(species) ~= "table" or #species == 0 then
-    bilayer.raise("bilayer.measure_layers: species must be a list of species (got " .. type(species) .. ")")
+    bilayer.raise("bilayer.measure_layers: species must be a list of species (got " ..
+                  type(species) .. ")")
   end
   local time, transient, interval = o.time, o.transient or 0, o.interval or 1.3e-3
   if transient >= time then
