@@ -47,3 +47,6 @@ endif()
 add_test(NAME checkpoint.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/interrupt.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # the prompt on a pseudo-terminal: values, multi-line, help, Tab, Ctrl-C, post-mortem, history
 add_test(NAME prompt.workbench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prompt/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR})
+# help(), Tab completion and docs/api.md come from lua/bilayer/api.lua: it matches the bindings
+add_test(NAME scenarios.api_declarations COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/api_test.lua root=${CMAKE_SOURCE_DIR})
+set_tests_properties(scenarios.api_declarations PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")

@@ -14,7 +14,7 @@ function bilayer.default_output(sim, name, interval)
   if file == "none" then return file end
   local existing = io.open(file, "r")
   if existing then existing:close() end
-  if existing and not overwrite then
+  if existing and not overwrite and not bilayer._resume then -- a resume continues the file
     bilayer.raise(string.format("output: '%s' exists; remove it, choose another output=, or " ..
                                 "rerun with overwrite=true", file))
   end
