@@ -250,8 +250,13 @@ bl_status bl_output_attr(bl_output *o, const char *key, const char *value);
 bl_status bl_output_flush(bl_output *o);
 bl_status bl_output_close(bl_output *o); /* writes the observers' final results */
 bl_output *bl_sim_output(const bl_sim *sim);
-/* LAMMPS text dump of every frame of an output file (OVITO reads it). */
-bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, char *err,
-                                  size_t errlen);
+/* BL_OK if h5path is an output file (particle frames under /particles/<species>/position);
+ * else one sentence in err naming the file and what it is: missing, not HDF5, a checkpoint,
+ * another program's file. */
+bl_status bl_output_check(const char *h5path, char *err, size_t errlen);
+/* LAMMPS text dump of every frame of an output file (OVITO reads it); an existing dumppath is
+ * an error unless overwrite. */
+bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, int overwrite,
+                                  char *err, size_t errlen);
 
 #endif

@@ -84,5 +84,6 @@ int lsim_output(lua_State *L) {
   lua_getfield(L, -1, "_script");
   bl_output_attr(out, "scenario_file", lua_isstring(L, -1) ? lua_tostring(L, -1) : "");
   lua_pop(L, 4);
-  return 0;
+  /* on disk now: a run killed before its first timed flush still says what it ran */
+  return bl_output_flush(out) == BL_OK ? 0 : lsim_fail(L, sim);
 }

@@ -43,7 +43,7 @@ static void usage(FILE *out) {
           "usage: bilayer scenario FILE.lua [name=value ...]   run a scenario\n"
           "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
           "       bilayer resume CHECKPOINT.h5 [name=value ...]   continue a checkpointed run\n"
-          "       bilayer export FILE.h5 [OUT.dump]              LAMMPS text dump (OVITO)\n"
+          "       bilayer export FILE.h5 [OUT.dump] [--overwrite]  LAMMPS text dump (OVITO)\n"
           "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
           "       bilayer --help | --version\n"
           "\n"
@@ -224,14 +224,22 @@ static int repl(lua_State *L) {
   return EXIT_SUCCESS;
 }
 
-/* bilayer export FILE.h5 [OUT]: every frame of the file as a LAMMPS text dump. */
+/* bilayer export FILE.h5 [OUT] [--overwrite]: every frame of the file as a LAMMPS text dump;
+ * --overwrite may come anywhere after `export`. */
 static int export_command(int argc, char **argv) {
-  if (argc < 3 || argc > 4) return usage(stderr), EXIT_USAGE;
-  char out[4096], err[512];
-  size_t n = strlen(argv[2]);
-  if (argc == 4) snprintf(out, sizeof out, "%s", argv[3]);
-  else snprintf(out, sizeof out, "%.*s.dump", (int)(n > 3 && !strcmp(argv[2] + n - 3, ".h5") ? n - 3 : n), argv[2]);
-  if (bl_output_export_lammps(argv[2], out, err, sizeof err) != BL_OK)
+  const char *files[2] = {NULL, NULL};
+  int nfiles = 0, overwrite = 0;
+  for (int k = 2; k < argc; k++) {
+    if (!strcmp(argv[k], "--overwrite")) overwrite = 1;
+    else if (argv[k][0] == '-' || nfiles == 2) return usage(stderr), EXIT_USAGE;
+    else files[nfiles++] = argv[k];
+  }
+  if (!nfiles) return usage(stderr), EXIT_USAGE;
+  char out[4096], err[1024];
+  size_t n = strlen(files[0]);
+  if (files[1]) snprintf(out, sizeof out, "%s", files[1]);
+  else snprintf(out, sizeof out, "%.*s.dump", (int)(n > 3 && !strcmp(files[0] + n - 3, ".h5") ? n - 3 : n), files[0]);
+  if (bl_output_export_lammps(files[0], out, overwrite, err, sizeof err) != BL_OK)
     return fprintf(stderr, "bilayer: export: %s\n", err), EXIT_ERROR;
   printf("wrote %s\n", out);
   return EXIT_SUCCESS;

@@ -209,9 +209,6 @@ static void trajectory(plotter *p, const char *g, const char *name) {
 static void top_view(plotter *p) {
   char species[16][64];
   int n = bl_h5_list(p->file, "/particles", species, 16);
-  if (n <= 0) return;
-  out(p, "top_view", "top view of the last frame (first species red, second blue)");
-  fprintf(p->gp, "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n");
   static const char *const colors[] = {"red", "blue", "dark-green", "orange"};
   char cmd[2048] = "plot ";
   for (int s = 0; s < n && s < 4; s++) {
@@ -229,10 +226,14 @@ static void top_view(plotter *p) {
                 pos[3 * ((frames - 1) * per + i) + 1]);
       fprintf(p->gp, "EOD\n");
       snprintf(cmd + strlen(cmd), sizeof cmd - strlen(cmd),
-               "%s$F%d w p pt 7 ps 0.6 lc rgb '%s' t '%s'", s ? ", " : "", s, colors[s], species[s]);
+               "%s$F%d w p pt 7 ps 0.6 lc rgb '%s' t '%s'", strlen(cmd) > 5 ? ", " : "", s,
+               colors[s], species[s]);
     }
     free(pos), free(steps);
   }
+  if (strlen(cmd) == 5) return; /* no frame yet: a run killed before its first flush */
+  out(p, "top_view", "top view of the last frame (first species red, second blue)");
+  fprintf(p->gp, "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n");
   fprintf(p->gp, "%s\nset size noratio\n", cmd);
 }
 
@@ -329,9 +330,10 @@ int bl_plot_command(int argc, char **argv) {
     char prefix[1024];
     if (given && nfiles == 1) snprintf(prefix, sizeof prefix, "%s", given);
     else snprintf(prefix, sizeof prefix, "%.*s", (int)strlen(file) - 3, file);
-    char groups[64][64];
+    char groups[64][64], err[1024];
+    if (bl_output_check(file, err, sizeof err) != BL_OK)
+      return fprintf(stderr, "bilayer: plot: %s\n", err), 1;
     int ng = bl_h5_list(file, "/observables", groups, 64);
-    if (ng < 0) return fprintf(stderr, "bilayer: plot: cannot open '%s' as HDF5\n", file), 1;
     plotter p = {file, prefix, popen("gnuplot", "w"), 0};
     if (!p.gp) return fprintf(stderr, "bilayer: plot: cannot run gnuplot (gnuplot-nox)\n"), 1;
     fprintf(p.gp, "set terminal pngcairo size 900,650 noenhanced\nset grid\nset key top right\n");
@@ -351,7 +353,9 @@ int bl_plot_command(int argc, char **argv) {
     top_view(&p);
     int st = pclose(p.gp);
     if (st != 0) fprintf(stderr, "bilayer: plot: gnuplot failed (status %d)\n", st), status = 1;
-    fprintf(stderr, "bilayer: %d figure(s) from %s\n", p.made, file);
+    else if (!p.made)
+      fprintf(stderr, "bilayer: plot: '%s' holds no frames and no results yet\n", file), status = 1;
+    else fprintf(stderr, "bilayer: %d figure(s) from %s\n", p.made, file);
   }
   if (nfiles > 1) status |= sweep(argv + 2, nfiles, given ? given : "sweep");
   return status;

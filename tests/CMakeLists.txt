@@ -32,6 +32,10 @@ add_test(NAME unit.first_collision_tail COMMAND test_first_collision)
 add_test(NAME checkpoint.resume_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # the short version of the kill -9 stress test (tests/stress/kill9.sh runs 20 rounds by default)
 add_test(NAME stress.kill9_short COMMAND ${CMAKE_COMMAND} -E env ROUNDS=3 ${CMAKE_CURRENT_SOURCE_DIR}/stress/kill9.sh ${CMAKE_BINARY_DIR})
+# the output file opens at any moment: a run SIGKILLed before and after its first flush
+add_test(NAME files.kill_early COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/kill_early.sh $<TARGET_FILE:bilayer>)
+# export and plot on checkpoints, other HDF5 files, text, missing files; export --overwrite
+add_test(NAME files.commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/commands.sh $<TARGET_FILE:bilayer>)
 
 # the fuzzer's input language, replayed on its seeds and on every finding kept as a regression
 add_executable(fuzz_replay fuzz/replay.c fuzz/script_gen.c)

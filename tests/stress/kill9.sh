@@ -26,7 +26,7 @@ for r in $(seq "$ROUNDS"); do
   kill -9 "$pid"; wait "$pid" 2>/dev/null
   # and no frame before the checkpoint is missing: frames every 0.005 s up to the resumed time
   if "$bilayer" export run.h5 run.dump > /dev/null 2>&1 && frames=$(grep -c TIMESTEP run.dump) &&
-     out=$("$bilayer" resume run.ck.h5 stop=10 2>&1) && "$bilayer" export run.h5 run.dump > /dev/null 2>&1 &&
+     out=$("$bilayer" resume run.ck.h5 stop=10 2>&1) && "$bilayer" export run.h5 run.dump --overwrite > /dev/null 2>&1 &&
      t=$(echo "$out" | sed -n 's/.*resumed at t = \([0-9.e+-]*\) s.*/\1/p') &&
      [ "$(grep -c TIMESTEP run.dump)" -ge "$(awk -v t="$t" 'BEGIN {printf "%d", t / 0.005 + 1 - 1e-6}')" ]; then
     echo "ok    round $r: run.h5 readable ($frames frames), $(echo "$out" | grep resumed | sed 's/bilayer: //'), continued to $(grep -c TIMESTEP run.dump) frames"
