@@ -237,8 +237,9 @@ static int export_command(int argc, char **argv) {
   if (!nfiles) return usage(stderr), EXIT_USAGE;
   char out[4096], err[1024];
   size_t n = strlen(files[0]);
+  if (n > 3 && !strcmp(files[0] + n - 3, ".h5")) n -= 3;
   if (files[1]) snprintf(out, sizeof out, "%s", files[1]);
-  else snprintf(out, sizeof out, "%.*s.dump", (int)(n > 3 && !strcmp(files[0] + n - 3, ".h5") ? n - 3 : n), files[0]);
+  else snprintf(out, sizeof out, "%.*s.dump", (int)n, files[0]);
   if (bl_output_export_lammps(files[0], out, overwrite, err, sizeof err) != BL_OK)
     return fprintf(stderr, "bilayer: export: %s\n", err), EXIT_ERROR;
   printf("wrote %s\n", out);

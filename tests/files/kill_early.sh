@@ -52,9 +52,10 @@ else fail "killed at 2 s: plot -> $st: $out"; fi
 kill_after 12
 readable "killed at 12 s"
 if "$bilayer" export k.h5 > /dev/null 2> export.err && frames_ok; then
-  echo "ok    killed at 12 s: export wrote $(grep -c TIMESTEP k.dump) frames from the first step, no gap"
+  echo "ok    killed at 12 s: export wrote $(grep -c TIMESTEP k.dump) frames, from the first, no gap"
 else
-  fail "killed at 12 s: export: $(cat export.err) $(grep -A1 TIMESTEP k.dump 2> /dev/null | grep -v -- -- | grep -v ITEM | tr '\n' ' ')"
+  fail "killed at 12 s: export: $(cat export.err) steps: $(grep -A1 TIMESTEP k.dump 2> /dev/null |
+    grep -v -e -- -e ITEM | tr '\n' ' ')"
 fi
 if "$bilayer" plot k.h5 > /dev/null 2> plot.err && [ -s k_top_view.png ]; then
   echo "ok    killed at 12 s: plot drew k_top_view.png"
