@@ -62,7 +62,8 @@ else echo "FAIL  kept.dump holds $frames frames, not 4"; fails=$((fails + 1)); f
 "$bilayer" export tiny.h5 --force > /dev/null 2> usage.txt
 if [ $? = 2 ] && head -1 usage.txt | grep -q "^usage:"; then echo "ok    export --force is a usage error"
 else echo "FAIL  export --force: $(cat usage.txt)"; fails=$((fails + 1)); fi
-"$bilayer" --help | grep -q -- "export FILE.h5 \[OUT.dump\] \[--overwrite\]" &&
-  echo "ok    --help shows --overwrite" || { echo "FAIL  --help lacks --overwrite"; fails=$((fails + 1)); }
+if "$bilayer" --help | grep -q -- "export FILE.h5 \[OUT.dump\] \[--overwrite\]"; then
+  echo "ok    --help shows --overwrite"
+else echo "FAIL  --help lacks --overwrite"; fails=$((fails + 1)); fi
 echo "$fails failed"
 [ "$fails" = 0 ]
