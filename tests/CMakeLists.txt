@@ -32,6 +32,10 @@ add_test(NAME unit.first_collision_tail COMMAND test_first_collision)
 add_test(NAME checkpoint.resume_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # the short version of the kill -9 stress test (tests/stress/kill9.sh runs 20 rounds by default)
 add_test(NAME stress.kill9_short COMMAND ${CMAKE_COMMAND} -E env ROUNDS=3 ${CMAKE_CURRENT_SOURCE_DIR}/stress/kill9.sh ${CMAKE_BINARY_DIR})
+# the output file opens at any moment: a run SIGKILLed before and after its first flush
+add_test(NAME files.kill_early COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/kill_early.sh $<TARGET_FILE:bilayer>)
+# export and plot on checkpoints, other HDF5 files, text, missing files; export --overwrite
+add_test(NAME files.commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/commands.sh $<TARGET_FILE:bilayer>)
 
 # the fuzzer's input language, replayed on its seeds and on every finding kept as a regression
 add_executable(fuzz_replay fuzz/replay.c fuzz/script_gen.c)
@@ -50,3 +54,7 @@ add_test(NAME prompt.workbench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prompt/run.sh
 # help(), Tab completion and docs/api.md come from lua/bilayer/api.lua: it matches the bindings
 add_test(NAME scenarios.api_declarations COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/api_test.lua root=${CMAKE_SOURCE_DIR})
 set_tests_properties(scenarios.api_declarations PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+if(NOT BILAYER_SANITIZE) # 36 s of the baseline at full speed, then its resume
+# a kill -9 of a run with the shipped defaults: its output opens, its default checkpoint resumes
+add_test(NAME checkpoint.kill9_defaults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/kill_default.sh $<TARGET_FILE:bilayer>)
+endif()
