@@ -64,7 +64,7 @@ set(BINDING_SOURCES src/lua_util.c src/lua_sim.c src/lua_run.c src/lua_plate.c
 add_library(bilayer_lua STATIC ${BINDING_SOURCES})
 target_link_libraries(bilayer_lua PUBLIC bilayer_engine PkgConfig::LUA)
 
-add_executable(bilayer src/main.c src/repl.c src/plot.c)
+add_executable(bilayer src/main.c src/repl.c src/test_command.c src/plot.c)
 target_compile_definitions(bilayer PRIVATE BL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_link_libraries(bilayer PRIVATE bilayer_lua ${READLINE})
 

@@ -22,5 +22,6 @@ int cli_pcall_keeping_locals(lua_State *L, const char *source);
 int cli_repl(lua_State *L);
 
 int bl_plot_command(int argc, char **argv);
+int bl_test_command(int argc, char **argv); /* bilayer test (test_command.c) */
 
 #endif

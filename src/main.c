@@ -54,6 +54,8 @@ static void usage(FILE *out) {
           "       bilayer resume CHECKPOINT.h5 [name=value ...]   continue a checkpointed run\n"
           "       bilayer export FILE.h5 [OUT.dump] [--overwrite]  LAMMPS text dump (OVITO)\n"
           "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
+          "       bilayer test [FILES|DIRS] [-j N] [--timeout S] [--junit FILE] [name=value ...]\n"
+          "                                           run *_test.lua, each in its own process\n"
           "       bilayer --help | --version\n"
           "\n"
           "A relative scenario name that is not a file here is looked up in %s.\n"
@@ -340,6 +342,7 @@ int main(int argc, char **argv) {
   if (!strcmp(argv[1], "--version")) return printf("bilayer %s\n", BL_VERSION), 0;
   if (!strcmp(argv[1], "export")) return export_command(argc, argv);
   if (!strcmp(argv[1], "plot")) return bl_plot_command(argc, argv);
+  if (!strcmp(argv[1], "test")) return bl_test_command(argc, argv);
   int interactive = !strcmp(argv[1], "-i"), resuming = !strcmp(argv[1], "resume");
   if (resuming) {
     install_signals();

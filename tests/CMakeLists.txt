@@ -3,12 +3,15 @@ add_executable(test_neighbours unit/test_neighbours.c)
 target_link_libraries(test_neighbours PRIVATE bilayer_engine)
 add_test(NAME unit.neighbours COMMAND test_neighbours)
 
-file(GLOB PHYSICS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.lua)
+# the physics tests run through `bilayer test` (the users' runner), one ctest entry per file
+file(GLOB PHYSICS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*_test.lua)
 foreach(t ${PHYSICS})
   get_filename_component(name ${t} NAME_WE)
-  add_test(NAME physics.${name} COMMAND bilayer scenario ${t})
-  set_tests_properties(physics.${name} PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+  string(REGEX REPLACE "_test$" "" name ${name})
+  add_test(NAME physics.${name} COMMAND bilayer test ${t})
 endforeach()
+# bilayer test itself: pass, fail, skip, crash, time limit, JUnit XML, parameters
+add_test(NAME runner.bilayer_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runner/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/runner)
 
 # the baseline's light-layer F and T_g pinned to the long run of docs/reproduction.md
 add_test(NAME regression.baseline_light COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/regression/baseline_pin.lua)
@@ -52,9 +55,10 @@ add_test(NAME checkpoint.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/re
 # the prompt on a pseudo-terminal: values, multi-line, help, Tab, Ctrl-C, post-mortem, history
 add_test(NAME prompt.workbench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prompt/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR})
 # help(), Tab completion and docs/api.md come from lua/bilayer/api.lua: it matches the bindings
-add_test(NAME scenarios.api_declarations COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/api_test.lua root=${CMAKE_SOURCE_DIR})
-set_tests_properties(scenarios.api_declarations PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+add_test(NAME scenarios.api_declarations COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/api_test.lua root=${CMAKE_SOURCE_DIR})
 if(NOT BILAYER_SANITIZE) # 36 s of the baseline at full speed, then its resume
 # a kill -9 of a run with the shipped defaults: its output opens, its default checkpoint resumes
 add_test(NAME checkpoint.kill9_defaults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/kill_default.sh $<TARGET_FILE:bilayer>)
 endif()
+# the README's example of a user's regression test, through the runner over its folder
+add_test(NAME examples.user_regression COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/examples)

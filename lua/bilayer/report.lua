@@ -78,11 +78,13 @@ function bilayer.measure_layers(sim, species, o)
     local r = results[k]
     r.height = bilayer.mean_height(sim, s)
     out[s.name] = r
-    print(string.format("  %-6s %5d particles: F = %.3f +- %.3f (vx, vy pooled; %d samples), " ..
+    local err = r.F_h_err == r.F_h_err and string.format("%.3f", r.F_h_err)
+                or "? (too few samples for a block error)"
+    print(string.format("  %-6s %5d particles: F = %.3f +- %s (vx, vy pooled; %d samples), " ..
                         "F_z = %.2f, T_g = %.4g J, mean height %.3f mm", s.name, s:count(),
-                        r.F_h, r.F_h_err, r.samples, r.F_z, r.temperature_mean, r.height * 1e3))
+                        r.F_h, err, r.samples, r.F_z, r.temperature_mean, r.height * 1e3))
   end
-  local ps = ran * sim.n / wall
+  local ps = ran > 0 and ran * sim.n / wall or 0 -- a resume at the run's end integrates nothing
   print(string.format("  %.3g s simulated in %.1f s of wall time: %.3g particle-steps/s (all %d " ..
                       "particles, observers included%s)", ran * sim.dt, wall, ps, sim.n,
                       ran * sim.dt < time - 1e-12 and string.format("; resumed, %.3g s of the " ..

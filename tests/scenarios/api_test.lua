@@ -2,7 +2,7 @@
 -- bindings: every method of every bilayer type and every function of the module is declared,
 -- every declared method exists, and docs/api.md is what bilayer.api_markdown() makes.
 --   bilayer scenario tests/scenarios/api_test.lua [write=true]   (write=true regenerates docs/api.md)
-local check = require "check"
+local check = require "bilayer.test"
 local write = param("write", false)
 local root = param("root", "")
 

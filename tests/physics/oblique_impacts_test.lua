@@ -1,7 +1,7 @@
 -- Oblique impacts from 0 to 89 degrees with friction, particle-particle and particle-plate:
 -- kinetic energy (rotation included) is never created; in particle-particle impacts linear
 -- momentum, and angular momentum about the contact point, are conserved.
-local C = require "check"
+local C = require "bilayer.test"
 local collide = require "collide"
 local tn, R = 1e-3, bilayer.paper.radius
 

@@ -1,6 +1,6 @@
 -- A run checkpointed at step k and restored continues bit-identically to the uninterrupted run,
 -- with a Gamma ramp in progress, friction springs and glued particles.
-local C = require "check"
+local C = require "bilayer.test"
 local path = os.tmpname() .. ".ck.h5"
 
 local function fingerprint(sim)

@@ -1,7 +1,7 @@
 -- Observers against scripted cases: collisions counts exactly the collisions of a scripted
 -- sequence of binary collisions, with the right partners and velocities; correlation of
 -- independent random velocities is zero within error; mixing and trajectory see what happens.
-local C = require "check"
+local C = require "bilayer.test"
 local collide = require "collide"
 local P = bilayer.paper
 local R, tn = P.radius, 1e-3

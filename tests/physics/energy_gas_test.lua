@@ -1,7 +1,7 @@
 -- e_n = 1, no gravity, no friction, a dense periodic gas (one layer, horizontal velocities):
 -- total energy (kinetic + elastic) changes by less than 1e-4 relative over 1e5 steps, with no
 -- systematic drift, and the error shrinks as dt^2. Momentum is conserved to round-off.
-local C = require "check"
+local C = require "bilayer.test"
 local tn, R, m = 1e-3, 1.5e-3, 22.9e-6
 
 local function gas(dt)

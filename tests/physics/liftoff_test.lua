@@ -1,6 +1,6 @@
 -- A ball on the vibrating plate (e_n near 0): it lifts off where Gamma sin(phase) = 1, and it
 -- never leaves the plate for Gamma < 1.
-local C = require "check"
+local C = require "bilayer.test"
 local P = bilayer.paper
 local g, tn, f = 9.81, 1e-4, 50
 

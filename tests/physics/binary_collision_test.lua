@@ -1,6 +1,6 @@
 -- Head-on binary collisions of the five baseline types: restitution e_n and duration t_n within
 -- 1e-3 relative at dt = t_n/100, converging at second order in dt; the clamped variant too.
-local C = require "check"
+local C = require "bilayer.test"
 local collide = require "collide"
 local tn = 1e-3
 

@@ -1,6 +1,6 @@
 -- A sphere resting on the plate settles to the overlap m g / k_n; a sphere launched sliding on
 -- the frictional plate decelerates at mu g and then rolls at 5/7 of its initial speed.
-local C = require "check"
+local C = require "bilayer.test"
 local P = bilayer.paper
 local g, tn, mu = 9.81, 1e-3, 0.5
 

@@ -1,5 +1,5 @@
 -- The same scenario and seed run twice give bit-identical states; another seed does not.
-local C = require "check"
+local C = require "bilayer.test"
 
 local function fingerprint(seed)
   local sim, heavy = bilayer.baseline{nx = 16, ny = 16, c = 0.4, seed = seed}

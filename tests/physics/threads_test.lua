@@ -1,7 +1,7 @@
 -- The threaded force loop and integrator give the physics of the single-threaded ones: two
 -- threads are deterministic (bit-identical run to run) and agree with one thread to round-off
 -- (the forces are summed in another order, so the last bits differ and then grow slowly).
-local C = require "check"
+local C = require "bilayer.test"
 
 local function state(threads, steps)
   local sim = bilayer.baseline{nx = 24, ny = 24, c = 0.4, threads = threads}

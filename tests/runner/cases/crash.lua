@@ -1,0 +1,2 @@
+os.execute("kill -SEGV $PPID")
+while true do end

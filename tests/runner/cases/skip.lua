@@ -1,0 +1,2 @@
+local T = require "bilayer.test"
+T.skip("needs 4 threads")
