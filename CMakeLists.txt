@@ -1,4 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON) # for clang-tidy and editors
 project(bilayer VERSION 0.1.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
@@ -38,15 +39,26 @@ pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 find_library(READLINE readline REQUIRED)
 
-# The engine: no Lua, no HDF5.
-add_library(bilayer_engine STATIC
-  src/sim.c src/species.c src/particles.c src/cells.c src/contact.c src/integrate.c
-  src/plate.c src/lattice.c src/observer.c src/obs_energy.c src/obs_velocity.c
-  src/obs_simple.c src/collision_track.c src/obs_collisions.c src/obs_first_collision.c
-  src/obs_trajectory.c src/obs_correlation.c src/h5md.c src/checkpoint.c src/state_io.c src/guards.c src/threads.c src/thermo.c)
-target_include_directories(bilayer_engine PUBLIC src)
-target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL PkgConfig::HDF5 OpenMP::OpenMP_C m)
+# The rings, inner to outer; each is a folder and a target, and links only inward
+# (tests/rings/check.sh checks the includes and the exported symbols).
+# The engine: particles, contacts, the step, the observers' scheduling. GSL and OpenMP only.
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/engine/*.c)
+add_library(bilayer_engine STATIC ${ENGINE_SOURCES})
+target_include_directories(bilayer_engine PUBLIC src/engine)
+target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL OpenMP::OpenMP_C m)
 set_target_properties(bilayer_engine PROPERTIES OUTPUT_NAME bilayer)
+
+# The observers: one file per type, listed in registry.c.
+file(GLOB OBSERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/observers/*.c)
+add_library(bilayer_observers STATIC ${OBSERVER_SOURCES})
+target_include_directories(bilayer_observers PUBLIC src/observers)
+target_link_libraries(bilayer_observers PUBLIC bilayer_engine)
+
+# I/O: H5MD output, export, checkpoints; the only ring with hdf5.h.
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.c)
+add_library(bilayer_io STATIC ${IO_SOURCES})
+target_include_directories(bilayer_io PUBLIC src/io)
+target_link_libraries(bilayer_io PUBLIC bilayer_observers PkgConfig::HDF5)
 
 # The Lua library of lua/bilayer/, compiled into the binding.
 file(GLOB LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lua/bilayer/*.lua)
@@ -58,20 +70,23 @@ add_custom_command(OUTPUT ${EMBEDDED}
           -P ${CMAKE_SOURCE_DIR}/cmake/embed_lua.cmake
   VERBATIM DEPENDS ${LUA_LIBRARY} ${CMAKE_SOURCE_DIR}/cmake/embed_lua.cmake)
 
-set(BINDING_SOURCES src/lua_util.c src/lua_sim.c src/lua_run.c src/lua_plate.c
-  src/lua_species.c src/lua_particle.c src/lua_observer.c src/lua_output.c src/lua_bilayer.c src/lua_process.c
-  ${EMBEDDED})
+# The Lua binding: the only ring with lua.h, besides the command.
+file(GLOB LUA_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/lua/*.c)
+set(BINDING_SOURCES ${LUA_SOURCES} ${EMBEDDED})
 add_library(bilayer_lua STATIC ${BINDING_SOURCES})
-target_link_libraries(bilayer_lua PUBLIC bilayer_engine PkgConfig::LUA)
+target_include_directories(bilayer_lua PUBLIC src/lua)
+target_link_libraries(bilayer_lua PUBLIC bilayer_io PkgConfig::LUA)
 
-add_executable(bilayer src/main.c src/repl.c src/test_command.c src/plot.c)
+# The command: scenario, prompt, resume, export, plot, test.
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
+add_executable(bilayer ${CLI_SOURCES})
 target_compile_definitions(bilayer PRIVATE BL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_link_libraries(bilayer PRIVATE bilayer_lua ${READLINE})
 
 # `require "bilayer"` from stock lua5.4: LUA_CPATH=build/?.so
 add_library(bilayer_module MODULE ${BINDING_SOURCES})
-target_include_directories(bilayer_module PRIVATE src ${LUA_INCLUDE_DIRS})
-target_link_libraries(bilayer_module PRIVATE bilayer_engine)
+target_include_directories(bilayer_module PRIVATE src/lua ${LUA_INCLUDE_DIRS})
+target_link_libraries(bilayer_module PRIVATE bilayer_io)
 set_target_properties(bilayer_module PROPERTIES OUTPUT_NAME bilayer PREFIX "")
 target_compile_definitions(bilayer_module PRIVATE BL_BINARY="${CMAKE_BINARY_DIR}/bilayer")
 

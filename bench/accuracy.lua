@@ -4,7 +4,7 @@
 -- Prints one line "ACCURACY div e_err_hh e_err_hl t_err drift wall_per_s".
 --   bilayer scenario bench/accuracy.lua div=100
 local here = (arg and arg[0] or ""):match("^(.*)/[^/]*$") or "."
-package.path = here .. "/../tests/lib/?.lua;" .. package.path
+package.path = here .. "/../tests/lib/?.lua;" .. here .. "/../tests/physics/?.lua;" .. package.path
 local collide = require "collide"
 local div = param("div", 100)
 local tn = 1e-3

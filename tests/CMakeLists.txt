@@ -19,7 +19,7 @@ set_tests_properties(regression.baseline_light PROPERTIES ENVIRONMENT "LUA_PATH=
 
 # the stress suite's short version (tests/stress/run_full.sh runs it all: docs/stability.md)
 add_test(NAME stress.short COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress.lua short=true)
-set_tests_properties(stress.short PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+set_tests_properties(stress.short PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua\\;${CMAKE_CURRENT_SOURCE_DIR}/physics/?.lua\\;\\;")
 
 add_test(NAME scenarios.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_short.sh $<TARGET_FILE:bilayer> ${CMAKE_SOURCE_DIR})
 add_test(NAME bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/bad)
@@ -27,10 +27,10 @@ if(NOT BILAYER_SANITIZE) # stock lua5.4 cannot load an AddressSanitizer-instrume
 add_test(NAME module.stock_lua COMMAND lua5.4 -e "package.cpath='$<TARGET_FILE_DIR:bilayer_module>/?.so;'..package.cpath; local b = require 'bilayer'; assert(b.version and b.new and b.baseline); print('stock lua5.4 loads bilayer ' .. b.version)")
 endif()
 add_executable(test_velocity unit/test_velocity.c)
-target_link_libraries(test_velocity PRIVATE bilayer_engine)
+target_link_libraries(test_velocity PRIVATE bilayer_observers)
 add_test(NAME unit.velocity_observer COMMAND test_velocity)
 add_executable(test_first_collision unit/test_first_collision.c)
-target_link_libraries(test_first_collision PRIVATE bilayer_engine)
+target_link_libraries(test_first_collision PRIVATE bilayer_observers)
 add_test(NAME unit.first_collision_tail COMMAND test_first_collision)
 add_test(NAME checkpoint.resume_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # the short version of the kill -9 stress test (tests/stress/kill9.sh runs 20 rounds by default)

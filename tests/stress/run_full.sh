@@ -5,5 +5,5 @@
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(cd "${1:-$root/build}" && pwd)
 cd "$(mktemp -d)" || exit 1
-LUA_PATH="$root/tests/lib/?.lua;;" "$build/bilayer" scenario "$root/tests/stress/stress.lua" \
+LUA_PATH="$root/tests/lib/?.lua;$root/tests/physics/?.lua;;" "$build/bilayer" scenario "$root/tests/stress/stress.lua" \
   table="$root/docs/stability_table.md"

@@ -1,7 +1,7 @@
 /* test_velocity.c: the velocity observer on velocities drawn by GSL: Gaussian components give
  * F = 3 within its own block error (about sqrt(24/N)), uniform ones F = 1.8, and the histogram
  * integrates to 1. Particles are far apart, without gravity: velocities pass a step unchanged. */
-#include "bilayer.h"
+#include "bilayer_observers.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>

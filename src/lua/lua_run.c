@@ -284,6 +284,17 @@ static uint64_t next_chunk(const run_opts *o, uint64_t done) {
 
 static int is_due(uint64_t period, uint64_t done) { return period && done % period == 0; }
 
+/* A guard stopped the run between steps: the state is saved for inspection (the guard's
+ * checkpoint=), then the guard's sentence is raised at the script's line. */
+static void guard_stopped(lua_State *L, bl_sim *sim) {
+  const char *path = bl_sim_guards(sim)->checkpoint;
+  char msg[1024];
+  snprintf(msg, sizeof msg, "%s", bl_sim_error(sim));
+  if (!path[0]) luaL_error(L, "%s", msg);
+  if (bl_sim_checkpoint(sim, path) == BL_OK) luaL_error(L, "%s; state saved to %s", msg, path);
+  luaL_error(L, "%s; saving %s failed: %s", msg, path, bl_sim_error(sim));
+}
+
 static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
   bl_sim *sim = s->sim;
   if (o->thermo_every) thermo_header(sim), thermo_line(sim);
@@ -305,6 +316,7 @@ static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
       progress_clear(rs);
       if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0])
         luaL_error(L, "%s", s->motion_err);
+      if (st == BL_EGUARD) guard_stopped(L, sim);
       lsim_fail(L, sim);
     }
     double now = wall_now();

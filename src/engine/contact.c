@@ -14,7 +14,7 @@
  * sign depends on the phase of the step, and a systematic energy gain at e_n = 1.
  * edge_correction() adds the missing (or removes the extra) part of that impulse, locating the
  * crossing from the overlap and the normal speed. */
-#include "observer.h"
+#include "observer_type.h"
 
 #include <math.h>
 #include <string.h>

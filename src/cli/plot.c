@@ -2,7 +2,7 @@
  * output file: velocity distributions against the Gaussian on a log scale (Fig. 2), the
  * temperature series, the mixing order parameter, P(z) (Fig. 6), C(r), a trajectory with its
  * collision marks (Fig. 5) and a top view of the last frame, heavy red and light blue (Fig. 1). */
-#include "bilayer.h"
+#include "bilayer_io.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,5 +1,5 @@
 /* sim.c: the simulation object, its error buffer and the time step as a table of contents. */
-#include "observer.h"
+#include "observer_type.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>
@@ -24,6 +24,34 @@ bl_status bl_fail(bl_sim *sim, bl_status st, const char *fmt, ...) {
 }
 
 const char *bl_sim_error(const bl_sim *sim) { return sim->err; }
+
+bl_status bl_sim_set_error(bl_sim *sim, bl_status st, const char *message) {
+  return bl_fail(sim, st, "%s", message);
+}
+
+bl_status bl_sim_add_hook(bl_sim *sim, bl_hook hook) {
+  if (!hook.after_step) return bl_fail(sim, BL_EINVAL, "a hook needs after_step");
+  if (sim->nhooks == BL_HOOKS_MAX)
+    return bl_fail(sim, BL_EINVAL, "at most %d hooks (outputs, views) per simulation", BL_HOOKS_MAX);
+  sim->hooks[sim->nhooks++] = hook;
+  return BL_OK;
+}
+
+int bl_sim_remove_hook(bl_sim *sim, bl_status (*after_step)(void *, bl_sim *), void *user) {
+  for (int k = 0; k < sim->nhooks; k++)
+    if (sim->hooks[k].after_step == after_step && sim->hooks[k].user == user) {
+      memmove(sim->hooks + k, sim->hooks + k + 1, (size_t)(sim->nhooks - k - 1) * sizeof *sim->hooks);
+      sim->nhooks--;
+      return 1;
+    }
+  return 0;
+}
+
+void *bl_sim_hook_user(const bl_sim *sim, bl_status (*after_step)(void *, bl_sim *)) {
+  for (int k = 0; k < sim->nhooks; k++)
+    if (sim->hooks[k].after_step == after_step) return sim->hooks[k].user;
+  return NULL;
+}
 
 static bl_status config_check(const bl_config *c, char *err, size_t len) {
   if (!(c->dt > 0) || !isfinite(c->dt))
@@ -67,7 +95,10 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
 
 void bl_sim_free(bl_sim *sim) {
   if (!sim) return;
-  if (sim->output) bl_output_close(sim->output);
+  while (sim->nhooks > 0) { /* the last installed closes first */
+    bl_hook h = sim->hooks[--sim->nhooks];
+    if (h.close) h.close(h.user);
+  }
   bl_observers_free(sim);
   bl_particles_free(&sim->p);
   bl_nlist_free(&sim->nl);
@@ -77,6 +108,18 @@ void bl_sim_free(bl_sim *sim) {
   free(sim->tbuf);
   for (int k = 0; k < BL_META_MAX; k++) free(sim->meta_key[k]), free(sim->meta_value[k]);
   free(sim);
+}
+
+bl_status bl_sim_set_meta(bl_sim *sim, const char *key, const char *value) {
+  int k = 0;
+  while (k < BL_META_MAX && sim->meta_key[k] && strcmp(sim->meta_key[k], key)) k++;
+  if (k == BL_META_MAX) return bl_fail(sim, BL_EINVAL, "too many metadata keys");
+  char *v = strdup(value);
+  char *name = sim->meta_key[k] ? sim->meta_key[k] : strdup(key);
+  if (!v || !name) return free(v), bl_fail(sim, BL_ENOMEM, "out of memory");
+  free(sim->meta_value[k]);
+  sim->meta_key[k] = name, sim->meta_value[k] = v;
+  return BL_OK;
 }
 
 void bl_sim_skip_to(bl_sim *sim, uint64_t step) {
@@ -171,12 +214,14 @@ static bl_status step_serial(bl_sim *sim, run_shared *sh, double disp2) {
   return BL_OK;
 }
 
-/* After a step, on the master thread (Lua lives there): events, observers, output. */
+/* After a step, on the master thread (Lua lives there): events, observers, the caller's hooks
+ * (output frames). */
 static bl_status step_after(bl_sim *sim) {
   if (sim->nevents) bl_observers_events(sim);
   bl_status st = BL_OK;
   if (sim->nobservers) st = bl_observers_sample(sim);
-  if (st == BL_OK && sim->output) st = bl_output_tick(sim->output);
+  for (int k = 0; st == BL_OK && k < sim->nhooks; k++)
+    st = sim->hooks[k].after_step(sim->hooks[k].user, sim);
   return st;
 }
 
@@ -208,7 +253,7 @@ static void sim_step(bl_sim *sim, run_shared *sh, int t, int nt) {
   bl_pair_reduce(sim, t, nt);
   bl_plate_forces(sim, t, nt);
   bl_integrate_second_half(sim, t, nt);
-  if (!sim->nevents && !sim->nobservers && !sim->output) return; /* nothing reads the state */
+  if (!sim->nevents && !sim->nobservers && !sim->nhooks) return; /* nothing reads the state */
 #pragma omp barrier
 #pragma omp master
   sh->st = step_after(sim);

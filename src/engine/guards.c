@@ -1,7 +1,8 @@
 /* guards.c: cheap checks every 64 steps that a run is still physical: no overlap beyond a
  * fraction of the smaller radius, no particle faster than a limit or higher than a limit above
  * the plate. A tripped guard stops the run with one line naming the time, the step, the
- * particles and the likely cause, and checkpoints the state for inspection, or only warns. */
+ * particles and the likely cause (its caller checkpoints the state for inspection), or only
+ * warns. */
 #include "sim_internal.h"
 
 #include <math.h>
@@ -82,11 +83,7 @@ bl_status bl_guards_check(bl_sim *sim) {
              (unsigned long long)sim->step, what);
     return BL_OK;
   }
-  char saved[600] = "";
-  if (g->checkpoint[0]) {
-    if (bl_sim_checkpoint(sim, g->checkpoint) == BL_OK)
-      snprintf(saved, sizeof saved, "; state saved to %s", g->checkpoint);
-  }
+  /* the caller saves the state (g->checkpoint): the engine never writes files */
   return bl_fail(sim, BL_EGUARD, "guard stopped the run at t = %.6g s (step %llu): %s; likely "
-                 "cause: %s%s", sim->time, (unsigned long long)sim->step, what, cause, saved);
+                 "cause: %s", sim->time, (unsigned long long)sim->step, what, cause);
 }

@@ -170,6 +170,25 @@ typedef struct {
 } bl_thermo;
 void bl_sim_thermo(bl_sim *sim, bl_thermo *t);
 
+/* ---- hooks: what the caller runs after each step (output frames, a live view) ---- */
+/* The engine never calls I/O itself: a caller installs a hook, whose after_step runs on the
+ * master thread after every step (a status other than BL_OK stops the run, the error set with
+ * bl_fail-like text through bl_sim_set_error) and whose close runs when it is removed or the
+ * simulation is freed. At most BL_HOOKS_MAX. */
+#define BL_HOOKS_MAX 8
+typedef struct {
+  bl_status (*after_step)(void *user, bl_sim *sim);
+  void (*close)(void *user);
+  void *user;
+} bl_hook;
+bl_status bl_sim_add_hook(bl_sim *sim, bl_hook hook);
+/* Removes the hook with this after_step and user (close not called); 0 if none was there. */
+int bl_sim_remove_hook(bl_sim *sim, bl_status (*after_step)(void *, bl_sim *), void *user);
+/* The user pointer of the first hook with this after_step (NULL if none). */
+void *bl_sim_hook_user(const bl_sim *sim, bl_status (*after_step)(void *, bl_sim *));
+/* Sets the simulation's error message (for hooks), returns st. */
+bl_status bl_sim_set_error(bl_sim *sim, bl_status st, const char *message);
+
 /* ---- observers ---- */
 typedef struct bl_observer bl_observer;
 typedef struct {
@@ -187,19 +206,11 @@ typedef struct {
 } bl_observer_opts;
 void bl_observer_opts_default(bl_observer_opts *o);
 
-/* Names: energy, velocity, collisions, first_collision, trajectory, correlation, mixing,
- * snapshot. Returns NULL and sets the error for an unknown name or bad options. */
-bl_observer *bl_observe(bl_sim *sim, const char *name, const bl_observer_opts *opts);
-/* An observer that calls fn(user, sim) at its interval; fn returns nonzero to fail the run. */
+/* The observer types live in the observers ring (bilayer_observers.h: bl_observe by name). */
 typedef int (*bl_observer_fn)(void *user, bl_sim *sim);
-bl_observer *bl_observe_fn(bl_sim *sim, bl_observer_fn fn, void *user,
-                           const bl_observer_opts *opts);
 const char *bl_observer_name(const bl_observer *o);
 int bl_observer_count(const bl_sim *sim);
 bl_observer *bl_observer_at(const bl_sim *sim, int k);
-/* The names of the registered observer types, NULL-terminated, and their one-line docs. */
-const char *const *bl_observer_types(void);
-const char *bl_observer_doc(const char *name);
 
 /* A result: named arrays and numbers and string attributes, valid until the next step. */
 #define BL_RESULT_MAX 48
@@ -237,41 +248,10 @@ typedef struct {
 void bl_guards_default(bl_guards *g);
 bl_guards *bl_sim_guards(bl_sim *sim);
 
-/* ---- checkpoints: the engine's state, to continue bit-identically ---- */
-bl_status bl_sim_checkpoint(bl_sim *sim, const char *path);
-/* A new simulation from a checkpoint (observers and scripted plate motions are not saved). */
-bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen);
-/* The checkpoint's state into sim, which a scenario built again with the same species, particles,
- * box and dt and the same observers (bilayer resume); observers' accumulators included. */
-bl_status bl_sim_resume(bl_sim *sim, const char *path);
+/* ---- what checkpoints carry besides the state (src/io/ writes them: bilayer_io.h) ---- */
 /* Text saved with every checkpoint (the scenario, its file and parameters, for resuming). */
 bl_status bl_sim_set_meta(bl_sim *sim, const char *key, const char *value);
-/* A checkpoint's saved text for key (malloc'ed, NULL when absent), and its step. */
-char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step);
 /* Moves the clock to a later step without integrating (replaying a scenario up to a checkpoint). */
 void bl_sim_skip_to(bl_sim *sim, uint64_t step);
-
-/* ---- HDF5 output (H5MD 1.1 layout, see docs/output.md) ---- */
-typedef struct bl_output bl_output;
-/* Opens path for writing; an existing file is an error unless overwrite. Particle frames are
- * written every `interval` s, observers and buffers flushed every `flush` s of wall time. */
-bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
-                         double flush, bl_output **out);
-/* A resumed run's output: the existing file continued, its frames after `step` cut off (a new
- * file when there is none). */
-bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
-                           double flush, bl_output **out);
-bl_status bl_output_attr(bl_output *o, const char *key, const char *value);
-bl_status bl_output_flush(bl_output *o);
-bl_status bl_output_close(bl_output *o); /* writes the observers' final results */
-bl_output *bl_sim_output(const bl_sim *sim);
-/* BL_OK if h5path is an output file (particle frames under /particles/<species>/position);
- * else one sentence in err naming the file and what it is: missing, not HDF5, a checkpoint,
- * another program's file. */
-bl_status bl_output_check(const char *h5path, char *err, size_t errlen);
-/* LAMMPS text dump of every frame of an output file (OVITO reads it); an existing dumppath is
- * an error unless overwrite. */
-bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, int overwrite,
-                                  char *err, size_t errlen);
 
 #endif

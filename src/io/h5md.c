@@ -1,7 +1,9 @@
-/* h5md.c: HDF5 output laid out after H5MD 1.1, the only file that includes hdf5.h. Particle
- * frames of every species go to /particles/<species>/{position,velocity}/{step,time,value}
+/* h5md.c: HDF5 output laid out after H5MD 1.1 (the I/O ring, src/io/, is the only one that
+ * includes hdf5.h). Particle frames of every species go to /particles/<species>/{position,velocity}/{step,time,value}
  * in chunked, extendable datasets; observers' results to /observables/<name>/; provenance
  * to /parameters. An XDMF version 2 side file lets ParaView read the particles. */
+#include "bilayer_io.h"
+#include "io_internal.h"
 #include "observer.h"
 
 #include <errno.h>
@@ -158,10 +160,24 @@ static bl_status flush_structure(bl_output *o) {
   return bl_fail(o->sim, BL_EIO, "output: flushing '%s' failed", o->path);
 }
 
+static bl_status output_tick(void *user, bl_sim *sim);
+static void output_close_hook(void *user);
+
+/* The engine reaches the output through a hook: frames after steps, the end at bl_sim_free. */
+static bl_status install(bl_output *o) {
+  bl_status st = bl_sim_add_hook(o->sim, (bl_hook){output_tick, output_close_hook, o});
+  if (st != BL_OK) {
+    H5Fclose(o->file);
+    free(o->buf), free(o->sp), free(o);
+    return st;
+  }
+  return flush_structure(o);
+}
+
 bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
                          double flush, bl_output **out) {
   *out = NULL;
-  if (sim->output) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
+  if (bl_sim_output(sim)) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
   if (!(interval > 0) || !(flush > 0))
     return bl_fail(sim, BL_EINVAL, "output: interval and flush must be positive");
   FILE *probe = fopen(path, "r");
@@ -200,9 +216,8 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
     free(o->buf), free(o->sp), free(o);
     return st;
   }
-  sim->output = o;
   *out = o;
-  return flush_structure(o);
+  return install(o);
 }
 
 /* Frames of one time series group beyond `step` are cut off; returns the frames kept. */
@@ -238,7 +253,7 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
   FILE *probe = fopen(path, "r");
   if (!probe) return bl_output_open(sim, path, 0, interval, flush, out);
   fclose(probe);
-  if (sim->output) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
+  if (bl_sim_output(sim)) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
   if (!(interval > 0) || !(flush > 0))
     return bl_fail(sim, BL_EINVAL, "output: interval and flush must be positive");
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
@@ -277,12 +292,11 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
   o->interval = interval, o->flush = flush, o->next_frame = sim->time;
   o->last_flush_wall = wall();
   now_iso(o->started, sizeof o->started);
-  sim->output = o;
   *out = o;
-  return flush_structure(o); /* the frames cut off are gone from the file at once */
+  return install(o); /* the frames cut off are gone from the file at once */
 }
 
-bl_output *bl_sim_output(const bl_sim *sim) { return sim->output; }
+bl_output *bl_sim_output(const bl_sim *sim) { return bl_sim_hook_user(sim, output_tick); }
 double bl_output_next_frame(const bl_output *o) { return o->next_frame; }
 void bl_output_set_next_frame(bl_output *o, double t) { o->next_frame = t; }
 
@@ -415,8 +429,8 @@ bl_status bl_output_flush(bl_output *o) {
   return BL_OK;
 }
 
-bl_status bl_output_tick(bl_output *o) {
-  bl_sim *sim = o->sim;
+static bl_status output_tick(void *user, bl_sim *sim) {
+  bl_output *o = user;
   bl_status st = BL_OK;
   if (sim->time + 1e-6 * sim->cfg.dt >= o->next_frame) {
     size_t n = 0;
@@ -430,14 +444,21 @@ bl_status bl_output_tick(bl_output *o) {
   return st;
 }
 
-bl_status bl_output_close(bl_output *o) {
-  if (!o) return BL_OK;
+/* The output's end: results, last flush, file closed; the hook is already gone. */
+static bl_status output_end(bl_output *o) {
   bl_status st = bl_output_flush(o);
   for (int s = 0; s < o->nsp; s++) H5Gclose(o->sp[s].group);
   if (H5Fclose(o->file) < 0 && st == BL_OK) st = bl_fail(o->sim, BL_EIO, "output: close failed");
-  o->sim->output = NULL;
   free(o->buf), free(o->sp), free(o);
   return st;
+}
+
+static void output_close_hook(void *user) { output_end(user); }
+
+bl_status bl_output_close(bl_output *o) {
+  if (!o) return BL_OK;
+  bl_sim_remove_hook(o->sim, output_tick, o);
+  return output_end(o);
 }
 
 /* Reads a whole dataset of doubles; returns its element count (0 on failure). */

@@ -102,7 +102,8 @@ struct bl_sim {
   int observer_failed;         /* set by a function observer */
   struct bl_event_s *events;   /* contact starts and ends of the current step */
   size_t nevents, events_cap;
-  struct bl_output *output;
+  bl_hook hooks[BL_HOOKS_MAX];  /* installed by the caller: output frames, live views */
+  int nhooks;
   bl_guards guards;
   char *meta_key[BL_META_MAX], *meta_value[BL_META_MAX]; /* saved in checkpoints (resume) */
   char err[BL_ERR_MAX];
@@ -165,13 +166,9 @@ int bl_state_finite(const bl_sim *sim);
 bl_status bl_plate_advance(bl_sim *sim, double dt);
 bl_status bl_plate_evaluate(bl_sim *sim);
 
-/* h5md.c: frames and flushes due at this step */
-bl_status bl_output_tick(struct bl_output *o);
-
-/* observer.c */
+/* observer.c (the rest of its interface is observer_type.h) */
 bl_status bl_observers_sample(bl_sim *sim);
 void bl_observers_free(bl_sim *sim);
-/* Records a contact start or end during the force loop (only when want_events). */
 void bl_event_push(bl_sim *sim, int start, size_t i, size_t j);
 
 #endif

@@ -1,7 +1,7 @@
 /* main.c: the bilayer command: scenario runner, resume, export, help (the prompt is repl.c).
  * Modelled on lua.c: everything runs under lua_pcall, and SIGINT only sets the engine's
  * interrupt flag and a hook that stops Lua code at its next instruction. */
-#include "bilayer.h"
+#include "bilayer_io.h"
 #include "cli.h"
 #include "lua_util.h"
 

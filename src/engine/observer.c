@@ -1,37 +1,20 @@
-/* observer.c: the observer registry, scheduling, and the helpers observers share. Observers
- * sample between steps at their own interval; contact events are collected only while some
- * observer asks for them, so a simulation without observers never enters this file. */
-#include "observer.h"
+/* observer.c: the engine's side of observers: attaching one of a given type, scheduling
+ * samples, delivering contact events, results. Observers sample between steps at their own
+ * interval; contact events are collected only while some observer asks for them, so a
+ * simulation without observers never enters this file. The types are the observers ring's. */
+#include "observer_type.h"
 
-#include <gsl/gsl_statistics_double.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-static const bl_observer_type *const registry[] = {
-    &bl_obs_energy,     &bl_obs_velocity,    &bl_obs_collisions, &bl_obs_first_collision,
-    &bl_obs_trajectory, &bl_obs_correlation, &bl_obs_mixing,     &bl_obs_snapshot};
-#define NTYPES (sizeof registry / sizeof *registry)
-
-const char *const *bl_observer_types(void) {
-  static const char *names[NTYPES + 1];
-  for (size_t k = 0; k < NTYPES; k++) names[k] = registry[k]->name;
-  return names;
-}
-
-const char *bl_observer_doc(const char *name) {
-  for (size_t k = 0; k < NTYPES; k++)
-    if (strcmp(registry[k]->name, name) == 0) return registry[k]->doc;
-  return NULL;
-}
 
 void bl_observer_opts_default(bl_observer_opts *o) {
   memset(o, 0, sizeof *o);
   o->species = o->partner = -1;
 }
 
-static bl_observer *attach(bl_sim *sim, const bl_observer_type *type,
-                           const bl_observer_opts *opts) {
+bl_observer *bl_observe_type(bl_sim *sim, const bl_observer_type *type,
+                             const bl_observer_opts *opts) {
   if (!(opts->interval >= 0) || !isfinite(opts->interval) || !isfinite(opts->start))
     return bl_fail(sim, BL_EINVAL, "observer '%s': interval must be >= 0", type->name), NULL;
   if (opts->species < -1 || opts->species >= sim->nspecies || opts->partner < -1 ||
@@ -59,22 +42,6 @@ static bl_observer *attach(bl_sim *sim, const bl_observer_type *type,
   }
   sim->observers[sim->nobservers++] = o;
   sim->want_events += type->needs_events;
-  return o;
-}
-
-bl_observer *bl_observe(bl_sim *sim, const char *name, const bl_observer_opts *opts) {
-  for (size_t k = 0; k < NTYPES; k++)
-    if (strcmp(registry[k]->name, name) == 0) return attach(sim, registry[k], opts);
-  bl_fail(sim, BL_EINVAL,
-          "unknown observer '%s' (known: energy, velocity, collisions, first_collision, "
-          "trajectory, correlation, mixing, snapshot, or a function)", name);
-  return NULL;
-}
-
-bl_observer *bl_observe_fn(bl_sim *sim, bl_observer_fn fn, void *user,
-                           const bl_observer_opts *opts) {
-  bl_observer *o = attach(sim, &bl_obs_function, opts);
-  if (o) o->fn = fn, o->user = user;
   return o;
 }
 
@@ -155,28 +122,6 @@ void bl_result_attr(bl_result *r, const char *name, const char *value) {
   if (r->nattrs < 8) r->attrs[r->nattrs][0] = name, r->attrs[r->nattrs++][1] = value;
 }
 
-/* Block averaging: 16 blocks of consecutive samples (fewer with few samples); F per block
- * from the block's mean moments; the error is the standard deviation of the block values
- * over sqrt(blocks). With N samples per block far beyond the correlation time, the blocks
- * are independent and this is the standard error of F. */
-void bl_flatness(const bl_series *m2, const bl_series *m4, double *f, double *err) {
-  size_t n = m2->n;
-  double s2 = 0, s4 = 0;
-  for (size_t k = 0; k < n; k++) s2 += m2->v[k], s4 += m4->v[k];
-  *f = n && s2 > 0 ? (s4 / n) / ((s2 / n) * (s2 / n)) : NAN;
-  size_t nb = n >= 64 ? 16 : n / 4;
-  *err = NAN;
-  if (nb < 2) return;
-  double fb[16];
-  size_t len = n / nb;
-  for (size_t b = 0; b < nb; b++) {
-    double a2 = 0, a4 = 0;
-    for (size_t k = b * len; k < (b + 1) * len; k++) a2 += m2->v[k], a4 += m4->v[k];
-    fb[b] = (a4 / len) / ((a2 / len) * (a2 / len));
-  }
-  *err = gsl_stats_sd(fb, 1, nb) / sqrt((double)nb);
-}
-
 void bl_event_push(bl_sim *sim, int start, size_t i, size_t j) {
   if (sim->nevents == sim->events_cap) { /* grows to the largest step's count, then stays */
     size_t cap = sim->events_cap ? 2 * sim->events_cap : 1024;
@@ -187,39 +132,3 @@ void bl_event_push(bl_sim *sim, int start, size_t i, size_t j) {
   sim->events[sim->nevents++] = (bl_event){start, i, j};
 }
 
-void bl_block_mean(const bl_series *s, double *mean, double *err) {
-  size_t n = s->n, nb = n >= 64 ? 16 : n / 4;
-  double a = 0;
-  for (size_t k = 0; k < n; k++) a += s->v[k];
-  *mean = n ? a / n : NAN;
-  *err = NAN;
-  if (nb < 2) return;
-  double mb[16];
-  size_t len = n / nb;
-  for (size_t b = 0; b < nb; b++) {
-    double sum = 0;
-    for (size_t k = b * len; k < (b + 1) * len; k++) sum += s->v[k];
-    mb[b] = sum / len;
-  }
-  *err = gsl_stats_sd(mb, 1, nb) / sqrt((double)nb);
-}
-
-bl_status bl_columns_init(bl_observer *o, bl_sim *sim, int n) {
-  o->state = calloc((size_t)n, sizeof(bl_series));
-  return o->state ? BL_OK : bl_fail(sim, BL_ENOMEM, "out of memory");
-}
-
-void bl_columns_push(bl_observer *o, const double *row, int n) {
-  bl_series *s = o->state;
-  for (int c = 0; c < n; c++) bl_series_push(&s[c], row[c]);
-}
-
-void bl_columns_result(bl_observer *o, const char *const *names, int n, bl_result *r) {
-  bl_series *s = o->state;
-  for (int c = 0; c < n; c++) bl_result_series(r, names[c], &s[c]);
-}
-
-void bl_columns_free(bl_observer *o, int n) {
-  bl_series *s = o->state;
-  for (int c = 0; s && c < n; c++) bl_series_free(&s[c]);
-}

@@ -4,18 +4,14 @@
  * force sums), the plate's phase and ramp, the RNG state, time and step, the observers'
  * accumulators (state_io.c), the output's next frame, and what `bilayer resume` needs to run the
  * scenario again (its text, file and parameters). Scripted plate motions live in the script. */
-#include "sim_internal.h"
+#include "bilayer_io.h"
+#include "io_internal.h"
 
-#include <hdf5.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define CHECKPOINT_FORMAT 2
-
-int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errlen);
-double bl_output_next_frame(const bl_output *o);
-void bl_output_set_next_frame(bl_output *o, double t);
 
 static int put(hid_t g, const char *name, hid_t type, const void *data, hsize_t n) {
   hsize_t dims = n ? n : 1;
@@ -58,7 +54,7 @@ static int write_run(hid_t f, bl_sim *sim) {
   if (!ok) return 0;
   hid_t r = H5Gcreate2(f, "resume", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (r < 0) return 0;
-  double next = sim->output ? bl_output_next_frame(sim->output) : -1;
+  double next = bl_sim_output(sim) ? bl_output_next_frame(bl_sim_output(sim)) : -1;
   ok = put(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1);
   for (int k = 0; k < BL_META_MAX; k++)
     if (sim->meta_key[k]) attr_text(r, sim->meta_key[k], sim->meta_value[k]);
@@ -148,7 +144,7 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   /* the output first: every frame before the checkpoint is then on disk, so a run resumed from
    * it after a crash has no gap in its frames */
-  if (sim->output && bl_output_flush(sim->output) != BL_OK) return BL_EIO;
+  if (bl_sim_output(sim) && bl_output_flush(bl_sim_output(sim)) != BL_OK) return BL_EIO;
   char tmp[1100];
   snprintf(tmp, sizeof tmp, "%s.tmp", path); /* written aside, then renamed: never half a file */
   hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -336,9 +332,9 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   hid_t r = f >= 0 ? H5Gopen2(f, "resume", H5P_DEFAULT) : -1;
   int ok = g >= 0 && bl_observers_state(sim, g, 1, err, sizeof err);
   double next = -1;
-  if (ok && r >= 0 && get(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1) && sim->output &&
+  if (ok && r >= 0 && get(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1) && bl_sim_output(sim) &&
       next >= 0)
-    bl_output_set_next_frame(sim->output, next);
+    bl_output_set_next_frame(bl_sim_output(sim), next);
   if (r >= 0) H5Gclose(r);
   if (g >= 0) H5Gclose(g);
   if (f >= 0) H5Fclose(f);
@@ -347,18 +343,6 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
       bl_threads_prepare(sim) != BL_OK)
     return BL_EINVAL;
   sim->forces_valid = 1;
-  return BL_OK;
-}
-
-bl_status bl_sim_set_meta(bl_sim *sim, const char *key, const char *value) {
-  int k = 0;
-  while (k < BL_META_MAX && sim->meta_key[k] && strcmp(sim->meta_key[k], key)) k++;
-  if (k == BL_META_MAX) return bl_fail(sim, BL_EINVAL, "too many metadata keys");
-  char *v = strdup(value);
-  char *name = sim->meta_key[k] ? sim->meta_key[k] : strdup(key);
-  if (!v || !name) return free(v), bl_fail(sim, BL_ENOMEM, "out of memory");
-  free(sim->meta_value[k]);
-  sim->meta_key[k] = name, sim->meta_value[k] = v;
   return BL_OK;
 }
 

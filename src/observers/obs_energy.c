@@ -1,20 +1,6 @@
 /* obs_energy.c: the energy observer: kinetic, rotational, potential and elastic energy. */
 #include "observer.h"
 
-void bl_sim_energy(bl_sim *sim, int species, bl_energy *e) {
-  const bl_particles *p = &sim->p;
-  double kin = 0, rot = 0, pot = 0, g = sim->cfg.gravity;
-  for (size_t i = 0; i < p->n; i++) {
-    if (!bl_observed(sim, i, species)) continue;
-    double m = p->mass[i], in = 1.0 / p->inv_inertia[i];
-    kin += 0.5 * m * (p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i] + p->vz[i] * p->vz[i]);
-    rot += 0.5 * in * (p->wx[i] * p->wx[i] + p->wy[i] * p->wy[i] + p->wz[i] * p->wz[i]);
-    pot += m * g * p->z[i];
-  }
-  e->kinetic = kin, e->rotational = rot, e->potential = pot;
-  e->elastic = bl_contact_elastic_energy(sim, species);
-}
-
 enum { T, KIN, ROT, POT, EL, TOT, NCOL };
 static const char *const names[NCOL] = {"time",     "kinetic", "rotational",
                                         "potential", "elastic", "total"};

@@ -2,7 +2,8 @@
 #ifndef BL_LUA_UTIL_H
 #define BL_LUA_UTIL_H
 
-#include "bilayer.h"
+#include "bilayer_io.h"
+#include "bilayer_observers.h"
 #include <lauxlib.h>
 #include <lua.h>
 

@@ -1,0 +1,17 @@
+/* energy.c: the energies of the mobile particles now (sim:energy, the energy observer, thermo). */
+#include "observer_type.h"
+
+void bl_sim_energy(bl_sim *sim, int species, bl_energy *e) {
+  const bl_particles *p = &sim->p;
+  double kin = 0, rot = 0, pot = 0, g = sim->cfg.gravity;
+  for (size_t i = 0; i < p->n; i++) {
+    if (!bl_observed(sim, i, species)) continue;
+    double m = p->mass[i], in = 1.0 / p->inv_inertia[i];
+    kin += 0.5 * m * (p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i] + p->vz[i] * p->vz[i]);
+    rot += 0.5 * in * (p->wx[i] * p->wx[i] + p->wy[i] * p->wy[i] + p->wz[i] * p->wz[i]);
+    pot += m * g * p->z[i];
+  }
+  e->kinetic = kin, e->rotational = rot, e->potential = pot;
+  e->elastic = bl_contact_elastic_energy(sim, species);
+}
+

@@ -1,0 +1,42 @@
+/* bilayer_io.h: the I/O ring's public interface: HDF5 checkpoints (the engine's full state and
+ * the observers' accumulators) and the H5MD output. The only ring that includes hdf5.h; it
+ * reaches the engine through its public API and a step hook (bl_sim_add_hook). */
+#ifndef BL_IO_H
+#define BL_IO_H
+
+#include "bilayer.h"
+
+/* ---- checkpoints: the engine's state, to continue bit-identically ---- */
+bl_status bl_sim_checkpoint(bl_sim *sim, const char *path);
+/* A new simulation from a checkpoint (observers and scripted plate motions are not saved). */
+bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen);
+/* The checkpoint's state into sim, which a scenario built again with the same species, particles,
+ * box and dt and the same observers (bilayer resume); observers' accumulators included. */
+bl_status bl_sim_resume(bl_sim *sim, const char *path);
+/* A checkpoint's saved text for key (malloc'ed, NULL when absent), and its step. */
+char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step);
+
+/* ---- HDF5 output (H5MD 1.1 layout, see docs/output.md) ---- */
+typedef struct bl_output bl_output;
+/* Opens path for writing; an existing file is an error unless overwrite. Particle frames are
+ * written every `interval` s, observers and buffers flushed every `flush` s of wall time. */
+bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
+                         double flush, bl_output **out);
+/* A resumed run's output: the existing file continued, its frames after `step` cut off (a new
+ * file when there is none). */
+bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
+                           double flush, bl_output **out);
+bl_status bl_output_attr(bl_output *o, const char *key, const char *value);
+bl_status bl_output_flush(bl_output *o);
+bl_status bl_output_close(bl_output *o); /* writes the observers' final results */
+bl_output *bl_sim_output(const bl_sim *sim);
+/* BL_OK if h5path is an output file (particle frames under /particles/<species>/position);
+ * else one sentence in err naming the file and what it is: missing, not HDF5, a checkpoint,
+ * another program's file. */
+bl_status bl_output_check(const char *h5path, char *err, size_t errlen);
+/* LAMMPS text dump of every frame of an output file (OVITO reads it); an existing dumppath is
+ * an error unless overwrite. */
+bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, int overwrite,
+                                  char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,19 @@
+/* io_internal.h: what the files of the I/O ring share: observers' accumulators in a checkpoint's
+ * HDF5 group, the output's next frame. */
+#ifndef BL_IO_INTERNAL_H
+#define BL_IO_INTERNAL_H
+
+#include "bilayer_io.h"
+#include "sim_internal.h"
+
+#include <hdf5.h>
+
+/* Every observer of sim stored under g (or, loading, read from it and checked against what the
+ * script attached again); 1 on success, else the reason in err. */
+int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errlen);
+
+/* The simulated time of the output's next frame (checkpoints carry it). */
+double bl_output_next_frame(const bl_output *o);
+void bl_output_set_next_frame(bl_output *o, double t);
+
+#endif

@@ -1,0 +1,44 @@
+/* observer.h: what the observers share: the engine's observer interface (observer_type.h),
+ * the helpers of their state and statistics, the field kinds of their checkpoints (state.c),
+ * and the list of types (registry.c: one line per observer). */
+#ifndef BL_OBSERVER_H
+#define BL_OBSERVER_H
+
+#include "bilayer_observers.h"
+#include "observer_type.h"
+
+#include <gsl/gsl_histogram.h>
+#include <gsl/gsl_rstat.h>
+#include <stdlib.h>
+
+/* An observer whose state is n time series (a table of columns): allocate, append a row,
+ * publish under names, free. */
+bl_status bl_columns_init(bl_observer *o, bl_sim *sim, int n);
+void bl_columns_push(bl_observer *o, const double *row, int n);
+void bl_columns_result(bl_observer *o, const char *const *names, int n, bl_result *r);
+void bl_columns_free(bl_observer *o, int n);
+
+/* Checkpointing an observer's accumulators (state.c): each call stores the field, or, when
+ * loading, fills it. Series are resized; buffers and histograms made on first use allocated. */
+int bl_io_loading(const bl_state_io *io);
+void bl_io_doubles(bl_state_io *io, const char *name, double *v, size_t n);
+void bl_io_bytes(bl_state_io *io, const char *name, void *p, size_t n);
+void bl_io_series(bl_state_io *io, const char *name, bl_series *s);
+void bl_io_series_n(bl_state_io *io, const char *prefix, bl_series *s, int n);
+void bl_io_buffer(bl_state_io *io, const char *name, void **p, size_t bytes);
+void bl_io_histogram(bl_state_io *io, const char *name, gsl_histogram **h, size_t nbins);
+void bl_io_rstat(bl_state_io *io, const char *name, gsl_rstat_workspace *w);
+/* The columns of a bl_columns observer. */
+void bl_columns_state(bl_observer *o, bl_state_io *io, int n);
+
+/* Flatness F = <v^4>/<v^2>^2 with its block-averaged standard error, from per-sample
+ * second and fourth moments (samples correlated in time: blocks of consecutive samples). */
+void bl_flatness(const bl_series *m2, const bl_series *m4, double *f, double *err);
+/* The mean of a series with its block-averaged standard error (16 blocks). */
+void bl_block_mean(const bl_series *s, double *mean, double *err);
+
+extern const bl_observer_type bl_obs_energy, bl_obs_velocity, bl_obs_collisions,
+    bl_obs_first_collision, bl_obs_trajectory, bl_obs_correlation, bl_obs_mixing,
+    bl_obs_snapshot, bl_obs_function;
+
+#endif
