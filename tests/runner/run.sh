@@ -16,7 +16,7 @@ grep -q "^1 passed, 3 failed, 1 skipped (1 timed out) (1 crashed) in " out.txt |
 grep -q "^FAIL .*fail_test.lua" out.txt || fail "the failing test"
 grep -q "FAIL  light F at c = 0.3: 3.25 +- 0.03, expected 3.11 (4.67 sigma, limit 3)  \[.*fail_test.lua:3\]" out.txt ||
   fail "the failed check does not name its file and line"
-grep -q "^CRASH .*crash_test.lua.*crashed by signal 11" out.txt || fail "the crash"
+grep -q "^CRASH .*crash_test.lua.*crashed by signal 6" out.txt || fail "the crash"
 grep -q "^TIMEOUT .*slow_test.lua.*time limit" out.txt || fail "the time limit"
 grep -q "^skip .*skip_test.lua" out.txt && grep -q "needs 4 threads" out.txt || fail "the skip and its reason"
 grep -q not_collected out.txt && fail "a file not named *_test.lua was run"

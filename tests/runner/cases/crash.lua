@@ -1,2 +1,3 @@
-os.execute("kill -SEGV $PPID")
+-- SIGABRT, as abort() would send (AddressSanitizer intercepts SIGSEGV itself)
+os.execute("kill -ABRT $PPID")
 while true do end
