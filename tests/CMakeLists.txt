@@ -62,3 +62,5 @@ add_test(NAME checkpoint.kill9_defaults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resu
 endif()
 # the README's example of a user's regression test, through the runner over its folder
 add_test(NAME examples.user_regression COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+# the rings: includes, exported symbols (nm), the engine's unit test without HDF5 or Lua
+add_test(NAME rings.layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rings/run.sh ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR})

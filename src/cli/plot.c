@@ -9,12 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-size_t bl_h5_read_doubles(const char *file, const char *path, double **out);
-int bl_h5_list(const char *file, const char *group, char (*names)[64], int max);
-int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value);
-int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, char *out,
-                           size_t len);
-
 typedef struct {
   const char *file, *prefix;
   FILE *gp;

@@ -39,4 +39,14 @@ bl_status bl_output_check(const char *h5path, char *err, size_t errlen);
 bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, int overwrite,
                                   char *err, size_t errlen);
 
+/* ---- reading any HDF5 file, for the plot and export commands ---- */
+/* A whole dataset of doubles (malloc'ed into *out); its element count, 0 on failure. */
+size_t bl_h5_read_doubles(const char *file, const char *path, double **out);
+/* The names of a group's members (at most max); their count, -1 on failure. */
+int bl_h5_list(const char *file, const char *group, char (*names)[64], int max);
+/* A numeric or string attribute of an object; 1 when found. */
+int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value);
+int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, char *out,
+                           size_t len);
+
 #endif

@@ -53,7 +53,7 @@ static bl_observer *check_observer(lua_State *L, int idx) {
   return h->obs;
 }
 
-static int observer_result(lua_State *L) {
+static int lobserver_result(lua_State *L) {
   bl_observer *o = check_observer(L, 1);
   bl_result r;
   bl_observer_result(o, &r);
@@ -61,10 +61,10 @@ static int observer_result(lua_State *L) {
   return 1;
 }
 
-static int observer_index(lua_State *L) {
+static int lobserver_index(lua_State *L) {
   luaL_checkudata(L, 1, BL_OBSERVER_MT);
   const char *key = luaL_checkstring(L, 2);
-  if (strcmp(key, "result") == 0) lua_pushcfunction(L, observer_result);
+  if (strcmp(key, "result") == 0) lua_pushcfunction(L, lobserver_result);
   else if (strcmp(key, "name") == 0) lua_pushstring(L, bl_observer_name(check_observer(L, 1)));
   else return luaL_error(L, "observer has no field '%s'", key);
   return 1;
@@ -96,23 +96,23 @@ static void read_options(lua_State *L, int idx, bl_sim *sim, bl_observer_opts *o
   static const char *const keys[] = {"interval", "every", "start",     "species", "partner",
                                      "bins",     "range", "rmax",      "frame",   "particles",
                                      "max_events", NULL};
-  opt_only(L, idx, "sim:observe", keys);
-  o->interval = opt_number(L, idx, "interval", 0);
-  if (opt_has(L, idx, "every")) o->interval = opt_integer(L, idx, "every", 1) * bl_sim_dt(sim);
-  o->start = opt_number(L, idx, "start", 0);
+  lopt_only(L, idx, "sim:observe", keys);
+  o->interval = lopt_number(L, idx, "interval", 0);
+  if (lopt_has(L, idx, "every")) o->interval = lopt_integer(L, idx, "every", 1) * bl_sim_dt(sim);
+  o->start = lopt_number(L, idx, "start", 0);
   static const char *const sp[2] = {"species", "partner"};
   for (int k = 0; k < 2; k++) {
     lua_getfield(L, idx, sp[k]);
-    if (!lua_isnil(L, -1)) *(k ? &o->partner : &o->species) = check_species(L, lua_gettop(L), sim, 0);
+    if (!lua_isnil(L, -1)) *(k ? &o->partner : &o->species) = lutil_check_species(L, lua_gettop(L), sim, 0);
     lua_pop(L, 1);
   }
-  lua_Integer bins = opt_integer(L, idx, "bins", 0);
+  lua_Integer bins = lopt_integer(L, idx, "bins", 0);
   if (bins < 0 || bins > 100000) luaL_error(L, "sim:observe: bins must be in [1, 100000]");
   o->nbins = (int)bins;
-  o->range = opt_number(L, idx, "range", 0);
-  o->rmax = opt_number(L, idx, "rmax", 0);
-  o->frame = opt_number(L, idx, "frame", 0);
-  lua_Integer me = opt_integer(L, idx, "max_events", 0);
+  o->range = lopt_number(L, idx, "range", 0);
+  o->rmax = lopt_number(L, idx, "rmax", 0);
+  o->frame = lopt_number(L, idx, "frame", 0);
+  lua_Integer me = lopt_integer(L, idx, "max_events", 0);
   if (me < 0) luaL_error(L, "sim:observe: max_events must be >= 0");
   o->max_events = (size_t)me;
   if (lua_getfield(L, idx, "particles") == LUA_TTABLE) {
@@ -163,7 +163,7 @@ int lsim_observe(lua_State *L) {
 }
 
 void lobserver_register(lua_State *L) {
-  static const luaL_Reg meta[] = {{"__index", observer_index}, {NULL, NULL}};
+  static const luaL_Reg meta[] = {{"__index", lobserver_index}, {NULL, NULL}};
   luaL_newmetatable(L, BL_OBSERVER_MT);
   luaL_setfuncs(L, meta, 0);
   lua_pop(L, 1);

@@ -65,16 +65,16 @@ int lsim_output(lua_State *L) {
   bl_sim *sim = ls->sim;
   luaL_checktype(L, 2, LUA_TTABLE);
   static const char *const keys[] = {"file", "interval", "flush", "overwrite", NULL};
-  opt_only(L, 2, "sim:output", keys);
+  lopt_only(L, 2, "sim:output", keys);
   if (lua_getfield(L, 2, "file") != LUA_TSTRING)
     return luaL_error(L, "sim:output: option 'file' must be a file name");
   const char *file = lua_tostring(L, -1);
-  double interval = opt_number(L, 2, "interval", 0.01), flush = opt_number(L, 2, "flush", 10);
+  double interval = lopt_number(L, 2, "interval", 0.01), flush = lopt_number(L, 2, "flush", 10);
   bl_output *out;
   uint64_t resume_step;
   bl_status st = lresume_pending(L, &resume_step)
                      ? bl_output_reopen(sim, file, resume_step, interval, flush, &out)
-                     : bl_output_open(sim, file, opt_boolean(L, 2, "overwrite", 0), interval,
+                     : bl_output_open(sim, file, lopt_boolean(L, 2, "overwrite", 0), interval,
                                       flush, &out);
   if (st != BL_OK) return lsim_fail(L, sim);
   snprintf(ls->output_path, sizeof ls->output_path, "%s", file);

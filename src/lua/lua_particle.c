@@ -15,7 +15,7 @@ static lhandle *particle_check(lua_State *L) {
   return h;
 }
 
-static int particle_index(lua_State *L) {
+static int lparticle_index(lua_State *L) {
   lhandle *h = particle_check(L);
   bl_sim *sim = h->owner->sim;
   const char *key = luaL_checkstring(L, 2);
@@ -27,9 +27,9 @@ static int particle_index(lua_State *L) {
       lua_pushnumber(L, k < 3 ? r[k] : k < 6 ? v[k - 3] : w[k - 6]);
       return 1;
     }
-  if (strcmp(key, "position") == 0) push_vec3(L, r);
-  else if (strcmp(key, "velocity") == 0) push_vec3(L, v);
-  else if (strcmp(key, "spin") == 0) push_vec3(L, w);
+  if (strcmp(key, "position") == 0) lutil_push_vec3(L, r);
+  else if (strcmp(key, "velocity") == 0) lutil_push_vec3(L, v);
+  else if (strcmp(key, "spin") == 0) lutil_push_vec3(L, w);
   else if (strcmp(key, "glued") == 0) lua_pushboolean(L, bl_particle_glued(sim, h->index));
   else if (strcmp(key, "index") == 0) lua_pushinteger(L, (lua_Integer)h->index + 1);
   else if (strcmp(key, "species") == 0) {
@@ -39,7 +39,7 @@ static int particle_index(lua_State *L) {
   return 1;
 }
 
-static int particle_newindex(lua_State *L) {
+static int lparticle_newindex(lua_State *L) {
   lhandle *h = particle_check(L);
   bl_sim *sim = h->owner->sim;
   const char *key = luaL_checkstring(L, 2);
@@ -49,13 +49,13 @@ static int particle_newindex(lua_State *L) {
     luaL_checktype(L, 3, LUA_TBOOLEAN);
     st = bl_particle_glue(sim, h->index, lua_toboolean(L, 3));
   } else if (strcmp(key, "position") == 0) {
-    check_vec3(L, 3, a, "position");
+    lutil_check_vec3(L, 3, a, "position");
     st = bl_particle_set_position(sim, h->index, a);
   } else if (strcmp(key, "velocity") == 0) {
-    check_vec3(L, 3, a, "velocity");
+    lutil_check_vec3(L, 3, a, "velocity");
     st = bl_particle_set_velocity(sim, h->index, a);
   } else if (strcmp(key, "spin") == 0) {
-    check_vec3(L, 3, a, "spin");
+    lutil_check_vec3(L, 3, a, "spin");
     st = bl_particle_set_spin(sim, h->index, a);
   } else {
     return luaL_error(L, "particle field '%s' cannot be set (position, velocity, spin, glued "
@@ -66,8 +66,8 @@ static int particle_newindex(lua_State *L) {
 }
 
 void lparticle_register(lua_State *L) {
-  static const luaL_Reg meta[] = {{"__index", particle_index},
-                                  {"__newindex", particle_newindex},
+  static const luaL_Reg meta[] = {{"__index", lparticle_index},
+                                  {"__newindex", lparticle_newindex},
                                   {NULL, NULL}};
   luaL_newmetatable(L, BL_PARTICLE_MT);
   luaL_setfuncs(L, meta, 0);

@@ -61,32 +61,32 @@ static double ramp_of(lsim *s) {
 /* Applies gamma / amplitude / frequency from the table at idx, ramping over `ramp` s. */
 static void apply_sine(lua_State *L, lsim *s, int idx, double ramp) {
   bl_sim *sim = s->sim;
-  double f = opt_number(L, idx, "frequency", bl_plate_frequency(sim));
+  double f = lopt_number(L, idx, "frequency", bl_plate_frequency(sim));
   bl_status st;
-  if (opt_has(L, idx, "gamma") && opt_has(L, idx, "amplitude"))
+  if (lopt_has(L, idx, "gamma") && lopt_has(L, idx, "amplitude"))
     luaL_error(L, "plate: give gamma or amplitude, not both");
-  if (opt_has(L, idx, "gamma")) {
-    st = bl_plate_gamma(sim, opt_number(L, idx, "gamma", 0), f, ramp);
+  if (lopt_has(L, idx, "gamma")) {
+    st = bl_plate_gamma(sim, lopt_number(L, idx, "gamma", 0), f, ramp);
   } else {
-    double a = opt_number(L, idx, "amplitude", bl_plate_amplitude(sim));
+    double a = lopt_number(L, idx, "amplitude", bl_plate_amplitude(sim));
     st = bl_plate_sine(sim, a, f, ramp);
   }
   if (st != BL_OK) lsim_fail(L, sim);
 }
 
-int lplate_configure(lua_State *L) {
+int lsim_plate(lua_State *L) {
   lsim *s = lsim_check(L, 1);
   if (lua_isnoneornil(L, 2)) lua_newtable(L), lua_replace(L, 2);
   luaL_checktype(L, 2, LUA_TTABLE);
   static const char *const keys[] = {"gamma", "frequency", "amplitude", "motion", "ramp", NULL};
-  opt_only(L, 2, "sim:plate", keys);
-  if (opt_has(L, 2, "ramp")) s->ramp_time = opt_number(L, 2, "ramp", 0);
+  lopt_only(L, 2, "sim:plate", keys);
+  if (lopt_has(L, 2, "ramp")) s->ramp_time = lopt_number(L, 2, "ramp", 0);
   if (lua_getfield(L, 2, "motion") != LUA_TNIL) {
-    if (opt_has(L, 2, "gamma") || opt_has(L, 2, "amplitude") || opt_has(L, 2, "frequency"))
+    if (lopt_has(L, 2, "gamma") || lopt_has(L, 2, "amplitude") || lopt_has(L, 2, "frequency"))
       return luaL_error(L, "sim:plate: give motion= or a sinusoid, not both");
     set_motion(L, s, lua_gettop(L));
   } else {
-    if ((opt_has(L, 2, "gamma") || opt_has(L, 2, "amplitude")) && !opt_has(L, 2, "frequency"))
+    if ((lopt_has(L, 2, "gamma") || lopt_has(L, 2, "amplitude")) && !lopt_has(L, 2, "frequency"))
       return luaL_error(L, "sim:plate: option 'frequency' is required with gamma or amplitude");
     set_motion(L, s, lua_gettop(L)); /* nil: back to a sinusoid (or a fixed plate) */
     apply_sine(L, s, 2, 0);
@@ -112,19 +112,19 @@ static double plate_gamma_now(lsim *s) {
   return g > 0 ? bl_plate_amplitude(s->sim) * w * w / g : 0;
 }
 
-static int plate_ramp(lua_State *L) {
+static int lplate_ramp(lua_State *L) {
   lsim *s = plate_owner(L);
   luaL_checktype(L, 2, LUA_TTABLE);
   static const char *const keys[] = {"gamma", "frequency", "amplitude", "time", NULL};
-  opt_only(L, 2, "plate:ramp", keys);
-  double t = req_number(L, 2, "time", "plate:ramp");
+  lopt_only(L, 2, "plate:ramp", keys);
+  double t = lopt_required(L, 2, "time", "plate:ramp");
   if (!(t >= 0)) return luaL_error(L, "plate:ramp: time must be >= 0");
   if (bl_plate_is_custom(s->sim)) return luaL_error(L, "plate:ramp: the plate has a motion=");
   apply_sine(L, s, 2, t);
   return 0;
 }
 
-static int plate_index(lua_State *L) {
+static int lplate_index(lua_State *L) {
   lsim *s = plate_owner(L);
   bl_sim *sim = s->sim;
   const char *key = luaL_checkstring(L, 2);
@@ -140,12 +140,12 @@ static int plate_index(lua_State *L) {
   else if (strcmp(key, "velocity") == 0) lua_pushnumber(L, bl_plate_velocity(sim));
   else if (strcmp(key, "phase") == 0) lua_pushnumber(L, bl_plate_phase(sim));
   else if (strcmp(key, "ramp_time") == 0) lua_pushnumber(L, ramp_of(s));
-  else if (strcmp(key, "ramp") == 0) lua_pushcfunction(L, plate_ramp);
+  else if (strcmp(key, "ramp") == 0) lua_pushcfunction(L, lplate_ramp);
   else return luaL_error(L, "plate has no field '%s'", key);
   return 1;
 }
 
-static int plate_newindex(lua_State *L) {
+static int lplate_newindex(lua_State *L) {
   lsim *s = plate_owner(L);
   const char *key = luaL_checkstring(L, 2);
   if (strcmp(key, "motion") == 0) {
@@ -175,7 +175,7 @@ static int plate_newindex(lua_State *L) {
 }
 
 void lplate_register(lua_State *L) {
-  static const luaL_Reg meta[] = {{"__index", plate_index}, {"__newindex", plate_newindex},
+  static const luaL_Reg meta[] = {{"__index", lplate_index}, {"__newindex", lplate_newindex},
                                   {NULL, NULL}};
   luaL_newmetatable(L, BL_PLATE_MT);
   luaL_setfuncs(L, meta, 0);

@@ -1,4 +1,4 @@
-/* lua_process.c: bilayer.spawn(args, {log=}) and bilayer.wait(): independent runs of the bilayer
+/* lua_process.c: bilayer.lbilayer_spawn(args, {log=}) and bilayer.wait(): independent runs of the bilayer
  * command side by side, so that a sweep's points use every core (lua/bilayer/sweep.lua). A
  * separate process per point keeps each point's output file, parameters and failure its own. */
 #include "lua_util.h"
@@ -28,9 +28,9 @@ static const char *executable(char *buf, size_t len) {
   return BL_BINARY;
 }
 
-/* bilayer.spawn({"scenario", "x.lua", "c=0.2", ...}, {log = "x.log"}): starts the bilayer command
+/* bilayer.lbilayer_spawn({"scenario", "x.lua", "c=0.2", ...}, {log = "x.log"}): starts the bilayer command
  * with these arguments (stdout and stderr into log when given) and returns its process id. */
-static int spawn(lua_State *L) {
+static int lbilayer_spawn(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   lua_Integer n = luaL_len(L, 1);
   luaL_argcheck(L, n > 0 && n < 250, 1, "between 1 and 249 arguments expected");
@@ -59,9 +59,9 @@ static int spawn(lua_State *L) {
   return 1;
 }
 
-/* bilayer.wait(): waits for any child started by bilayer.spawn; returns its pid and exit status
+/* bilayer.wait(): waits for any child started by bilayer.lbilayer_spawn; returns its pid and exit status
  * (128 + signal when a signal ended it), or nil when none is left. */
-static int wait_child(lua_State *L) {
+static int lbilayer_wait(lua_State *L) {
   int status;
   pid_t pid;
   do pid = waitpid(-1, &status, 0);
@@ -73,6 +73,6 @@ static int wait_child(lua_State *L) {
 }
 
 void lprocess_register(lua_State *L) {
-  static const luaL_Reg fns[] = {{"spawn", spawn}, {"wait", wait_child}, {NULL, NULL}};
+  static const luaL_Reg fns[] = {{"spawn", lbilayer_spawn}, {"wait", lbilayer_wait}, {NULL, NULL}};
   luaL_setfuncs(L, fns, 0);
 }

@@ -132,19 +132,19 @@ static const char *default_checkpoint(lua_State *L, const lsim *s, char *buf, si
 static void parse_callback(lua_State *L, bl_sim *sim, run_opts *o) {
   if (lua_getfield(L, 2, "callback") == LUA_TNIL) {
     lua_pop(L, 1);
-    if (opt_has(L, 2, "every") || opt_has(L, 2, "interval"))
+    if (lopt_has(L, 2, "every") || lopt_has(L, 2, "interval"))
       luaL_error(L, "sim:run: every= and interval= set how often the callback runs: give "
                     "callback= too");
     return;
   }
   luaL_argexpected(L, lua_isfunction(L, -1), 2, "callback to be a function");
   o->fn = lua_gettop(L);
-  if (opt_has(L, 2, "every")) {
-    lua_Integer e = opt_integer(L, 2, "every", 0);
+  if (lopt_has(L, 2, "every")) {
+    lua_Integer e = lopt_integer(L, 2, "every", 0);
     if (e < 1) luaL_error(L, "sim:run: every must be >= 1 step");
     o->every = (uint64_t)e;
-  } else if (opt_has(L, 2, "interval")) {
-    o->every = steps_of(L, sim, opt_number(L, 2, "interval", 0), "interval");
+  } else if (lopt_has(L, 2, "interval")) {
+    o->every = steps_of(L, sim, lopt_number(L, 2, "interval", 0), "interval");
     if (o->every < 1) o->every = 1;
   } else {
     luaL_error(L, "sim:run: a callback needs every= (steps) or interval= (seconds)");
@@ -165,13 +165,13 @@ static void parse_checkpoint(lua_State *L, lsim *s, run_opts *o, char *buf, size
   int t = lua_gettop(L);
   luaL_argexpected(L, type == LUA_TTABLE, 2, "checkpoint = {file=, interval=, wall=} or false");
   static const char *const keys[] = {"file", "interval", "wall", NULL};
-  opt_only(L, t, "sim:run checkpoint", keys);
+  lopt_only(L, t, "sim:run checkpoint", keys);
   if (lua_getfield(L, t, "file") != LUA_TSTRING)
     luaL_error(L, "sim:run: checkpoint needs file=");
   o->ck_file = lua_tostring(L, -1); /* stays on the stack, so stays alive */
-  o->ck_every = steps_of(L, s->sim, opt_number(L, t, "interval", 60), "checkpoint interval");
+  o->ck_every = steps_of(L, s->sim, lopt_number(L, t, "interval", 60), "checkpoint interval");
   if (o->ck_every < 1) o->ck_every = 1;
-  o->ck_wall = opt_number(L, t, "wall", DEFAULT_CHECKPOINT_WALL);
+  o->ck_wall = lopt_number(L, t, "wall", DEFAULT_CHECKPOINT_WALL);
   if (!(o->ck_wall >= 0)) luaL_error(L, "sim:run: checkpoint wall must be >= 0 s (0: none)");
 }
 
@@ -180,22 +180,22 @@ static void parse_options(lua_State *L, lsim *s, run_opts *o, char *ckbuf, size_
   luaL_checktype(L, 2, LUA_TTABLE);
   static const char *const keys[] = {"time", "steps", "every", "interval", "callback",
                                      "progress", "checkpoint", "thermo", NULL};
-  opt_only(L, 2, "sim:run", keys);
-  if (opt_has(L, 2, "time") == opt_has(L, 2, "steps"))
+  lopt_only(L, 2, "sim:run", keys);
+  if (lopt_has(L, 2, "time") == lopt_has(L, 2, "steps"))
     luaL_error(L, "sim:run: give exactly one of time= (seconds) or steps=");
-  lua_Integer nst = opt_integer(L, 2, "steps", 0);
+  lua_Integer nst = lopt_integer(L, 2, "steps", 0);
   if (nst < 0) luaL_error(L, "sim:run: steps must be >= 0");
-  o->total = opt_has(L, 2, "steps") ? (uint64_t)nst
-                                    : steps_of(L, sim, opt_number(L, 2, "time", 0), "time");
+  o->total = lopt_has(L, 2, "steps") ? (uint64_t)nst
+                                    : steps_of(L, sim, lopt_number(L, 2, "time", 0), "time");
   parse_callback(L, sim, o);
   parse_checkpoint(L, s, o, ckbuf, cklen);
-  if (opt_has(L, 2, "thermo")) {
-    double th = opt_number(L, 2, "thermo", 0);
+  if (lopt_has(L, 2, "thermo")) {
+    double th = lopt_number(L, 2, "thermo", 0);
     if (!(th > 0)) luaL_error(L, "sim:run: thermo must be > 0 s (got %f)", th);
     o->thermo_every = steps_of(L, sim, th, "thermo");
     if (o->thermo_every < 1) o->thermo_every = 1;
   }
-  o->progress = isatty(2) && opt_boolean(L, 2, "progress", 1);
+  o->progress = isatty(2) && lopt_boolean(L, 2, "progress", 1);
 }
 
 /* ---- resume ---- */

@@ -20,7 +20,7 @@ static lsim *lsim_push(lua_State *L) {
 }
 
 /* bilayer.restore(path): the simulation saved by sim:checkpoint, ready to continue. */
-static int module_restore(lua_State *L) {
+static int lbilayer_restore(lua_State *L) {
   const char *path = luaL_checkstring(L, 1);
   lsim *s = lsim_push(L);
   char err[512];
@@ -31,13 +31,13 @@ static int module_restore(lua_State *L) {
 
 /* sim:restore(path): the checkpoint's state into this simulation, which must hold the same
  * scene (species, particles, box, dt) and the same observers; their accumulators are loaded. */
-static int sim_restore(lua_State *L) {
+static int lsim_restore(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   if (bl_sim_resume(sim, luaL_checkstring(L, 2)) != BL_OK) return lsim_fail(L, sim);
   return 0;
 }
 
-static int sim_checkpoint(lua_State *L) {
+static int lsim_checkpoint(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   if (bl_sim_checkpoint(sim, luaL_checkstring(L, 2)) != BL_OK) return lsim_fail(L, sim);
   return 0;
@@ -55,15 +55,15 @@ static unsigned long check_seed(lua_State *L) {
   return (unsigned long)seed;
 }
 
-static int sim_new(lua_State *L) {
+static int lbilayer_new(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   static const char *const keys[] = {"box", "dt", "gravity", "seed", "skin", "threads", NULL};
-  opt_only(L, 1, "bilayer.new", keys);
+  lopt_only(L, 1, "bilayer.new", keys);
   bl_config cfg = {0};
-  cfg.dt = req_number(L, 1, "dt", "bilayer.new");
-  cfg.gravity = opt_number(L, 1, "gravity", 9.81);
+  cfg.dt = lopt_required(L, 1, "dt", "bilayer.new");
+  cfg.gravity = lopt_number(L, 1, "gravity", 9.81);
   cfg.seed = check_seed(L);
-  cfg.skin = opt_number(L, 1, "skin", 0);
+  cfg.skin = lopt_number(L, 1, "skin", 0);
   if (lua_getfield(L, 1, "box") != LUA_TNIL) {
     if (!lua_istable(L, -1)) return luaL_error(L, "bilayer.new: box must be {lx, ly}");
     lua_geti(L, -1, 1), lua_geti(L, -2, 2);
@@ -80,7 +80,7 @@ static int sim_new(lua_State *L) {
   char err[256];
   if (bl_sim_new(&cfg, &s->sim, err, sizeof err) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", err);
-  lua_Integer threads = opt_integer(L, 1, "threads", 1);
+  lua_Integer threads = lopt_integer(L, 1, "threads", 1);
   if (bl_sim_set_threads(s->sim, threads < 1 || threads > 256 ? -1 : (int)threads) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", bl_sim_error(s->sim));
   /* what `bilayer resume` needs, saved with every checkpoint of this simulation */
@@ -95,8 +95,8 @@ static int sim_new(lua_State *L) {
   return 1;
 }
 
-int sim_gc(lua_State *L);
-int sim_gc(lua_State *L) {
+int lsim_close(lua_State *L);
+int lsim_close(lua_State *L) {
   lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
   if (s->motion_ref != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, s->motion_ref);
   s->motion_ref = LUA_NOREF;
@@ -105,80 +105,80 @@ int sim_gc(lua_State *L) {
   return 0;
 }
 
-static int sim_species(lua_State *L) {
+static int lsim_species(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   static const char *const keys[] = {"name", "mass", "radius", NULL};
-  opt_only(L, 2, "sim:species", keys);
+  lopt_only(L, 2, "sim:species", keys);
   if (lua_getfield(L, 2, "name") != LUA_TSTRING)
     return luaL_error(L, "sim:species: option 'name' must be a string");
   const char *name = lua_tostring(L, -1);
-  double m = req_number(L, 2, "mass", "sim:species"), r = req_number(L, 2, "radius",
+  double m = lopt_required(L, 2, "mass", "sim:species"), r = lopt_required(L, 2, "radius",
                                                                      "sim:species");
   int idx;
   if (bl_species_add(sim, name, m, r, &idx) != BL_OK) return lsim_fail(L, sim);
   return lspecies_push(L, 1, idx);
 }
 
-static int sim_contact(lua_State *L) {
+static int lsim_contact(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  int a = check_species(L, 2, sim, 1), b = check_species(L, 3, sim, 1);
+  int a = lutil_check_species(L, 2, sim, 1), b = lutil_check_species(L, 3, sim, 1);
   luaL_checktype(L, 4, LUA_TTABLE);
   static const char *const keys[] = {"e", "tn", "mu", "kt_kn", "kn", "gamma", "kt", "clamp",
                                      NULL};
-  opt_only(L, 4, "sim:contact", keys);
-  double mu = opt_number(L, 4, "mu", 0.5);
-  int clamp = opt_boolean(L, 4, "clamp", 0);
+  lopt_only(L, 4, "sim:contact", keys);
+  double mu = lopt_number(L, 4, "mu", 0.5);
+  int clamp = lopt_boolean(L, 4, "clamp", 0);
   bl_status st;
-  if (opt_has(L, 4, "kn")) {
-    if (opt_has(L, 4, "e") || opt_has(L, 4, "tn"))
+  if (lopt_has(L, 4, "kn")) {
+    if (lopt_has(L, 4, "e") || lopt_has(L, 4, "tn"))
       return luaL_error(L, "sim:contact: give either (e, tn) or (kn, gamma), not both");
-    bl_contact_law law = {.kn = req_number(L, 4, "kn", "sim:contact"),
-                          .gamma_n = opt_number(L, 4, "gamma", 0), .mu = mu, .clamp = clamp};
-    law.kt = opt_has(L, 4, "kt") ? opt_number(L, 4, "kt", 0)
-                                 : opt_number(L, 4, "kt_kn", 2.0 / 7) * law.kn;
+    bl_contact_law law = {.kn = lopt_required(L, 4, "kn", "sim:contact"),
+                          .gamma_n = lopt_number(L, 4, "gamma", 0), .mu = mu, .clamp = clamp};
+    law.kt = lopt_has(L, 4, "kt") ? lopt_number(L, 4, "kt", 0)
+                                 : lopt_number(L, 4, "kt_kn", 2.0 / 7) * law.kn;
     st = bl_contact_set(sim, a, b, &law);
   } else {
-    double e = req_number(L, 4, "e", "sim:contact"), tn = req_number(L, 4, "tn", "sim:contact");
-    st = bl_contact_from_restitution(sim, a, b, e, tn, mu, opt_number(L, 4, "kt_kn", 2.0 / 7),
+    double e = lopt_required(L, 4, "e", "sim:contact"), tn = lopt_required(L, 4, "tn", "sim:contact");
+    st = bl_contact_from_restitution(sim, a, b, e, tn, mu, lopt_number(L, 4, "kt_kn", 2.0 / 7),
                                      clamp);
   }
   if (st != BL_OK) return lsim_fail(L, sim);
   return 0;
 }
 
-static int sim_lattice(lua_State *L) {
+static int lsim_lattice(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  int s = check_species(L, 2, sim, 0);
+  int s = lutil_check_species(L, 2, sim, 0);
   luaL_checktype(L, 3, LUA_TTABLE);
   static const char *const keys[] = {"nx", "ny", "packing", NULL};
-  opt_only(L, 3, "sim:lattice", keys);
-  lua_Integer nx = opt_integer(L, 3, "nx", 0), ny = opt_integer(L, 3, "ny", 0);
+  lopt_only(L, 3, "sim:lattice", keys);
+  lua_Integer nx = lopt_integer(L, 3, "nx", 0), ny = lopt_integer(L, 3, "ny", 0);
   if (nx < 1 || ny < 1 || nx * ny > 100000000)
     return luaL_error(L, "sim:lattice: nx and ny must be positive, nx*ny <= 1e8");
-  double eta = opt_number(L, 3, "packing", 0.9);
+  double eta = lopt_number(L, 3, "packing", 0.9);
   size_t before = bl_particle_count(sim);
   if (bl_sim_lattice(sim, s, (int)nx, (int)ny, eta) != BL_OK) return lsim_fail(L, sim);
   lua_pushinteger(L, (lua_Integer)(bl_particle_count(sim) - before));
   return 1;
 }
 
-static int sim_scatter(lua_State *L) {
+static int lsim_scatter(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  int s = check_species(L, 2, sim, 0);
+  int s = lutil_check_species(L, 2, sim, 0);
   luaL_checktype(L, 3, LUA_TTABLE);
   static const char *const keys[] = {"count", "coverage", NULL};
-  opt_only(L, 3, "sim:scatter", keys);
+  lopt_only(L, 3, "sim:scatter", keys);
   double lx, ly;
   bl_sim_box(sim, &lx, &ly);
   if (!(lx > 0)) return luaL_error(L, "sim:scatter: the box is not set (lattice first)");
   lua_Integer count;
-  if (opt_has(L, 3, "coverage")) {
-    double c = opt_number(L, 3, "coverage", 0);
+  if (lopt_has(L, 3, "coverage")) {
+    double c = lopt_number(L, 3, "coverage", 0);
     if (!(c >= 0 && c <= 10)) return luaL_error(L, "sim:scatter: coverage must be in [0, 10]");
     count = (lua_Integer)floor(c * bl_sim_close_packed(sim, s) + 0.5);
   } else {
-    count = opt_integer(L, 3, "count", -1);
+    count = lopt_integer(L, 3, "count", -1);
     if (count < 0) return luaL_error(L, "sim:scatter: give count= or coverage=");
   }
   if (count > 100000000) return luaL_error(L, "sim:scatter: count %d exceeds 1e8", (int)count);
@@ -187,12 +187,12 @@ static int sim_scatter(lua_State *L) {
   return 1;
 }
 
-static int sim_add(lua_State *L) {
+static int lsim_add(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  int s = check_species(L, 2, sim, 0);
+  int s = lutil_check_species(L, 2, sim, 0);
   double r[3], v[3] = {0, 0, 0};
-  check_vec3(L, 3, r, "sim:add: position");
-  if (!lua_isnoneornil(L, 4)) check_vec3(L, 4, v, "sim:add: velocity");
+  lutil_check_vec3(L, 3, r, "sim:add: position");
+  if (!lua_isnoneornil(L, 4)) lutil_check_vec3(L, 4, v, "sim:add: velocity");
   size_t i;
   if (bl_particle_add(sim, s, r, v, &i) != BL_OK) return lsim_fail(L, sim);
   lua_pushinteger(L, (lua_Integer)i + 1);
@@ -207,7 +207,7 @@ static size_t check_index(lua_State *L, int idx, bl_sim *sim) {
   return (size_t)i - 1;
 }
 
-static int sim_particle(lua_State *L) {
+static int lsim_particle(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   return lparticle_push(L, 1, check_index(L, 2, sim));
 }
@@ -217,17 +217,17 @@ static int glue(lua_State *L, int on) {
   if (bl_particle_glue(sim, check_index(L, 2, sim), on) != BL_OK) return lsim_fail(L, sim);
   return 0;
 }
-static int sim_glue(lua_State *L) { return glue(L, 1); }
-static int sim_unglue(lua_State *L) { return glue(L, 0); }
+static int lsim_glue(lua_State *L) { return glue(L, 1); }
+static int lsim_unglue(lua_State *L) { return glue(L, 0); }
 
 static void set_number(lua_State *L, const char *key, double v) {
   lua_pushnumber(L, v);
   lua_setfield(L, -2, key);
 }
 
-static int sim_energy(lua_State *L) {
+static int lsim_energy(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  int s = lua_isnoneornil(L, 2) ? -1 : check_species(L, 2, sim, 0);
+  int s = lua_isnoneornil(L, 2) ? -1 : lutil_check_species(L, 2, sim, 0);
   bl_energy e;
   bl_sim_energy(sim, s, &e);
   lua_createtable(L, 0, 5);
@@ -240,9 +240,9 @@ static int sim_energy(lua_State *L) {
 }
 
 /* sim:positions([species]) -> x, y, z arrays (and vx, vy, vz with "velocities" as arg 3) */
-static int sim_state(lua_State *L) {
+static int lsim_state(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  int s = lua_isnoneornil(L, 2) ? -1 : check_species(L, 2, sim, 0);
+  int s = lua_isnoneornil(L, 2) ? -1 : lutil_check_species(L, 2, sim, 0);
   for (int c = 0; c < 6; c++) lua_newtable(L);
   lua_Integer k = 0;
   for (size_t i = 0; i < bl_particle_count(sim); i++) {
@@ -259,9 +259,9 @@ static int sim_state(lua_State *L) {
 }
 
 /* sim:law(a, b) -> {kn=, gamma=, kt=, mu=, clamp=, tn=} of a pair (b may be "plate"). */
-static int sim_law(lua_State *L) {
+static int lsim_law(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  int a = check_species(L, 2, sim, 1), b = check_species(L, 3, sim, 1);
+  int a = lutil_check_species(L, 2, sim, 1), b = lutil_check_species(L, 3, sim, 1);
   bl_contact_law law;
   if (!bl_contact_get(sim, a, b, &law)) return luaL_error(L, "sim:law: no contact law for this pair");
   lua_createtable(L, 0, 6);
@@ -277,15 +277,15 @@ static int sim_law(lua_State *L) {
 
 /* sim:guards{overlap=, speed=, height=, action="stop"|"warn", checkpoint=} sets the guards and
  * returns them with the warnings so far ({..., warnings=, message=}); 0 turns a guard off. */
-static int sim_guards(lua_State *L) {
+static int lsim_guards(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   bl_guards *g = bl_sim_guards(sim);
   if (!lua_isnoneornil(L, 2)) {
     luaL_checktype(L, 2, LUA_TTABLE);
     static const char *const keys[] = {"overlap", "speed", "height", "action", "checkpoint", NULL};
-    opt_only(L, 2, "sim:guards", keys);
-    double o = opt_number(L, 2, "overlap", g->overlap), v = opt_number(L, 2, "speed", g->speed);
-    double h = opt_number(L, 2, "height", g->height);
+    lopt_only(L, 2, "sim:guards", keys);
+    double o = lopt_number(L, 2, "overlap", g->overlap), v = lopt_number(L, 2, "speed", g->speed);
+    double h = lopt_number(L, 2, "height", g->height);
     if (o < 0 || v < 0 || h < 0) return luaL_error(L, "sim:guards: limits must be >= 0 (0: off)");
     g->overlap = o, g->speed = v, g->height = h;
     if (lua_getfield(L, 2, "action") != LUA_TNIL) {
@@ -310,7 +310,7 @@ static int sim_guards(lua_State *L) {
   return 1;
 }
 
-static int sim_stats(lua_State *L) {
+static int lsim_stats(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   bl_stats st;
   bl_sim_stats(sim, &st);
@@ -321,13 +321,13 @@ static int sim_stats(lua_State *L) {
   return 1;
 }
 
-static int sim_species_get(lua_State *L) {
+static int lsim_get_species(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  return lspecies_push(L, 1, check_species(L, 2, sim, 0));
+  return lspecies_push(L, 1, lutil_check_species(L, 2, sim, 0));
 }
 
 /* sim:all_species(): every species, in the order they were made. */
-static int sim_all_species(lua_State *L) {
+static int lsim_all_species(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   int n = bl_species_count(sim);
   lua_createtable(L, n, 0);
@@ -335,7 +335,7 @@ static int sim_all_species(lua_State *L) {
   return 1;
 }
 
-static int sim_index(lua_State *L) {
+static int lsim_index(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   const char *key = luaL_checkstring(L, 2);
   double lx, ly;
@@ -359,7 +359,7 @@ static int sim_index(lua_State *L) {
   return 1;
 }
 
-static int sim_tostring(lua_State *L) {
+static int lsim_tostring(lua_State *L) {
   lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
   if (!s->sim) return lua_pushliteral(L, "bilayer.sim (closed)"), 1;
   lua_pushfstring(L, "bilayer.sim (%d particles, t = %f s)", (int)bl_particle_count(s->sim),
@@ -368,29 +368,29 @@ static int sim_tostring(lua_State *L) {
 }
 
 static const luaL_Reg methods[] = {
-    {"species", sim_species}, {"contact", sim_contact},   {"lattice", sim_lattice},
-    {"scatter", sim_scatter}, {"add", sim_add},           {"particle", sim_particle},
-    {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
-    {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
-    {"output", lsim_output},  {"close", sim_gc},         {"law", sim_law},
-    {"checkpoint", sim_checkpoint}, {"restore", sim_restore}, {"guards", sim_guards},
-    {"stats", sim_stats},     {"get_species", sim_species_get},
-    {"all_species", sim_all_species}, {"plate", lplate_configure},
+    {"species", lsim_species}, {"contact", lsim_contact},   {"lattice", lsim_lattice},
+    {"scatter", lsim_scatter}, {"add", lsim_add},           {"particle", lsim_particle},
+    {"glue", lsim_glue},       {"unglue", lsim_unglue},     {"run", lsim_run},
+    {"energy", lsim_energy},   {"state", lsim_state},       {"observe", lsim_observe},
+    {"output", lsim_output},  {"close", lsim_close},         {"law", lsim_law},
+    {"checkpoint", lsim_checkpoint}, {"restore", lsim_restore}, {"guards", lsim_guards},
+    {"stats", lsim_stats},     {"get_species", lsim_get_species},
+    {"all_species", lsim_all_species}, {"plate", lsim_plate},
     {NULL, NULL}};
 
-static const luaL_Reg meta[] = {{"__index", sim_index}, {"__gc", sim_gc}, {"__close", sim_gc},
-                                {"__tostring", sim_tostring}, {NULL, NULL}};
+static const luaL_Reg meta[] = {{"__index", lsim_index}, {"__gc", lsim_close}, {"__close", lsim_close},
+                                {"__tostring", lsim_tostring}, {NULL, NULL}};
 
 /* bilayer.clock(): wall-clock seconds (monotonic), for timing runs; os.clock() counts the CPU
  * time of every thread. */
-static int module_clock(lua_State *L) {
+static int lbilayer_clock(lua_State *L) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   lua_pushnumber(L, ts.tv_sec + 1e-9 * ts.tv_nsec);
   return 1;
 }
 
-static const luaL_Reg module[] = {{"new", sim_new}, {"clock", module_clock}, {"restore", module_restore},
+static const luaL_Reg module[] = {{"new", lbilayer_new}, {"clock", lbilayer_clock}, {"restore", lbilayer_restore},
                                    {NULL, NULL}};
 
 int luaopen_bilayer_core(lua_State *L) {

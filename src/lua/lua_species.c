@@ -20,10 +20,10 @@ static int species_glue_to(lua_State *L, int on) {
     return lsim_fail(L, h->owner->sim);
   return 0;
 }
-static int species_glue(lua_State *L) { return species_glue_to(L, 1); }
-static int species_unglue(lua_State *L) { return species_glue_to(L, 0); }
+static int lspecies_glue(lua_State *L) { return species_glue_to(L, 1); }
+static int lspecies_unglue(lua_State *L) { return species_glue_to(L, 0); }
 
-static int species_count(lua_State *L) {
+static int lspecies_count(lua_State *L) {
   lhandle *h = species_check(L);
   bl_sim *sim = h->owner->sim;
   lua_Integer n = 0;
@@ -32,7 +32,7 @@ static int species_count(lua_State *L) {
   return 1;
 }
 
-static int species_index(lua_State *L) {
+static int lspecies_index(lua_State *L) {
   lhandle *h = species_check(L);
   bl_sim *sim = h->owner->sim;
   int s = (int)h->index;
@@ -41,29 +41,29 @@ static int species_index(lua_State *L) {
   else if (strcmp(key, "mass") == 0) lua_pushnumber(L, bl_species_mass(sim, s));
   else if (strcmp(key, "radius") == 0) lua_pushnumber(L, bl_species_radius(sim, s));
   else if (strcmp(key, "index") == 0) lua_pushinteger(L, s + 1);
-  else if (strcmp(key, "glue") == 0) lua_pushcfunction(L, species_glue);
-  else if (strcmp(key, "unglue") == 0) lua_pushcfunction(L, species_unglue);
-  else if (strcmp(key, "count") == 0) lua_pushcfunction(L, species_count);
+  else if (strcmp(key, "glue") == 0) lua_pushcfunction(L, lspecies_glue);
+  else if (strcmp(key, "unglue") == 0) lua_pushcfunction(L, lspecies_unglue);
+  else if (strcmp(key, "count") == 0) lua_pushcfunction(L, lspecies_count);
   else return luaL_error(L, "species has no field '%s'", key);
   return 1;
 }
 
-static int species_tostring(lua_State *L) {
+static int lspecies_tostring(lua_State *L) {
   lhandle *h = species_check(L);
   lua_pushfstring(L, "species '%s'", bl_species_name(h->owner->sim, (int)h->index));
   return 1;
 }
 
-static int species_eq(lua_State *L) {
+static int lspecies_eq(lua_State *L) {
   lhandle *a = luaL_checkudata(L, 1, BL_SPECIES_MT), *b = luaL_checkudata(L, 2, BL_SPECIES_MT);
   lua_pushboolean(L, a->owner == b->owner && a->index == b->index);
   return 1;
 }
 
 void lspecies_register(lua_State *L) {
-  static const luaL_Reg meta[] = {{"__index", species_index},
-                                  {"__tostring", species_tostring},
-                                  {"__eq", species_eq},
+  static const luaL_Reg meta[] = {{"__index", lspecies_index},
+                                  {"__tostring", lspecies_tostring},
+                                  {"__eq", lspecies_eq},
                                   {NULL, NULL}};
   luaL_newmetatable(L, BL_SPECIES_MT);
   luaL_setfuncs(L, meta, 0);

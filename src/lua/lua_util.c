@@ -25,7 +25,7 @@ lhandle *lhandle_new(lua_State *L, int sim_idx, size_t index, const char *mt) {
   return h;
 }
 
-int opt_has(lua_State *L, int idx, const char *key) {
+int lopt_has(lua_State *L, int idx, const char *key) {
   int t = lua_getfield(L, idx, key);
   lua_pop(L, 1);
   return t != LUA_TNIL;
@@ -35,7 +35,7 @@ static void field_error(lua_State *L, const char *key, const char *want) {
   luaL_error(L, "option '%s' must be %s (got %s)", key, want, luaL_typename(L, -1));
 }
 
-double opt_number(lua_State *L, int idx, const char *key, double dflt) {
+double lopt_number(lua_State *L, int idx, const char *key, double dflt) {
   int t = lua_getfield(L, idx, key);
   double v = dflt;
   if (t != LUA_TNIL) {
@@ -47,12 +47,12 @@ double opt_number(lua_State *L, int idx, const char *key, double dflt) {
   return v;
 }
 
-double req_number(lua_State *L, int idx, const char *key, const char *fn) {
-  if (!opt_has(L, idx, key)) luaL_error(L, "%s: option '%s' is required", fn, key);
-  return opt_number(L, idx, key, 0);
+double lopt_required(lua_State *L, int idx, const char *key, const char *fn) {
+  if (!lopt_has(L, idx, key)) luaL_error(L, "%s: option '%s' is required", fn, key);
+  return lopt_number(L, idx, key, 0);
 }
 
-lua_Integer opt_integer(lua_State *L, int idx, const char *key, lua_Integer dflt) {
+lua_Integer lopt_integer(lua_State *L, int idx, const char *key, lua_Integer dflt) {
   int t = lua_getfield(L, idx, key);
   lua_Integer v = dflt;
   if (t != LUA_TNIL) {
@@ -64,7 +64,7 @@ lua_Integer opt_integer(lua_State *L, int idx, const char *key, lua_Integer dflt
   return v;
 }
 
-int opt_boolean(lua_State *L, int idx, const char *key, int dflt) {
+int lopt_boolean(lua_State *L, int idx, const char *key, int dflt) {
   int t = lua_getfield(L, idx, key), v = dflt;
   if (t != LUA_TNIL) {
     if (t != LUA_TBOOLEAN) field_error(L, key, "true or false");
@@ -74,7 +74,7 @@ int opt_boolean(lua_State *L, int idx, const char *key, int dflt) {
   return v;
 }
 
-void opt_only(lua_State *L, int idx, const char *fn, const char *const *keys) {
+void lopt_only(lua_State *L, int idx, const char *fn, const char *const *keys) {
   idx = lua_absindex(L, idx);
   lua_pushnil(L);
   while (lua_next(L, idx)) {
@@ -97,7 +97,7 @@ void opt_only(lua_State *L, int idx, const char *fn, const char *const *keys) {
   }
 }
 
-void check_vec3(lua_State *L, int idx, double v[3], const char *what) {
+void lutil_check_vec3(lua_State *L, int idx, double v[3], const char *what) {
   idx = lua_absindex(L, idx);
   if (!lua_istable(L, idx))
     luaL_error(L, "%s must be a table {x, y, z} (got %s)", what, luaL_typename(L, idx));
@@ -116,7 +116,7 @@ void check_vec3(lua_State *L, int idx, double v[3], const char *what) {
   }
 }
 
-void push_vec3(lua_State *L, const double v[3]) {
+void lutil_push_vec3(lua_State *L, const double v[3]) {
   lua_createtable(L, 3, 0);
   for (int k = 0; k < 3; k++) {
     lua_pushnumber(L, v[k]);
@@ -124,7 +124,7 @@ void push_vec3(lua_State *L, const double v[3]) {
   }
 }
 
-int check_species(lua_State *L, int idx, bl_sim *sim, int allow_plate) {
+int lutil_check_species(lua_State *L, int idx, bl_sim *sim, int allow_plate) {
   lhandle *h = luaL_testudata(L, idx, BL_SPECIES_MT);
   if (h) { /* a handle of another simulation (or of a closed one) names nothing here */
     if (h->owner->sim != sim || (int)h->index >= bl_species_count(sim))

@@ -38,18 +38,18 @@ int lsim_fail(lua_State *L, bl_sim *sim);
 lhandle *lhandle_new(lua_State *L, int sim_idx, size_t index, const char *mt);
 
 /* Fields of an options table at idx. */
-int opt_has(lua_State *L, int idx, const char *key);
-double opt_number(lua_State *L, int idx, const char *key, double dflt);
-double req_number(lua_State *L, int idx, const char *key, const char *fn);
-lua_Integer opt_integer(lua_State *L, int idx, const char *key, lua_Integer dflt);
-int opt_boolean(lua_State *L, int idx, const char *key, int dflt);
+int lopt_has(lua_State *L, int idx, const char *key);
+double lopt_number(lua_State *L, int idx, const char *key, double dflt);
+double lopt_required(lua_State *L, int idx, const char *key, const char *fn);
+lua_Integer lopt_integer(lua_State *L, int idx, const char *key, lua_Integer dflt);
+int lopt_boolean(lua_State *L, int idx, const char *key, int dflt);
 /* Rejects keys of an options table that are not in the NULL-terminated list. */
-void opt_only(lua_State *L, int idx, const char *fn, const char *const *keys);
+void lopt_only(lua_State *L, int idx, const char *fn, const char *const *keys);
 /* Reads {x, y, z} (or {x=, y=, z=}) at idx. */
-void check_vec3(lua_State *L, int idx, double v[3], const char *what);
-void push_vec3(lua_State *L, const double v[3]);
+void lutil_check_vec3(lua_State *L, int idx, double v[3], const char *what);
+void lutil_push_vec3(lua_State *L, const double v[3]);
 /* A species argument: a species object, its name or "plate" (BL_PLATE when allow_plate). */
-int check_species(lua_State *L, int idx, bl_sim *sim, int allow_plate);
+int lutil_check_species(lua_State *L, int idx, bl_sim *sim, int allow_plate);
 
 void lplate_register(lua_State *L);
 void lspecies_register(lua_State *L);
@@ -60,9 +60,9 @@ void lprovenance_scenario(lua_State *L);
 void lprovenance_params(lua_State *L);
 /* bilayer resume: 1 (and the checkpoint's step) while the script is replayed up to it. */
 int lresume_pending(lua_State *L, uint64_t *step);
-void lprocess_register(lua_State *L); /* bilayer.spawn, bilayer.wait into the table on top */
+void lprocess_register(lua_State *L); /* bilayer.lbilayer_spawn, bilayer.wait into the table on top */
 int lplate_push(lua_State *L, int sim_idx);
-int lplate_configure(lua_State *L);
+int lsim_plate(lua_State *L);
 int lspecies_push(lua_State *L, int sim_idx, int s);
 int lparticle_push(lua_State *L, int sim_idx, size_t i);
 int lobserver_push(lua_State *L, int sim_idx, bl_observer *o);
@@ -73,5 +73,7 @@ void lresult_push(lua_State *L, const bl_result *r);
 
 /* Called by the command: the signal handler's flag is the engine's interrupt. */
 int luaopen_bilayer(lua_State *L);
+/* The C core of the module (lua_sim.c), before the Lua library is loaded on top. */
+int luaopen_bilayer_core(lua_State *L);
 
 #endif
