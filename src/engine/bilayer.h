@@ -191,19 +191,40 @@ bl_status bl_sim_set_error(bl_sim *sim, bl_status st, const char *message);
 
 /* ---- observers ---- */
 typedef struct bl_observer bl_observer;
+/* An observer's options: interval and start for every type; the type's own options by name,
+ * as its declarations list them (bl_option_decl); a list of particles for those that follow
+ * some. Set with bl_observer_opts_set; the engine checks them against the type at attach. */
+#define BL_OPTION_VALUES_MAX 16
+typedef struct {
+  const char *name;
+  double value;
+} bl_option_value;
 typedef struct {
   double interval;         /* seconds between samples; 0: the observer's default */
   double start;            /* nothing is recorded before this time */
-  int species;             /* the species observed; -1: the observer's default */
-  int partner;             /* a second species where one is needed; -1: default */
-  int nbins;               /* histogram bins; 0: default */
-  double range;            /* histogram half-width in the observer's unit; 0: automatic */
-  double rmax;             /* correlation: largest separation (m); 0: default */
-  double frame;            /* velocity: camera frame interval (s) for finite differences */
-  const size_t *particles; /* trajectory: the particles followed (0-based) */
+  bl_option_value values[BL_OPTION_VALUES_MAX];
+  int nvalues;
+  const size_t *particles; /* the "particles" option (0-based), when the type has one */
   size_t nparticles;
-  size_t max_events;       /* collisions: events kept in the log; 0: default */
 } bl_observer_opts;
+/* Sets option name (kept as given: a string that outlives the attach); BL_EINVAL when more than
+ * BL_OPTION_VALUES_MAX are set. */
+bl_status bl_observer_opts_set(bl_observer_opts *o, const char *name, double value);
+
+/* How an observer type declares one of its options: the binding, the error messages and the
+ * docs table are made from these. */
+typedef enum {
+  BL_OPT_NUMBER,   /* a number in [min, max] */
+  BL_OPT_INTEGER,  /* an integer in [min, max] */
+  BL_OPT_SPECIES,  /* a species (its index); default -1: the type's choice */
+  BL_OPT_PARTICLES /* a list of particle indices (opts.particles) */
+} bl_option_kind;
+typedef struct {
+  const char *name;
+  bl_option_kind kind;
+  double dflt, min, max;
+  const char *doc;
+} bl_option_decl;
 void bl_observer_opts_default(bl_observer_opts *o);
 
 /* The observer types live in the observers ring (bilayer_observers.h: bl_observe by name). */
@@ -212,8 +233,8 @@ const char *bl_observer_name(const bl_observer *o);
 int bl_observer_count(const bl_sim *sim);
 bl_observer *bl_observer_at(const bl_sim *sim, int k);
 
-/* A result: named arrays and numbers and string attributes, valid until the next step. */
-#define BL_RESULT_MAX 48
+/* A result: named arrays and numbers and string attributes, valid until the next step; the
+ * lists grow as needed (bl_result_free releases them; a failed allocation sets failed). */
 typedef struct {
   const char *name;
   const double *data;
@@ -225,14 +246,19 @@ typedef struct {
   double value;
 } bl_scalar;
 typedef struct {
-  bl_array arrays[BL_RESULT_MAX];
-  int narrays;
-  bl_scalar scalars[BL_RESULT_MAX];
-  int nscalars;
-  const char *attrs[8][2];
-  int nattrs;
+  const char *name, *value;
+} bl_attr;
+typedef struct {
+  bl_array *arrays;
+  int narrays, arrays_cap;
+  bl_scalar *scalars;
+  int nscalars, scalars_cap;
+  bl_attr *attrs;
+  int nattrs, attrs_cap;
   const char *group; /* the subgroup of the arrays being added */
+  int failed;        /* out of memory: some entries are missing */
 } bl_result;
+void bl_result_free(bl_result *r);
 void bl_observer_result(bl_observer *o, bl_result *r);
 
 /* ---- guards, checked every 64 steps (0 turns one off) ---- */

@@ -4,22 +4,89 @@
  * simulation without observers never enters this file. The types are the observers ring's. */
 #include "observer_type.h"
 
+#include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-void bl_observer_opts_default(bl_observer_opts *o) {
-  memset(o, 0, sizeof *o);
-  o->species = o->partner = -1;
+void bl_observer_opts_default(bl_observer_opts *o) { memset(o, 0, sizeof *o); }
+
+bl_status bl_observer_opts_set(bl_observer_opts *o, const char *name, double value) {
+  for (int k = 0; k < o->nvalues; k++)
+    if (strcmp(o->values[k].name, name) == 0) return o->values[k].value = value, BL_OK;
+  if (o->nvalues == BL_OPTION_VALUES_MAX) return BL_EINVAL;
+  o->values[o->nvalues++] = (bl_option_value){name, value};
+  return BL_OK;
+}
+
+static const bl_option_decl *declared(const bl_observer_type *type, const char *name) {
+  for (const bl_option_decl *d = type->options; d && d->name; d++)
+    if (strcmp(d->name, name) == 0) return d;
+  return NULL;
+}
+
+static const bl_option_value *given(const bl_observer_opts *opts, const char *name) {
+  for (int k = 0; k < opts->nvalues; k++)
+    if (strcmp(opts->values[k].name, name) == 0) return &opts->values[k];
+  return NULL;
+}
+
+double bl_option(const bl_observer *o, const char *name) {
+  const bl_option_value *v = given(&o->opts, name);
+  if (v) return v->value;
+  const bl_option_decl *d = declared(o->type, name);
+  return d ? d->dflt : 0;
+}
+
+int bl_option_given(const bl_observer *o, const char *name) { return given(&o->opts, name) != NULL; }
+
+/* The type's option names, for an error message. */
+static void option_names(const bl_observer_type *type, char *buf, size_t len) {
+  snprintf(buf, len, "interval, start");
+  for (const bl_option_decl *d = type->options; d && d->name; d++)
+    snprintf(buf + strlen(buf), len - strlen(buf), ", %s", d->name);
+}
+
+/* One given value against its declaration. */
+static bl_status check_value(bl_sim *sim, const bl_observer_type *type, const bl_option_value *v) {
+  const bl_option_decl *d = declared(type, v->name);
+  char names[512];
+  if (!d || d->kind == BL_OPT_PARTICLES) {
+    option_names(type, names, sizeof names);
+    return bl_fail(sim, BL_EINVAL, "observer '%s' has no option '%s' (its options: %s%s)",
+                   type->name, v->name, names, d ? "; particles is a list" : "");
+  }
+  double x = v->value;
+  if (d->kind == BL_OPT_SPECIES)
+    return x >= 0 && x < sim->nspecies && x == floor(x)
+               ? BL_OK
+               : bl_fail(sim, BL_EINVAL, "observer '%s': %s is not a species", type->name, v->name);
+  if (!isfinite(x) || (d->kind == BL_OPT_INTEGER && x != floor(x)))
+    return bl_fail(sim, BL_EINVAL, "observer '%s': %s must be %s (got %g)", type->name, d->name,
+                   d->kind == BL_OPT_INTEGER ? "an integer" : "a finite number", x);
+  if (x < d->min || x > d->max)
+    return bl_fail(sim, BL_EINVAL, "observer '%s': %s must be in [%g, %g] (got %g)", type->name,
+                   d->name, d->min, d->max, x);
+  return BL_OK;
+}
+
+static bl_status check_options(bl_sim *sim, const bl_observer_type *type,
+                               const bl_observer_opts *opts) {
+  if (!(opts->interval >= 0) || !isfinite(opts->interval) || !isfinite(opts->start))
+    return bl_fail(sim, BL_EINVAL, "observer '%s': interval must be >= 0", type->name);
+  for (int k = 0; k < opts->nvalues; k++) {
+    bl_status st = check_value(sim, type, &opts->values[k]);
+    if (st != BL_OK) return st;
+  }
+  const bl_option_decl *list = declared(type, "particles");
+  if (opts->nparticles && !list)
+    return bl_fail(sim, BL_EINVAL, "observer '%s' has no option 'particles'", type->name);
+  return BL_OK;
 }
 
 bl_observer *bl_observe_type(bl_sim *sim, const bl_observer_type *type,
                              const bl_observer_opts *opts) {
-  if (!(opts->interval >= 0) || !isfinite(opts->interval) || !isfinite(opts->start))
-    return bl_fail(sim, BL_EINVAL, "observer '%s': interval must be >= 0", type->name), NULL;
-  if (opts->species < -1 || opts->species >= sim->nspecies || opts->partner < -1 ||
-      opts->partner >= sim->nspecies)
-    return bl_fail(sim, BL_EINVAL, "observer '%s': unknown species", type->name), NULL;
+  if (check_options(sim, type, opts) != BL_OK) return NULL;
   if (sim->nobservers == sim->observers_cap) {
     int cap = sim->observers_cap ? 2 * sim->observers_cap : 4;
     bl_observer **list = realloc(sim->observers, (size_t)cap * sizeof *list);
@@ -32,6 +99,8 @@ bl_observer *bl_observe_type(bl_sim *sim, const bl_observer_type *type,
   o->type = type;
   o->opts = *opts;
   o->sim = sim;
+  o->species = declared(type, "species") ? (int)bl_option(o, "species") : -1;
+  o->partner = declared(type, "partner") ? (int)bl_option(o, "partner") : -1;
   if (o->opts.interval == 0)
     o->opts.interval = type->default_interval > 0 ? type->default_interval : 100 * sim->cfg.dt;
   o->next = fmax(opts->start, sim->time);
@@ -108,18 +177,35 @@ void bl_series_free(bl_series *s) {
   memset(s, 0, sizeof *s);
 }
 
+/* Room for one more entry in a growable list (doubling); 0 when out of memory. */
+static int room(void **list, int n, int *cap, size_t size) {
+  if (n < *cap) return 1;
+  int c = *cap ? 2 * *cap : 16;
+  void *grown = realloc(*list, (size_t)c * size);
+  if (!grown) return 0;
+  *list = grown, *cap = c;
+  return 1;
+}
+
 void bl_result_array(bl_result *r, const char *name, const double *data, size_t len) {
-  if (r->narrays < BL_RESULT_MAX) r->arrays[r->narrays++] = (bl_array){name, data, len, r->group};
+  if (!room((void **)&r->arrays, r->narrays, &r->arrays_cap, sizeof *r->arrays)) { r->failed = 1; return; }
+  r->arrays[r->narrays++] = (bl_array){name, data, len, r->group};
 }
 void bl_result_group(bl_result *r, const char *group) { r->group = group; }
 void bl_result_series(bl_result *r, const char *name, const bl_series *s) {
   bl_result_array(r, name, s->v, s->n);
 }
 void bl_result_scalar(bl_result *r, const char *name, double value) {
-  if (r->nscalars < BL_RESULT_MAX) r->scalars[r->nscalars++] = (bl_scalar){name, value};
+  if (!room((void **)&r->scalars, r->nscalars, &r->scalars_cap, sizeof *r->scalars)) { r->failed = 1; return; }
+  r->scalars[r->nscalars++] = (bl_scalar){name, value};
 }
 void bl_result_attr(bl_result *r, const char *name, const char *value) {
-  if (r->nattrs < 8) r->attrs[r->nattrs][0] = name, r->attrs[r->nattrs++][1] = value;
+  if (!room((void **)&r->attrs, r->nattrs, &r->attrs_cap, sizeof *r->attrs)) { r->failed = 1; return; }
+  r->attrs[r->nattrs++] = (bl_attr){name, value};
+}
+void bl_result_free(bl_result *r) {
+  free(r->arrays), free(r->scalars), free(r->attrs);
+  memset(r, 0, sizeof *r);
 }
 
 void bl_event_push(bl_sim *sim, int start, size_t i, size_t j) {

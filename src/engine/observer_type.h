@@ -38,6 +38,7 @@ struct bl_state_io {
 
 typedef struct {
   const char *name, *doc;
+  const bl_option_decl *options; /* the type's own options, ended by a NULL name */
   int needs_events;              /* contact starts and ends are delivered to event() */
   double default_interval;       /* s; 0: 100 steps */
   bl_status (*init)(bl_observer *o, bl_sim *sim);  /* checks options, allocates state */
@@ -52,6 +53,7 @@ typedef struct {
 struct bl_observer {
   const bl_observer_type *type;
   bl_observer_opts opts;
+  int species, partner; /* the "species" and "partner" options (-1: not given) */
   double next;   /* time of the next sample */
   void *state;
   bl_observer_fn fn; /* the function observer */
@@ -59,7 +61,12 @@ struct bl_observer {
   bl_sim *sim;
 };
 
-/* Attaches an observer of this type (the observers ring looks types up by name). */
+/* An option of the observer: the value given, else its declared default. */
+double bl_option(const bl_observer *o, const char *name);
+int bl_option_given(const bl_observer *o, const char *name);
+
+/* Attaches an observer of this type (the observers ring looks types up by name); its options
+ * are checked against the type's declarations (unknown name, integer, range, species). */
 bl_observer *bl_observe_type(bl_sim *sim, const bl_observer_type *type,
                              const bl_observer_opts *opts);
 

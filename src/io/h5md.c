@@ -346,9 +346,9 @@ static void write_array(hid_t g, const bl_array *a) {
 
 static void group_name(const bl_sim *sim, int k, char *out, size_t len) {
   const bl_observer *o = sim->observers[k];
-  int s = o->opts.species, same = 0;
+  int s = o->species, same = 0;
   for (int q = 0; q < k; q++)
-    same += sim->observers[q]->type == o->type && sim->observers[q]->opts.species == s;
+    same += sim->observers[q]->type == o->type && sim->observers[q]->species == s;
   snprintf(out, len, "%s%s%s", o->type->name, s >= 0 ? "_" : "", s >= 0 ? sim->species[s].name : "");
   if (same) snprintf(out + strlen(out), len - strlen(out), "_%d", same + 1);
 }
@@ -375,9 +375,10 @@ static void write_observers(bl_output *o) {
       if (dst != g) H5Gclose(dst);
     }
     for (int a = 0; a < r.nscalars; a++) attr_doubles(g, r.scalars[a].name, &r.scalars[a].value, 1);
-    for (int a = 0; a < r.nattrs; a++) attr_string(g, r.attrs[a][0], r.attrs[a][1]);
+    for (int a = 0; a < r.nattrs; a++) attr_string(g, r.attrs[a].name, r.attrs[a].value);
     attr_string(g, "observer", sim->observers[k]->type->name);
     H5Gclose(g);
+    bl_result_free(&r); /* out of memory (r.failed): what fitted is written */
   }
   H5Gclose(obs);
 }

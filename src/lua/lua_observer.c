@@ -2,6 +2,7 @@
  * obs:result() returns the observer's arrays, numbers and attributes as a table. */
 #include "lua_util.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,8 +37,8 @@ void lresult_push(lua_State *L, const bl_result *r) {
   }
   lua_createtable(L, 0, r->nattrs);
   for (int s = 0; s < r->nattrs; s++) {
-    lua_pushstring(L, r->attrs[s][1]);
-    lua_setfield(L, -2, r->attrs[s][0]);
+    lua_pushstring(L, r->attrs[s].value);
+    lua_setfield(L, -2, r->attrs[s].name);
   }
   lua_setfield(L, -2, "attributes");
 }
@@ -57,7 +58,9 @@ static int lobserver_result(lua_State *L) {
   bl_observer *o = check_observer(L, 1);
   bl_result r;
   bl_observer_result(o, &r);
+  if (r.failed) return bl_result_free(&r), luaL_error(L, "observer: out of memory for its result");
   lresult_push(L, &r);
+  bl_result_free(&r);
   return 1;
 }
 
@@ -91,47 +94,82 @@ static int function_trampoline(void *user, bl_sim *sim) {
   return 0;
 }
 
-static void read_options(lua_State *L, int idx, bl_sim *sim, bl_observer_opts *o,
-                         size_t **particles) {
-  static const char *const keys[] = {"interval", "every", "start",     "species", "partner",
-                                     "bins",     "range", "rmax",      "frame",   "particles",
-                                     "max_events", NULL};
-  lopt_only(L, idx, "sim:observe", keys);
+/* The options every type has, then the type's own: "unknown option" names them all. */
+static void unknown_option(lua_State *L, const char *type, const bl_option_decl *decl,
+                           const char *key) {
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  luaL_addstring(&b, "interval, every, start");
+  for (const bl_option_decl *d = decl; d->name; d++) luaL_addstring(&b, ", "), luaL_addstring(&b, d->name);
+  luaL_pushresult(&b);
+  luaL_error(L, "sim:observe: unknown option '%s' for observer '%s' (its options: %s)", key, type,
+             lua_tostring(L, -1));
+}
+
+/* particles = {i, ...} (1-based) into a buffer the GC frees. */
+static int particles_ref = LUA_NOREF; /* the list, alive until the observer has copied it */
+
+static void read_particles(lua_State *L, int v, bl_sim *sim, bl_observer_opts *o) {
+  if (!lua_istable(L, v)) luaL_error(L, "sim:observe: particles must be a table of indices");
+  size_t n = lua_rawlen(L, v);
+  size_t *list = lua_newuserdatauv(L, (n + 1) * sizeof *list, 0);
+  luaL_unref(L, LUA_REGISTRYINDEX, particles_ref);
+  particles_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+  for (size_t k = 0; k < n; k++) {
+    lua_rawgeti(L, v, (lua_Integer)k + 1);
+    lua_Integer i = lua_tointeger(L, -1);
+    if (i < 1 || (size_t)i > bl_particle_count(sim))
+      luaL_error(L, "sim:observe: particles[%d] = %d is not a particle", (int)k + 1, (int)i);
+    list[k] = (size_t)i - 1;
+    lua_pop(L, 1);
+  }
+  o->particles = list, o->nparticles = n;
+}
+
+/* One of the type's own options, by its declaration. */
+static void read_declared(lua_State *L, int v, bl_sim *sim, const bl_option_decl *d,
+                          bl_observer_opts *o) {
+  if (d->kind == BL_OPT_PARTICLES) {
+    read_particles(L, v, sim, o);
+    return;
+  }
+  double x = 0;
+  if (d->kind == BL_OPT_SPECIES) {
+    x = lutil_check_species(L, v, sim, 0);
+  } else if (!lua_isnumber(L, v)) {
+    luaL_error(L, "sim:observe: option '%s' must be a number (got %s)", d->name, luaL_typename(L, v));
+  } else {
+    x = lua_tonumber(L, v);
+    if (d->kind == BL_OPT_INTEGER && x != floor(x))
+      luaL_error(L, "sim:observe: option '%s' must be an integer (got %g)", d->name, x);
+  }
+  if (bl_observer_opts_set(o, d->name, x) != BL_OK) luaL_error(L, "sim:observe: too many options");
+}
+
+/* The options table at idx, checked against the type's declarations (bl_observer_options):
+ * the engine then checks ranges and required species at attach. */
+static void read_options(lua_State *L, int idx, bl_sim *sim, const char *type,
+                         bl_observer_opts *o) {
+  const bl_option_decl *decl = bl_observer_options(type);
+  if (!decl) return; /* an unknown type: bl_observe names the known ones */
+  lua_pushnil(L);
+  while (lua_next(L, idx)) {
+    int v = lua_gettop(L);
+    if (lua_type(L, -2) != LUA_TSTRING) luaL_error(L, "sim:observe: option names must be strings");
+    const char *key = lua_tostring(L, -2);
+    if (!strcmp(key, "interval") || !strcmp(key, "every") || !strcmp(key, "start")) {
+      lua_pop(L, 1);
+      continue;
+    }
+    const bl_option_decl *d = decl;
+    while (d->name && strcmp(d->name, key)) d++;
+    if (!d->name) unknown_option(L, type, decl, key);
+    read_declared(L, v, sim, d, o);
+    lua_settop(L, v - 1);
+  }
   o->interval = lopt_number(L, idx, "interval", 0);
   if (lopt_has(L, idx, "every")) o->interval = lopt_integer(L, idx, "every", 1) * bl_sim_dt(sim);
   o->start = lopt_number(L, idx, "start", 0);
-  static const char *const sp[2] = {"species", "partner"};
-  for (int k = 0; k < 2; k++) {
-    lua_getfield(L, idx, sp[k]);
-    if (!lua_isnil(L, -1)) *(k ? &o->partner : &o->species) = lutil_check_species(L, lua_gettop(L), sim, 0);
-    lua_pop(L, 1);
-  }
-  lua_Integer bins = lopt_integer(L, idx, "bins", 0);
-  if (bins < 0 || bins > 100000) luaL_error(L, "sim:observe: bins must be in [1, 100000]");
-  o->nbins = (int)bins;
-  o->range = lopt_number(L, idx, "range", 0);
-  o->rmax = lopt_number(L, idx, "rmax", 0);
-  o->frame = lopt_number(L, idx, "frame", 0);
-  lua_Integer me = lopt_integer(L, idx, "max_events", 0);
-  if (me < 0) luaL_error(L, "sim:observe: max_events must be >= 0");
-  o->max_events = (size_t)me;
-  if (lua_getfield(L, idx, "particles") == LUA_TTABLE) {
-    size_t n = lua_rawlen(L, -1);
-    *particles = lua_newuserdatauv(L, (n + 1) * sizeof **particles, 0); /* freed by the GC */
-    lua_insert(L, -2);
-    for (size_t k = 0; k < n; k++) {
-      lua_rawgeti(L, -1, (lua_Integer)k + 1);
-      lua_Integer i = lua_tointeger(L, -1);
-      if (i < 1 || (size_t)i > bl_particle_count(sim))
-        luaL_error(L, "sim:observe: particles[%d] = %d is not a particle", (int)k + 1, (int)i);
-      (*particles)[k] = (size_t)i - 1;
-      lua_pop(L, 1);
-    }
-    o->particles = *particles, o->nparticles = n;
-  } else if (!lua_isnil(L, -1)) {
-    luaL_error(L, "sim:observe: particles must be a table of indices");
-  }
-  lua_pop(L, 1);
 }
 
 int lsim_observe(lua_State *L) {
@@ -139,10 +177,9 @@ int lsim_observe(lua_State *L) {
   bl_sim *sim = s->sim;
   bl_observer_opts o;
   bl_observer_opts_default(&o);
-  size_t *particles = NULL;
   if (!lua_isnoneornil(L, 3)) {
     luaL_checktype(L, 3, LUA_TTABLE);
-    read_options(L, 3, sim, &o, &particles);
+    read_options(L, 3, sim, lua_isfunction(L, 2) ? "function" : luaL_checkstring(L, 2), &o);
   }
   bl_observer *obs;
   if (lua_isfunction(L, 2)) {
@@ -158,6 +195,8 @@ int lsim_observe(lua_State *L) {
   } else {
     obs = bl_observe(sim, luaL_checkstring(L, 2), &o);
   }
+  luaL_unref(L, LUA_REGISTRYINDEX, particles_ref); /* copied by the observer, or not needed */
+  particles_ref = LUA_NOREF;
   if (!obs) return lsim_fail(L, sim);
   return lobserver_push(L, 1, obs);
 }

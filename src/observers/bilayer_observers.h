@@ -16,5 +16,8 @@ bl_observer *bl_observe_fn(bl_sim *sim, bl_observer_fn fn, void *user,
 /* The names of the registered observer types, NULL-terminated, and their one-line docs. */
 const char *const *bl_observer_types(void);
 const char *bl_observer_doc(const char *name);
+/* The options a type declares (ended by a NULL name), besides interval and start every type
+ * has; NULL for an unknown type. */
+const bl_option_decl *bl_observer_options(const char *name);
 
 #endif

@@ -22,13 +22,13 @@ typedef struct {
   unsigned *run;         /* per particle: other-species collisions since its last same one */
   unsigned char *seen;   /* per particle: had a same-species collision */
   double catv[65], ratev[65], betweenx[MAX_RUN];
+  size_t max_events;
 } collisions;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
-  if (o->opts.species < 0)
+  if (o->species < 0)
     return bl_fail(sim, BL_EINVAL, "observer 'collisions' needs species= (the tagged one)");
   if (sim->nspecies > 64) return bl_fail(sim, BL_EINVAL, "collisions: at most 64 species");
-  if (o->opts.max_events == 0) o->opts.max_events = 1000000;
   collisions *c = calloc(1, sizeof *c);
   if (!c) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->state = c;
@@ -36,7 +36,8 @@ static bl_status init(bl_observer *o, bl_sim *sim) {
   c->seen = calloc(sim->p.n, 1);
   if (!c->run || !c->seen) return bl_fail(sim, BL_ENOMEM, "out of memory");
   c->t_first = -1;
-  return bl_tracker_init(&c->track, sim, o->opts.species);
+  c->max_events = (size_t)bl_option(o, "max_events");
+  return bl_tracker_init(&c->track, sim, o->species);
 }
 
 static void on_collision(void *ctx, bl_sim *sim, const bl_collision *k) {
@@ -45,13 +46,13 @@ static void on_collision(void *ctx, bl_sim *sim, const bl_collision *k) {
   (void)sim;
   if (c->t_first < 0) c->t_first = k->t0;
   c->counts[k->category]++;
-  if (k->category == o->opts.species) {
+  if (k->category == o->species) {
     if (c->seen[k->a]) c->between[c->run[k->a] < MAX_RUN ? c->run[k->a] : MAX_RUN - 1]++;
     c->seen[k->a] = 1, c->run[k->a] = 0;
   } else if (k->partner != BL_NONE) {
     c->run[k->a]++;
   }
-  if (c->log[0].n >= o->opts.max_events) return;
+  if (c->log[0].n >= c->max_events) return;
   double row[L_N] = {(double)k->a + 1, (double)k->category + 1, k->t0, k->t1, k->v[0],
                      k->v[1], k->v[2], k->vs[0], k->vs[1], k->vs[2]};
   for (int f = 0; f < L_N; f++) bl_series_push(&c->log[f], row[f]);
@@ -65,7 +66,7 @@ static void event(bl_observer *o, bl_sim *sim, const bl_event *ev) {
 static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   collisions *c = o->state;
   double tagged = 0, span = sim->time - (c->t_first >= 0 ? fmax(c->t_first, o->opts.start) : sim->time);
-  for (size_t i = 0; i < sim->p.n; i++) tagged += bl_observed(sim, i, o->opts.species);
+  for (size_t i = 0; i < sim->p.n; i++) tagged += bl_observed(sim, i, o->species);
   int ncat = sim->nspecies + 1;
   for (int k = 0; k < ncat; k++) {
     c->catv[k] = c->counts[k];
@@ -109,7 +110,13 @@ static void state(bl_observer *o, bl_state_io *io) {
   bl_io_bytes(io, "seen", c->seen, c->track.n);
 }
 
+static const bl_option_decl options[] = {
+    {"species", BL_OPT_SPECIES, -1, 0, 0, "the tagged species (required)"},
+    {"max_events", BL_OPT_INTEGER, 1e6, 0, 1e9, "collisions kept in the event log"},
+    {NULL, 0, 0, 0, 0, NULL}};
+
 const bl_observer_type bl_obs_collisions = {
+    .options = options,
     .name = "collisions",
     .doc = "collisions of species= by partner: counts, rates, other-species collisions between "
            "same-species ones, event log with v and v*",

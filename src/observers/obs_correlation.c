@@ -7,26 +7,25 @@
 
 typedef struct {
   size_t nb;
+  double rmax; /* m */
   double *n, *spar, *sperp, *qpar, *qperp; /* per bin: pairs, sums, sums of squares */
   double v2, nv;                           /* for the unit <vx^2> */
   double *out;
 } correlation;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
-  if (o->opts.species < 0)
+  if (o->species < 0)
     return bl_fail(sim, BL_EINVAL, "observer 'correlation' needs species=");
-  if (o->opts.rmax == 0) o->opts.rmax = 20 * sim->species[o->opts.species].radius;
-  if (o->opts.nbins == 0) o->opts.nbins = 40;
+  double rmax = bl_option(o, "rmax") > 0 ? bl_option(o, "rmax") : 20 * sim->species[o->species].radius;
   double lmin = fmin(sim->cfg.lx, sim->cfg.ly);
-  if (!(o->opts.rmax > 0) || o->opts.rmax > 0.5 * lmin)
+  if (rmax > 0.5 * lmin)
     return bl_fail(sim, BL_EINVAL, "correlation: rmax must be in (0, half the box = %g m]",
                    0.5 * lmin);
-  if (o->opts.nbins < 1 || o->opts.nbins > 100000)
-    return bl_fail(sim, BL_EINVAL, "correlation: bins must be in [1, 100000]");
   correlation *c = calloc(1, sizeof *c);
   if (!c) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->state = c;
-  c->nb = (size_t)o->opts.nbins;
+  c->rmax = rmax;
+  c->nb = (size_t)bl_option(o, "bins");
   c->n = calloc(5 * c->nb, sizeof *c->n);
   if (!c->n) return bl_fail(sim, BL_ENOMEM, "out of memory");
   c->spar = c->n + c->nb, c->sperp = c->n + 2 * c->nb;
@@ -38,12 +37,12 @@ static bl_status init(bl_observer *o, bl_sim *sim) {
 static void sample(bl_observer *o, bl_sim *sim) {
   correlation *c = o->state;
   const bl_particles *p = &sim->p;
-  double lx = sim->cfg.lx, ly = sim->cfg.ly, rmax = o->opts.rmax, w = rmax / c->nb;
+  double lx = sim->cfg.lx, ly = sim->cfg.ly, rmax = c->rmax, w = rmax / c->nb;
   for (size_t i = 0; i < p->n; i++) {
-    if (!bl_observed(sim, i, o->opts.species)) continue;
+    if (!bl_observed(sim, i, o->species)) continue;
     c->v2 += 0.5 * (p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i]), c->nv++;
     for (size_t j = i + 1; j < p->n; j++) {
-      if (!bl_observed(sim, j, o->opts.species)) continue;
+      if (!bl_observed(sim, j, o->species)) continue;
       double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i];
       dx = bl_min_image(dx, lx), dy = bl_min_image(dy, ly);
       double r = sqrt(dx * dx + dy * dy);
@@ -66,7 +65,7 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   free(c->out);
   c->out = malloc(6 * nb * sizeof *c->out);
   if (!c->out) return;
-  double unit = c->nv ? c->v2 / c->nv : NAN, w = o->opts.rmax / nb;
+  double unit = c->nv ? c->v2 / c->nv : NAN, w = c->rmax / nb;
   double *rr = c->out, *cp = rr + nb, *cq = cp + nb, *ep = cq + nb, *eq = ep + nb, *np = eq + nb;
   for (size_t b = 0; b < nb; b++) {
     double n = c->n[b];
@@ -105,7 +104,14 @@ static void state(bl_observer *o, bl_state_io *io) {
   bl_io_doubles(io, "nv", &c->nv, 1);
 }
 
+static const bl_option_decl options[] = {
+    {"species", BL_OPT_SPECIES, -1, 0, 0, "the species (required)"},
+    {"rmax", BL_OPT_NUMBER, 0, 0, 1e3, "largest separation, m (0: 20 radii)"},
+    {"bins", BL_OPT_INTEGER, 40, 1, 100000, "bins in r"},
+    {NULL, 0, 0, 0, 0, NULL}};
+
 const bl_observer_type bl_obs_correlation = {
+    .options = options,
     .name = "correlation",
     .doc = "C_par(r), C_perp(r) of species= in the xy plane, in units of <vx^2>",
     .default_interval = 0.01,

@@ -21,23 +21,20 @@ typedef struct {
 } first_collision;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
-  if (o->opts.species < 0 || o->opts.partner < 0 || o->opts.partner == o->opts.species)
+  if (o->species < 0 || o->partner < 0 || o->partner == o->species)
     return bl_fail(sim, BL_EINVAL, "observer 'first_collision' needs species= (tagged) and "
                                    "partner= (the other species)");
-  if (o->opts.nbins == 0) o->opts.nbins = 80;
-  if (o->opts.nbins < 4 || o->opts.nbins > 100000)
-    return bl_fail(sim, BL_EINVAL, "first_collision: bins must be in [4, 100000]");
   first_collision *f = calloc(1, sizeof *f);
   if (!f) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->state = f;
-  return bl_tracker_init(&f->track, sim, o->opts.species);
+  return bl_tracker_init(&f->track, sim, o->species);
 }
 
 static void on_collision(void *ctx, bl_sim *sim, const bl_collision *c) {
   bl_observer *o = ctx;
   first_collision *f = o->state;
   (void)sim;
-  int same = c->category == o->opts.species, other = c->category == o->opts.partner;
+  int same = c->category == o->species, other = c->category == o->partner;
   if (!same && !other) return;
   double zh = c->v[0] * c->vs[0] + c->v[1] * c->vs[1], z3 = zh + c->v[2] * c->vs[2];
   bl_series_push(&f->z[same ? LL_H : LH_H], zh);
@@ -52,7 +49,7 @@ static void event(bl_observer *o, bl_sim *sim, const bl_event *ev) {
 /* Temperatures for the prediction: <vx^2> of both species, sampled at the interval. */
 static void sample(bl_observer *o, bl_sim *sim) {
   first_collision *f = o->state;
-  int s[2] = {o->opts.species, o->opts.partner};
+  int s[2] = {o->species, o->partner};
   for (int k = 0; k < 2; k++) {
     double a = 0, n = 0;
     for (size_t i = 0; i < sim->p.n; i++)
@@ -127,12 +124,12 @@ static void histogram(const bl_series *z, double unit, size_t nb, double *x, dou
 
 static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   first_collision *f = o->state;
-  int s1 = o->opts.species, s2 = o->opts.partner;
+  int s1 = o->species, s2 = o->partner;
   double s1sq = f->nt ? f->t2[0] / f->nt : NAN, s2sq = f->nt ? f->t2[1] / f->nt : NAN;
   double m1 = sim->species[s1].mass, m2 = sim->species[s2].mass;
   f->beta[0] = predicted_beta(m1, m1, s1sq, s1sq, restitution(sim, s1, s1));
   f->beta[1] = predicted_beta(m1, m2, s1sq, s2sq, restitution(sim, s1, s2));
-  size_t nb = (size_t)o->opts.nbins;
+  size_t nb = (size_t)bl_option(o, "bins");
   free(f->out);
   f->out = malloc(2 * NK * nb * sizeof *f->out);
   if (!f->out) return;
@@ -177,7 +174,14 @@ static void state(bl_observer *o, bl_state_io *io) {
   bl_io_doubles(io, "nt", &f->nt, 1);
 }
 
+static const bl_option_decl options[] = {
+    {"species", BL_OPT_SPECIES, -1, 0, 0, "the tagged species (required)"},
+    {"partner", BL_OPT_SPECIES, -1, 0, 0, "the other species (required)"},
+    {"bins", BL_OPT_INTEGER, 80, 4, 100000, "bins of P(z)"},
+    {NULL, 0, 0, 0, 0, NULL}};
+
 const bl_observer_type bl_obs_first_collision = {
+    .options = options,
     .name = "first_collision",
     .doc = "P(z), z = v . v* at collisions of species= with itself and with partner=, "
            "horizontal and 3D, with the predicted exponential tail",

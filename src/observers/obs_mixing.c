@@ -5,7 +5,7 @@ enum { M_T, M_ORDER, M_HB, M_HT, M_N };
 static const char *const mixing_names[M_N] = {"time", "mixing", "height_bottom", "height_top"};
 
 static bl_status mixing_init(bl_observer *o, bl_sim *sim) {
-  if (o->opts.species < 0 || o->opts.partner < 0 || o->opts.species == o->opts.partner)
+  if (o->species < 0 || o->partner < 0 || o->species == o->partner)
     return bl_fail(sim, BL_EINVAL,
                    "observer 'mixing' needs species= (the bottom layer) and partner= (the top)");
   return bl_columns_init(o, sim, M_N);
@@ -20,7 +20,7 @@ static double mean_height(const bl_sim *sim, int s) {
 
 /* The fraction of top-species centres below the bottom layer's mean height plus its radius. */
 static void mixing_sample(bl_observer *o, bl_sim *sim) {
-  int b = o->opts.species, t = o->opts.partner;
+  int b = o->species, t = o->partner;
   double hb = mean_height(sim, b), ht = mean_height(sim, t);
   double level = hb + sim->species[b].radius, below = 0, n = 0;
   for (size_t i = 0; i < sim->p.n; i++)
@@ -39,7 +39,13 @@ static void mixing_free(bl_observer *o) { bl_columns_free(o, M_N); }
 
 static void mixing_state(bl_observer *o, bl_state_io *io) { bl_columns_state(o, io, M_N); }
 
+static const bl_option_decl options[] = {
+    {"species", BL_OPT_SPECIES, -1, 0, 0, "the bottom species (required)"},
+    {"partner", BL_OPT_SPECIES, -1, 0, 0, "the top species (required)"},
+    {NULL, 0, 0, 0, 0, NULL}};
+
 const bl_observer_type bl_obs_mixing = {
+    .options = options,
     .name = "mixing",
     .doc = "mixing order parameter (top-layer fraction below the bottom layer's mean height + "
            "R) and both mean heights (species= bottom, partner= top)",

@@ -21,7 +21,7 @@ static void snapshot_sample(bl_observer *o, bl_sim *sim) {
   const bl_particles *p = &sim->p;
   for (int c = 0; c < P_N; c++) s->col[c].n = 0;
   for (size_t i = 0; i < p->n; i++) {
-    if (o->opts.species >= 0 && p->species[i] != o->opts.species) continue;
+    if (o->species >= 0 && p->species[i] != o->species) continue;
     double row[P_N] = {(double)i + 1, (double)p->species[i] + 1, p->x[i], p->y[i], p->z[i],
                        p->vx[i], p->vy[i], p->vz[i], p->wx[i], p->wy[i], p->wz[i]};
     for (int c = 0; c < P_N; c++) bl_series_push(&s->col[c], row[c]);
@@ -50,7 +50,12 @@ static void snapshot_state(bl_observer *o, bl_state_io *io) {
   if (bl_io_loading(io)) s->time = tf[0], s->frames = tf[1];
 }
 
+static const bl_option_decl options[] = {
+    {"species", BL_OPT_SPECIES, -1, 0, 0, "the species (default: all)"},
+    {NULL, 0, 0, 0, 0, NULL}};
+
 const bl_observer_type bl_obs_snapshot = {
+    .options = options,
     .name = "snapshot",
     .doc = "the full state (positions, velocities, spins) of every particle at the last sample",
     .default_interval = 0.01,

@@ -81,7 +81,12 @@ static void state(bl_observer *o, bl_state_io *io) {
   bl_io_series_n(io, "mark", t->mark, NC);
 }
 
+static const bl_option_decl options[] = {
+    {"particles", BL_OPT_PARTICLES, 0, 0, 0, "the particles followed (indices, required)"},
+    {NULL, 0, 0, 0, 0, NULL}};
+
 const bl_observer_type bl_obs_trajectory = {
+    .options = options,
     .name = "trajectory",
     .doc = "positions of particles= at an interval, with their collision points by partner",
     .needs_events = 1,

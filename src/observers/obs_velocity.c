@@ -26,14 +26,10 @@ typedef struct {
 } velocity;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
-  if (o->opts.species < 0)
+  if (o->species < 0)
     return bl_fail(sim, BL_EINVAL, "observer 'velocity' needs species=");
-  if (!(o->opts.frame >= 0) || o->opts.frame >= o->opts.interval)
+  if (bl_option(o, "frame") >= o->opts.interval)
     return bl_fail(sim, BL_EINVAL, "observer 'velocity': frame must be in [0, interval)");
-  if (o->opts.nbins == 0) o->opts.nbins = 120;
-  if (o->opts.nbins < 2 || o->opts.nbins > 100000)
-    return bl_fail(sim, BL_EINVAL, "observer 'velocity': bins must be in [2, 100000]");
-  if (!(o->opts.range >= 0)) return bl_fail(sim, BL_EINVAL, "velocity: range must be >= 0");
   velocity *v = calloc(1, sizeof *v);
   if (!v || !(v->rstat = gsl_rstat_alloc())) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->state = v;
@@ -48,11 +44,12 @@ static void hist_add(gsl_histogram *h, double x, double *under, double *over) {
 
 /* The histograms' range: given, or 8 times the largest component rms of the first sample. */
 static int make_histograms(bl_observer *o, velocity *v, double rms_h, double rms_z) {
-  double wh = o->opts.range > 0 ? o->opts.range : 8 * rms_h;
-  double wz = o->opts.range > 0 ? o->opts.range : 8 * rms_z;
+  double range = bl_option(o, "range");
+  double wh = range > 0 ? range : 8 * rms_h;
+  double wz = range > 0 ? range : 8 * rms_z;
   if (!(wh > 0) || !(wz > 0)) return 0;
-  v->hh = gsl_histogram_alloc((size_t)o->opts.nbins);
-  v->hz = gsl_histogram_alloc((size_t)o->opts.nbins);
+  v->hh = gsl_histogram_alloc((size_t)bl_option(o, "bins"));
+  v->hz = gsl_histogram_alloc((size_t)bl_option(o, "bins"));
   if (!v->hh || !v->hz) return 0;
   gsl_histogram_set_ranges_uniform(v->hh, -wh, wh);
   gsl_histogram_set_ranges_uniform(v->hz, -wz, wz);
@@ -74,16 +71,16 @@ static void velocity_of(const bl_sim *sim, const velocity *v, size_t k, size_t i
 
 /* Frame mode: the first call of a pair stores positions and asks to be called back. */
 static int frame_begin(bl_observer *o, bl_sim *sim, velocity *v) {
-  if (o->opts.frame == 0 || v->in_frame) return 0;
+  if (bl_option(o, "frame") == 0 || v->in_frame) return 0;
   if (!v->prev) v->prev = calloc(3 * sim->p.n, sizeof *v->prev); /* defined: checkpointed */
   if (!v->prev) return 1;
   size_t k = 0;
   for (size_t i = 0; i < sim->p.n; i++)
-    if (bl_observed(sim, i, o->opts.species))
+    if (bl_observed(sim, i, o->species))
       v->prev[k++] = sim->p.x[i], v->prev[k++] = sim->p.y[i], v->prev[k++] = sim->p.z[i];
   v->in_frame = 1;
   v->frame_start = sim->time;
-  o->next = sim->time + o->opts.frame;
+  o->next = sim->time + bl_option(o, "frame");
   return 1;
 }
 
@@ -95,7 +92,7 @@ static void sample(bl_observer *o, bl_sim *sim) {
   double m2[3] = {0, 0, 0}, m4[3] = {0, 0, 0}, n = 0;
   size_t k = 0;
   for (size_t i = 0; i < sim->p.n; i++) {
-    if (!bl_observed(sim, i, o->opts.species)) continue;
+    if (!bl_observed(sim, i, o->species)) continue;
     double u[3];
     velocity_of(sim, v, k++, i, fr, u);
     for (int c = 0; c < 3; c++) m2[c] += u[c] * u[c], m4[c] += u[c] * u[c] * u[c] * u[c];
@@ -106,7 +103,7 @@ static void sample(bl_observer *o, bl_sim *sim) {
   if (!v->hh && !make_histograms(o, v, sqrt(fmax(m2[0], m2[1])), sqrt(m2[2]))) return;
   k = 0;
   for (size_t i = 0; i < sim->p.n; i++) {
-    if (!bl_observed(sim, i, o->opts.species)) continue;
+    if (!bl_observed(sim, i, o->species)) continue;
     double u[3];
     velocity_of(sim, v, k++, i, fr, u);
     hist_add(v->hh, u[0], &v->under_h, &v->over_h);
@@ -115,7 +112,7 @@ static void sample(bl_observer *o, bl_sim *sim) {
     gsl_rstat_add(u[0], v->rstat), gsl_rstat_add(u[1], v->rstat);
   }
   v->count_h += 2 * n, v->count_z += n;
-  double mass = sim->species[o->opts.species].mass;
+  double mass = sim->species[o->species].mass;
   double row[NS] = {sim->time, 0.5 * mass * (m2[0] + m2[1]), 0.5 * (m2[0] + m2[1]),
                     0.5 * (m4[0] + m4[1]), m2[0], m4[0], m2[1], m4[1], m2[2], m4[2]};
   for (int c = 0; c < NS; c++) bl_series_push(&v->s[c], row[c]);
@@ -161,7 +158,7 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "underflow_h", v->under_h), bl_result_scalar(r, "overflow_h", v->over_h);
   bl_result_scalar(r, "underflow_z", v->under_z), bl_result_scalar(r, "overflow_z", v->over_z);
   bl_result_scalar(r, "excess_kurtosis_h_gsl", gsl_rstat_kurtosis(v->rstat));
-  bl_result_scalar(r, "frame", o->opts.frame);
+  bl_result_scalar(r, "frame", bl_option(o, "frame"));
   bl_result_attr(r, "flatness", "F = <v^4>/<v^2>^2 about zero; Gaussian F = 3 (excess kurtosis "
                                 "F - 3, as gsl_rstat_kurtosis returns, about the mean)");
   bl_result_attr(r, "histograms", "x in units of v0 = sqrt(<v^2>) of the component; density "
@@ -194,8 +191,8 @@ static void release(bl_observer *o) {
 static void state(bl_observer *o, bl_state_io *io) {
   velocity *v = o->state;
   bl_io_series_n(io, "series", v->s, NS);
-  bl_io_histogram(io, "hh", &v->hh, (size_t)o->opts.nbins);
-  bl_io_histogram(io, "hz", &v->hz, (size_t)o->opts.nbins);
+  bl_io_histogram(io, "hh", &v->hh, (size_t)bl_option(o, "bins"));
+  bl_io_histogram(io, "hz", &v->hz, (size_t)bl_option(o, "bins"));
   double counts[6] = {v->under_h, v->over_h, v->under_z, v->over_z, v->count_h, v->count_z};
   bl_io_doubles(io, "counts", counts, 6);
   if (bl_io_loading(io)) {
@@ -209,7 +206,15 @@ static void state(bl_observer *o, bl_state_io *io) {
   if (bl_io_loading(io)) v->in_frame = (int)frame[0], v->frame_start = frame[1];
 }
 
+static const bl_option_decl options[] = {
+    {"species", BL_OPT_SPECIES, -1, 0, 0, "the species (required)"},
+    {"bins", BL_OPT_INTEGER, 120, 2, 100000, "histogram bins"},
+    {"range", BL_OPT_NUMBER, 0, 0, 1e6, "histogram half-width, m/s (0: 8 x the first sample's rms)"},
+    {"frame", BL_OPT_NUMBER, 0, 0, 1e6, "camera frame, s: velocities as displacements over it (0: none)"},
+    {NULL, 0, 0, 0, 0, NULL}};
+
 const bl_observer_type bl_obs_velocity = {
+    .options = options,
     .name = "velocity",
     .doc = "velocity histograms in units of v0 with the Gaussian, flatness F per component "
            "with block errors, granular temperature series (species=, frame= for a camera)",

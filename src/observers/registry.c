@@ -21,6 +21,14 @@ const char *bl_observer_doc(const char *name) {
   return NULL;
 }
 
+const bl_option_decl *bl_observer_options(const char *name) {
+  static const bl_option_decl none[] = {{NULL, 0, 0, 0, 0, NULL}};
+  if (strcmp(name, bl_obs_function.name) == 0) return none;
+  for (size_t k = 0; k < NTYPES; k++)
+    if (strcmp(registry[k]->name, name) == 0) return registry[k]->options ? registry[k]->options : none;
+  return NULL;
+}
+
 bl_observer *bl_observe(bl_sim *sim, const char *name, const bl_observer_opts *opts) {
   for (size_t k = 0; k < NTYPES; k++)
     if (strcmp(registry[k]->name, name) == 0) return bl_observe_type(sim, registry[k], opts);

@@ -1,7 +1,8 @@
 -- tests/resume/interrupt.lua: a Gamma ramp 2 -> 3 over most of the run, with observers (velocity,
 -- camera-frame velocity, collisions, first collisions, energy) and HDF5 output, for the
 -- interrupt-and-resume test (interrupt.sh). sigat=T makes the callback send SIGTERM to its own
--- process at T (the stop then happens inside Lua code); 0 leaves it to the test's kill.
+-- process at T (the stop then happens inside Lua code); 0 leaves it to the test's kill, which
+-- waits for TAG.t, the simulated time written every 0.05 s.
 -- Prints the final state and results as exact hex floats.
 local tag = param("tag", "full")
 local sigat = param("sigat", 0)
@@ -17,6 +18,11 @@ plate:ramp{gamma = 3, time = 2}
 local sent = false
 sim:run{time = 2.4, checkpoint = {file = tag .. ".ck.h5", interval = 0.5}, interval = 0.001,
         callback = function(s)
+          if s.step % 5000 == 0 then
+            local f = io.open(tag .. ".t", "w")
+            f:write(string.format("%.4f\n", s.time))
+            f:close()
+          end
           if sigat > 0 and not sent and s.time >= sigat - 1e-9 then
             sent = true
             os.execute("kill -TERM $PPID") -- system() ignores SIGINT while it waits

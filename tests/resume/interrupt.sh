@@ -9,16 +9,17 @@ here=$(cd "$2" && pwd)
 cd "$(mktemp -d)" || exit 1
 cp "$here/interrupt.lua" .
 fail() { echo "FAIL: $*"; exit 1; }
-start=$(date +%s.%N)
 full=$("$bilayer" scenario interrupt.lua tag=full) || fail "uninterrupted run"
-wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
-echo "uninterrupted ($wall s): $full"
-# one cut: tag, signal, seconds of wall time before it (fractions of the uninterrupted run)
+echo "uninterrupted: $full"
+# one cut: tag, signal, the simulated time after which it is sent (the run writes TAG.t)
 cut() {
-  tag=$1 sig=$2 frac=$3
+  tag=$1 sig=$2 at=$3
   "$bilayer" scenario interrupt.lua tag="$tag" > "$tag.out" 2> "$tag.err" &
   pid=$!
-  sleep "$(awk -v w="$wall" -v f="$frac" 'BEGIN { print w * f }')"
+  until [ -f "$tag.t" ] && awk -v t="$(cat "$tag.t")" -v a="$at" 'BEGIN { exit !(t + 0 >= a) }'; do
+    kill -0 $pid 2> /dev/null || fail "$tag: the run ended before t = $at s"
+    sleep 0.02
+  done
   kill -"$sig" $pid
   wait $pid
   st=$?
@@ -37,10 +38,10 @@ check() {
   h5diff -q full.h5 "$tag.h5" /particles || fail "$tag: particle frames differ"
   h5diff -q full.h5 "$tag.h5" /observables || fail "$tag: observer results differ"
 }
-cut int_early INT 0.2
-cut int_mid INT 0.45
-cut term_mid TERM 0.6
-cut int_late INT 0.85
+cut int_early INT 0.3
+cut int_mid INT 1.1
+cut term_mid TERM 1.6
+cut int_late INT 2.2
 # from Lua code: the callback sends SIGTERM to its own process at t = 1.2345 s, mid ramp
 "$bilayer" scenario interrupt.lua tag=lua sigat=1.2345 > lua.out 2> lua.err
 st=$?

@@ -40,7 +40,9 @@ static void run(int uniform, double want) {
   }
   bl_observer_opts o;
   bl_observer_opts_default(&o);
-  o.species = s, o.interval = cfg.dt, o.range = 8;
+  o.interval = cfg.dt;
+  bl_observer_opts_set(&o, "species", s);
+  bl_observer_opts_set(&o, "range", 8);
   bl_observer *obs = bl_observe(sim, "velocity", &o);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 11);
