@@ -20,6 +20,8 @@ bilayer.api = {
     {"restore", "function", "bilayer.restore(path)",
      "A simulation from a checkpoint, ready to continue bit-identically (observers and a scripted motion are attached again by the caller)."},
     {"clock", "function", "bilayer.clock()", "Wall-clock seconds (monotonic), for timing runs."},
+    {"observer_types", "function", "bilayer.observer_types()",
+     "The observer types with their options (name, kind, default, range, doc), from their declarations."},
     {"param", "function", "param(name, default)",
      "The command-line value name=value of a scenario parameter, converted to the default's type, else the default. Declare every parameter before the first sim:run."},
     {"measure_layers", "function", "bilayer.measure_layers(sim, {species...}, {time=, transient=, interval=})",
@@ -149,5 +151,21 @@ function bilayer.api_markdown()
     end
     out[#out + 1] = ""
   end
+  out[#out + 1] = "## Observers (`sim:observe(name, options)`)"
+  out[#out + 1] = ""
+  out[#out + 1] = "Every observer takes `interval=` (s), `every=` (steps) and `start=` (s); its own options:"
+  out[#out + 1] = ""
+  out[#out + 1] = "| observer | what it records | options (default, range) |"
+  out[#out + 1] = "| --- | --- | --- |"
+  for _, t in ipairs(bilayer.observer_types()) do
+    local opts = {}
+    for _, o in ipairs(t.options) do
+      local range = (o.kind == "number" or o.kind == "integer")
+                    and string.format(" (%g, [%g, %g])", o.default, o.min, o.max) or ""
+      opts[#opts + 1] = string.format("`%s` %s%s: %s", o.name, o.kind, range, o.doc)
+    end
+    out[#out + 1] = string.format("| `%s` | %s | %s |", t.name, t.doc, table.concat(opts, "; "))
+  end
+  out[#out + 1] = ""
   return table.concat(out, "\n")
 end

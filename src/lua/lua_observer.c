@@ -201,6 +201,34 @@ int lsim_observe(lua_State *L) {
   return lobserver_push(L, 1, obs);
 }
 
+/* bilayer.observer_types(): {{name=, doc=, options={{name=, kind=, default=, min=, max=, doc=}}}}
+ * from the declarations (help() and docs/api.md print them). */
+int lbilayer_observer_types(lua_State *L) {
+  static const char *const kinds[] = {"number", "integer", "species", "particles"};
+  const char *const *names = bl_observer_types();
+  lua_newtable(L);
+  for (int k = 0; names[k]; k++) {
+    lua_createtable(L, 0, 3);
+    lua_pushstring(L, names[k]), lua_setfield(L, -2, "name");
+    lua_pushstring(L, bl_observer_doc(names[k])), lua_setfield(L, -2, "doc");
+    lua_newtable(L);
+    int n = 0;
+    for (const bl_option_decl *d = bl_observer_options(names[k]); d->name; d++) {
+      lua_createtable(L, 0, 6);
+      lua_pushstring(L, d->name), lua_setfield(L, -2, "name");
+      lua_pushstring(L, kinds[d->kind]), lua_setfield(L, -2, "kind");
+      lua_pushnumber(L, d->dflt), lua_setfield(L, -2, "default");
+      lua_pushnumber(L, d->min), lua_setfield(L, -2, "min");
+      lua_pushnumber(L, d->max), lua_setfield(L, -2, "max");
+      lua_pushstring(L, d->doc), lua_setfield(L, -2, "doc");
+      lua_rawseti(L, -2, ++n);
+    }
+    lua_setfield(L, -2, "options");
+    lua_rawseti(L, -2, k + 1);
+  }
+  return 1;
+}
+
 void lobserver_register(lua_State *L) {
   static const luaL_Reg meta[] = {{"__index", lobserver_index}, {NULL, NULL}};
   luaL_newmetatable(L, BL_OBSERVER_MT);

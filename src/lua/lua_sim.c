@@ -391,6 +391,7 @@ static int lbilayer_clock(lua_State *L) {
 }
 
 static const luaL_Reg module[] = {{"new", lbilayer_new}, {"clock", lbilayer_clock}, {"restore", lbilayer_restore},
+                                   {"observer_types", lbilayer_observer_types},
                                    {NULL, NULL}};
 
 int luaopen_bilayer_core(lua_State *L) {

@@ -68,6 +68,7 @@ int lparticle_push(lua_State *L, int sim_idx, size_t i);
 int lobserver_push(lua_State *L, int sim_idx, bl_observer *o);
 int lsim_run(lua_State *L);
 int lsim_observe(lua_State *L);
+int lbilayer_observer_types(lua_State *L);
 int lsim_output(lua_State *L);
 void lresult_push(lua_State *L, const bl_result *r);
 

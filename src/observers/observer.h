@@ -37,8 +37,14 @@ void bl_flatness(const bl_series *m2, const bl_series *m4, double *f, double *er
 /* The mean of a series with its block-averaged standard error (16 blocks). */
 void bl_block_mean(const bl_series *s, double *mean, double *err);
 
-extern const bl_observer_type bl_obs_energy, bl_obs_velocity, bl_obs_collisions,
-    bl_obs_first_collision, bl_obs_trajectory, bl_obs_correlation, bl_obs_mixing,
-    bl_obs_snapshot, bl_obs_function;
+/* The observer types by name, in the order they are listed: adding an observer is its file
+ * (obs_<name>.c, defining bl_obs_<name>) and one entry here. */
+#define BL_OBSERVER_TYPES(X)                                                                     \
+  X(energy) X(velocity) X(collisions) X(first_collision) X(trajectory) X(correlation) X(mixing) \
+  X(snapshot) X(height_profile)
+
+#define BL_DECLARE_OBSERVER(name) extern const bl_observer_type bl_obs_##name;
+BL_OBSERVER_TYPES(BL_DECLARE_OBSERVER)
+extern const bl_observer_type bl_obs_function; /* a callback: attached by bl_observe_fn */
 
 #endif

@@ -1,12 +1,12 @@
-/* registry.c: the observer types, one line each, and attaching one by name. */
+/* registry.c: the observer types (the list BL_OBSERVER_TYPES of observer.h) and attaching one
+ * by name. */
 #include "observer.h"
 
 #include <stdio.h>
 #include <string.h>
 
-static const bl_observer_type *const registry[] = {
-    &bl_obs_energy,     &bl_obs_velocity,    &bl_obs_collisions, &bl_obs_first_collision,
-    &bl_obs_trajectory, &bl_obs_correlation, &bl_obs_mixing,     &bl_obs_snapshot};
+#define BL_LIST_OBSERVER(name) &bl_obs_##name,
+static const bl_observer_type *const registry[] = {BL_OBSERVER_TYPES(BL_LIST_OBSERVER)};
 #define NTYPES (sizeof registry / sizeof *registry)
 
 const char *const *bl_observer_types(void) {
