@@ -1,5 +1,5 @@
 -- write_state.lua: settles the baseline in bilayer and writes it for LAMMPS: a data file
--- (atom_style sphere, with velocities and spins) and the coefficients of PHYSICS.md mapped to
+-- (atom_style sphere, with velocities and spins) and the coefficients of docs/model.md mapped to
 -- pair_style granular and one fix wall/gran per species (PEERS.md).
 --   bilayer scenario bench/lammps/write_state.lua [c=0.2] [settle=1] [dir=.] [mu=0.5] [glued=false]
 local c = param("c", 0.2)

@@ -1,4 +1,4 @@
--- paper.lua: the baseline system of Burdeau & Viot (PHYSICS.md section 1) as one function,
+-- paper.lua: the baseline system of Burdeau & Viot (docs/model.md) as one function,
 -- and small helpers that scenarios share.
 local bilayer = ...
 

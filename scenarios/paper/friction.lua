@@ -1,4 +1,4 @@
--- paper/friction.lua: the friction sweep of PHYSICS.md section 2 (the paper does not give mu):
+-- paper/friction.lua: the friction sweep of docs/model.md (the paper does not give mu):
 -- F and T_g of the light layer for mu = 0, 0.25, 0.5, 1 (every pair type, the plate included).
 --   bilayer scenario paper/friction.lua [values=0,0.25,0.5,1] [time=8] [transient=2] [jobs=2]
 --     [dir=results/paper] [figures=docs/reproduction]

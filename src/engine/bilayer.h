@@ -83,7 +83,7 @@ typedef struct {
   int clamp;          /* 1: F_n = max(0, k xi + gamma xi'), else unclamped (the paper's) */
 } bl_contact_law;
 
-/* From restitution e_n in (0, 1], duration t_n and the pair's reduced mass (PHYSICS.md 2). */
+/* From restitution e_n in (0, 1], duration t_n and the pair's reduced mass (docs/model.md). */
 bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, double t_n,
                                       double mu, double kt_kn, int clamp);
 bl_status bl_contact_set(bl_sim *sim, int a, int b, const bl_contact_law *law);

@@ -71,7 +71,7 @@ static double restitution(const bl_sim *sim, int a, int b) {
   return exp(-M_PI * g / w);
 }
 
-/* beta = 1 / (sqrt(A^2 + B^2) - A) in units of 1/s1^2 (PHYSICS.md section 3). */
+/* beta = 1 / (sqrt(A^2 + B^2) - A) in units of 1/s1^2 (docs/model.md). */
 static double predicted_beta(double m1, double m2, double s1sq, double s2sq, double e) {
   double q = m2 / (m1 + m2), s1 = sqrt(s1sq), s2 = sqrt(s2sq);
   double A = s1sq * (1 - q * (1 + e)), B = s1 * s2 * q * (1 + e);

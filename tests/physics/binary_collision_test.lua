@@ -31,7 +31,7 @@ for _, v in ipairs{0.05, 0.5, 2} do
   C.close(got, 0.7, 1e-3, string.format("heavy-light restitution at %.2f m/s", v))
 end
 
--- the clamped dashpot (F_n >= 0) restitutes more and ends sooner (PHYSICS.md: ~0.55, ~0.86 tn)
+-- the clamped dashpot (F_n >= 0) restitutes more and ends sooner (docs/model.md: ~0.55, ~0.86 tn)
 local e_c, t_c = collide.head_on("heavy", "heavy", {e = 0.5, tn = tn, clamp = true}, tn / 200, 0.5)
 print(string.format("clamped heavy-heavy, e_n = 0.5: restitution %.4f, duration %.4f tn", e_c, t_c / tn))
 C.check(e_c > 0.5 and e_c < 0.6 and t_c < tn, "clamped variant: restitution above 0.5, shorter contact")

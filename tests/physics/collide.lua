@@ -1,4 +1,4 @@
--- collide.lua: binary collisions measured the way PHYSICS.md defines them: restitution from the
+-- collide.lua: binary collisions measured the way docs/model.md defines them: restitution from the
 -- normal relative velocities before and after, duration from the interpolated times at which
 -- the overlap becomes positive and returns to zero.
 local bilayer = require "bilayer"

@@ -62,7 +62,7 @@ int main(void) {
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 2024);
   int fails = 0;
-  /* equal masses and temperatures at e = 0.7 and 0.5 (PHYSICS.md: 1.402 and 1.850), and a
+  /* equal masses and temperatures at e = 0.7 and 0.5 (docs/model.md: 1.402 and 1.850), and a
    * light particle hitting a heavy, colder one (the lh case of the baseline) */
   struct { double m1, m2, t1, t2, e, zmin; const char *what; } cases[] = {
       {1, 1, 1, 1, 0.7, -8, "equal masses, e = 0.7"},
