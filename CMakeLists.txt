@@ -92,3 +92,8 @@ target_compile_definitions(bilayer_module PRIVATE BL_BINARY="${CMAKE_BINARY_DIR}
 
 enable_testing()
 add_subdirectory(tests)
+
+# A C program running the baseline with the engine library alone (no Lua, no HDF5 linked).
+add_executable(example_baseline examples/baseline.c)
+target_link_libraries(example_baseline PRIVATE bilayer_engine)
+set_target_properties(example_baseline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples OUTPUT_NAME baseline)

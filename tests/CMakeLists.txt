@@ -64,3 +64,5 @@ endif()
 add_test(NAME examples.user_regression COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/examples)
 # the rings: includes, exported symbols (nm), the engine's unit test without HDF5 or Lua
 add_test(NAME rings.layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rings/run.sh ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR})
+# the baseline from C with the engine library alone (examples/baseline.c), short
+add_test(NAME examples.engine_only_baseline COMMAND ${CMAKE_BINARY_DIR}/examples/baseline 0.2 0.1)

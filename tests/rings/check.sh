@@ -5,7 +5,7 @@
 #  - a ring includes a header of a ring outside it (engine < observers < io < lua < cli);
 #  - a prototype of another file is written by hand in a .c file (it belongs in a header);
 #  - (with BUILD_DIR) a library exports a symbol without its ring's prefix (nm), or the engine's
-#    unit test links HDF5 or Lua.
+#    unit test or the engine-only example (examples/baseline.c) links HDF5 or Lua.
 src=$1 build=$2
 log=$(mktemp)
 bad() { echo "FAIL: $*" | tee -a "$log"; } # also from the subshells of pipes
@@ -57,13 +57,14 @@ if [ -n "$build" ]; then
   check_nm "$build/libbilayer_observers.a" '^bl_'
   check_nm "$build/libbilayer_io.a" '^bl_'
   check_nm "$build/libbilayer_lua.a" '^(l(bilayer|sim|species|plate|particle|observer|output|opt|util|handle|result|resume|provenance|process)_|luaopen_bilayer|bl_embedded_lua$)'
-  t="$build/tests/test_neighbours"
-  if [ -f "$t" ]; then
-    nm "$t" | grep -Eq ' [TU] (H5|lua_|luaL_)' && bad "the engine's unit test links HDF5 or Lua"
-    readelf -d "$t" 2>/dev/null | grep -Eq 'NEEDED.*(hdf5|lua)' && bad "the engine's unit test needs libhdf5 or liblua"
-  else
-    bad "no $t"
-  fi
+  for t in "$build/tests/test_neighbours" "$build/examples/baseline"; do # engine-only programs
+    if [ -f "$t" ]; then
+      nm "$t" | grep -Eq ' [TU] (H5|lua_|luaL_)' && bad "$(basename "$t") links HDF5 or Lua"
+      readelf -d "$t" 2>/dev/null | grep -Eq 'NEEDED.*(hdf5|lua)' && bad "$(basename "$t") needs libhdf5 or liblua"
+    else
+      bad "no $t"
+    fi
+  done
 fi
 fails=$(wc -l < "$log")
 rm -f "$log"
