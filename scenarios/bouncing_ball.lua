@@ -1,7 +1,7 @@
 -- bouncing_ball.lua: one sphere on the vibrated plate; prints its height and the plate's once
 -- per plate period. Above Gamma = pi (1 - e)/(1 + e) it settles into period-1 bouncing.
 --   bilayer scenario bouncing_ball.lua [gamma=2] [f=50] [e=0.7] [time=0.2]
-local gamma, f, e = param("gamma", 2), param("f", 50), param("e", 0.7)
+local gamma, f, e = param("gamma", 2), param("frequency", 50), param("e_n", 0.7)
 local time = param("time", 0.2)
 
 local sim = bilayer.new{box = {0.02, 0.02}, dt = 1e-5, gravity = 9.81, seed = 1}

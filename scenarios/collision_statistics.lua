@@ -4,12 +4,12 @@
 -- particles with their collision points, and the velocity correlations. Writes
 -- collision_statistics.h5; `bilayer plot collision_statistics.h5` draws the figures.
 --   bilayer scenario collision_statistics.lua [c=0.2] [time=6] [transient=2] [seed=1]
-local c = param("c", 0.2)
+local c = param("coverage", 0.2)
 local time = param("time", 6)
 local transient = math.min(param("transient", 2), time / 2)
 local seed = param("seed", 1)
 
-local sim, heavy, light = bilayer.baseline{c = c, seed = seed}
+local sim, heavy, light = bilayer.baseline{coverage = c, seed = seed}
 bilayer.default_output(sim, "collision_statistics", 0.1)
 local start = sim.time + transient
 local col = sim:observe("collisions", {species = light, start = start})

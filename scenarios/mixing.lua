@@ -2,16 +2,16 @@
 -- heights of the two species and the mixing order parameter (the fraction of light centres
 -- below the heavy layer's mean height plus R).
 --   bilayer scenario mixing.lua [c=0.2] [gamma_start=2] [gamma_end=3] [time=20] [every=0.5]
-local c = param("c", 0.2)
+local c = param("coverage", 0.2)
 local g0 = param("gamma_start", 2)
 local g1 = param("gamma_end", 3)
-local f = param("f", 50)
+local f = param("frequency", 50)
 local time = param("time", 20)       -- seconds of the ramp (it starts after `settle`)
 local settle = param("settle", 1)    -- seconds at gamma_start first
 local every = param("every", 0.5)    -- seconds between printed lines
 local seed = param("seed", 1)
 
-local sim, heavy, light, plate = bilayer.baseline{c = c, gamma = g0, frequency = f, seed = seed}
+local sim, heavy, light, plate = bilayer.baseline{coverage = c, gamma = g0, frequency = f, seed = seed}
 print(string.format("mixing: %d heavy + %d light, Gamma %.2f -> %.2f over %g s at f = %g Hz",
                     heavy:count(), light:count(), g0, g1, time, f))
 settle = math.min(settle, time / 2)

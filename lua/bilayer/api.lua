@@ -15,8 +15,9 @@ bilayer.api = {
   {type = "bilayer", title = "the module", entries = entries{
     {"new", "function", "bilayer.new{dt=, box={lx, ly}, gravity=9.81, seed=1, skin=5e-4, threads=1}",
      "A new, empty simulation. box may be left out when a lattice sizes it; seed is a positive integer (GSL mt19937); threads are OpenMP threads (deterministic for a given count)."},
-    {"baseline", "function", "bilayer.baseline{c=, gamma=, frequency=, mu=, e=, e_hh=, mass_ratio=, nx=, ny=, dt=, tn=, seed=, clamp=, threads=, skin=}",
-     "The paper's baseline scene with overrides: returns sim, heavy, light, plate."},
+    {"baseline", "function", "bilayer.baseline{coverage=, gamma=, frequency=, mu=, e_n=, e_hh=, mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, skin=}",
+     "The paper's baseline scene with overrides (aliases: c, f, e, tn): returns sim, heavy, light, plate."},
+    {"canonical_options", "function", "bilayer.canonical_options(fn, o)", "A copy of an option table with the aliases of bilayer.aliases replaced by the canonical names."},
     {"restore", "function", "bilayer.restore(path)",
      "A simulation from a checkpoint, ready to continue bit-identically (observers and a scripted motion are attached again by the caller)."},
     {"clock", "function", "bilayer.clock()", "Wall-clock seconds (monotonic), for timing runs."},

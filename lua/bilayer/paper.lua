@@ -11,16 +11,16 @@ bilayer.paper = {
   gamma = 2, frequency = 50,
   tn = 1e-3,                -- s, every collision type
   dt = 1e-5,                -- s = tn / 100
-  e_heavy_heavy = 0.5, e = 0.7, -- restitution: heavy-heavy, and every other type
+  e_hh = 0.5, e_n = 0.7,    -- restitution: heavy-heavy, and every other type
   mu = 0.5, kt_kn = 2 / 7,
   coverage = 0.2,
 }
 
-local baseline_options = {c = "nonnegative", gamma = "nonnegative", frequency = "positive",
-                          mu = "nonnegative", e = "restitution", e_hh = "restitution",
-                          mass_ratio = "positive", nx = "count", ny = "count", dt = "positive",
-                          tn = "positive", seed = "seed", clamp = "boolean", threads = "count",
-                          skin = "nonnegative"}
+local baseline_options = {coverage = "nonnegative", gamma = "nonnegative",
+                          frequency = "positive", mu = "nonnegative", e_n = "restitution",
+                          e_hh = "restitution", mass_ratio = "positive", nx = "count",
+                          ny = "count", dt = "positive", t_n = "positive", seed = "seed",
+                          clamp = "boolean", threads = "count", skin = "nonnegative"}
 
 local function baseline(o)
   local P = bilayer.paper
@@ -30,22 +30,24 @@ local function baseline(o)
   local light_mass = o.mass_ratio and o.mass_ratio * P.heavy_mass or P.light_mass
   local light = sim:species{name = "light", mass = light_mass, radius = P.radius}
   local law = function(e)
-    return {e = e, tn = o.tn or P.tn, mu = o.mu or P.mu, kt_kn = P.kt_kn, clamp = o.clamp}
+    return {e = e, tn = o.t_n or P.tn, mu = o.mu or P.mu, kt_kn = P.kt_kn, clamp = o.clamp}
   end
-  sim:contact(heavy, heavy, law(o.e_hh or P.e_heavy_heavy))
+  sim:contact(heavy, heavy, law(o.e_hh or P.e_hh))
   for _, pair in ipairs{{heavy, light}, {light, light}, {heavy, "plate"}, {light, "plate"}} do
-    sim:contact(pair[1], pair[2], law(o.e or P.e))
+    sim:contact(pair[1], pair[2], law(o.e_n or P.e_n))
   end
   local plate = sim:plate{gamma = o.gamma or P.gamma, frequency = o.frequency or P.frequency}
   sim:lattice(heavy, {nx = o.nx or P.nx, ny = o.ny or P.ny, packing = P.packing})
-  sim:scatter(light, {coverage = o.c or P.coverage})
+  sim:scatter(light, {coverage = o.coverage or P.coverage})
   return sim, heavy, light, plate
 end
 
---- sim, heavy, light, plate = bilayer.baseline{c=, gamma=, frequency=, mu=, e=, e_hh=,
----   mass_ratio=, nx=, ny=, dt=, tn=, seed=, clamp=, threads=, skin=}: the paper's baseline
----   with overrides (each checked; an engine error names the caller's line).
+--- sim, heavy, light, plate = bilayer.baseline{coverage=, gamma=, frequency=, mu=, e_n=, e_hh=,
+---   mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, skin=}: the paper's baseline
+---   with overrides (each checked; an engine error names the caller's line). The short names
+---   c, f, e, tn, e_heavy_heavy are aliases (bilayer.aliases).
 function bilayer.baseline(o)
+  o = bilayer.canonical_options("bilayer.baseline", o)
   return bilayer.protect(baseline, bilayer.check_options("bilayer.baseline", o, baseline_options))
 end
 

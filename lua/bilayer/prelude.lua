@@ -28,9 +28,50 @@ local function convert(name, text, default)
   return text
 end
 
---- param("c", 0.2): the command-line value of c if given, else 0.2.
+--- One vocabulary (docs/model.md): the physics names are canonical; the short names users
+--- already type are aliases, on the command line and in bilayer.baseline's options alike.
+bilayer.aliases = {c = "coverage", f = "frequency", e = "e_n", tn = "t_n",
+                   e_heavy_heavy = "e_hh"}
+local function canonical(name) return bilayer.aliases[name] or name end
+
+--- The command-line text given for a canonical name, under it or an alias (both: an error).
+local function given_value(name)
+  local found, as
+  local keys = {}
+  for k in pairs(bilayer._params or {}) do keys[#keys + 1] = k end
+  table.sort(keys) -- a stable message when both are given
+  for _, k in ipairs(keys) do
+    local v = bilayer._params[k]
+    if canonical(k) == name then
+      if found then
+        error(string.format("%s: parameter %s given twice (as %s= and %s=)", script(), name, as, k), 0)
+      end
+      found, as = v, k
+    end
+  end
+  return found, as
+end
+
+--- A copy of option table o with aliases replaced by their canonical names (both given: an
+--- error at the caller's line).
+function bilayer.canonical_options(fn, o)
+  if type(o) ~= "table" then return o end
+  local out = {}
+  for k, v in pairs(o) do
+    local c = type(k) == "string" and canonical(k) or k
+    if out[c] ~= nil then
+      bilayer.raise(string.format("%s: option %s given twice (as %s and an alias)", fn, c, c))
+    end
+    out[c] = v
+  end
+  return out
+end
+
+--- param("coverage", 0.2): the command-line value of coverage (or of an alias, c=) if given,
+--- else 0.2. A scenario may declare an alias too: param("c", 0.2) answers coverage= as well.
 function bilayer.param(name, default)
   if type(name) ~= "string" then error("param: the name must be a string", 2) end
+  name = canonical(name)
   if not declared[name] then
     if checked then
       bilayer.raise(string.format("param '%s' declared after the first sim:run: declare " ..
@@ -40,9 +81,9 @@ function bilayer.param(name, default)
     order[#order + 1] = name
   end
   declared[name] = true
-  local given = (bilayer._params or {})[name]
+  local given, as = given_value(name)
   if given == nil then return default end
-  return convert(name, given, default)
+  return convert(as, given, default) -- messages name the parameter as it was typed
 end
 
 --- Raises an error naming any command-line parameter the scenario never declared.
@@ -50,7 +91,7 @@ function bilayer.check_params()
   checked = true
   local unknown = {}
   for name in pairs(bilayer._params or {}) do
-    if not declared[name] then unknown[#unknown + 1] = name end
+    if not declared[canonical(name)] then unknown[#unknown + 1] = name end
   end
   if #unknown == 0 then return end
   table.sort(unknown)

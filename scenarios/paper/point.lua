@@ -6,12 +6,12 @@
 --     [mass_ratio=0.2476] [glued=false] [nx=50] [ny=50] [time=8] [transient=2] [seed=1]
 --     [full=false] [threads=1] [output=point.h5] [summary=none] [frames=1]
 local P = bilayer.paper
-local c = param("c", P.coverage)
+local c = param("coverage", P.coverage)
 local gamma = param("gamma", P.gamma)
-local f = param("f", P.frequency)
+local f = param("frequency", P.frequency)
 local mu = param("mu", P.mu)
-local e = param("e", P.e)
-local e_hh = param("e_hh", P.e_heavy_heavy)
+local e = param("e_n", P.e_n)
+local e_hh = param("e_hh", P.e_hh)
 local mass_ratio = param("mass_ratio", P.light_mass / P.heavy_mass)
 local glued = param("glued", false)
 local nx, ny = param("nx", P.nx), param("ny", P.ny)
@@ -24,7 +24,7 @@ local summary = param("summary", "none")
 local frames = param("frames", 1)        -- seconds between particle frames in the output
 
 local t0 = bilayer.clock()
-local sim, heavy, light = bilayer.baseline{c = c, gamma = gamma, frequency = f, mu = mu, e = e,
+local sim, heavy, light = bilayer.baseline{coverage = c, gamma = gamma, frequency = f, mu = mu, e_n = e,
                                            e_hh = e_hh, mass_ratio = mass_ratio, nx = nx, ny = ny,
                                            seed = seed, threads = threads}
 if glued then heavy:glue() end
@@ -66,7 +66,7 @@ local keep = {x_h = 1, p_h = 1, gauss_h = 1, x_z = 1, p_z = 1, gauss_z = 1, time
               p_same_3d = 1, z_other_3d = 1, p_other_3d = 1, r = 1, C_par = 1, C_par_err = 1,
               C_perp = 1, C_perp_err = 1, pairs = 1, x = 1, y = 1, mark_x = 1, mark_y = 1,
               mark_partner = 1}
-local out = {parameters = {c = c, gamma = gamma, f = f, mu = mu, e = e, e_hh = e_hh,
+local out = {parameters = {c = c, gamma = gamma, f = f, mu = mu, e_n = e, e_hh = e_hh,
                            mass_ratio = mass_ratio, glued = glued, nx = nx, ny = ny, time = time,
                            transient = transient, seed = seed},
              heavy_count = heavy:count(), light_count = light:count(), n = sim.n,

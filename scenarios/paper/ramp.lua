@@ -12,13 +12,13 @@ local ramp = param("ramp", 6)
 local hold1 = param("hold1", 2)
 local back = param("back", true)
 local hold2 = param("hold2", 3)
-local f = param("f", 50)
-local c = param("c", 0.2)
+local f = param("frequency", 50)
+local c = param("coverage", 0.2)
 local seed = param("seed", 1)
 local summary = param("summary", "none")
 
 local t0 = bilayer.clock()
-local sim, heavy, light, plate = bilayer.baseline{c = c, gamma = gamma0, frequency = f, seed = seed}
+local sim, heavy, light, plate = bilayer.baseline{coverage = c, gamma = gamma0, frequency = f, seed = seed}
 bilayer.default_output(sim, "ramp", 0.5)
 -- a particle thrown high is physics here, not an error: warn instead of stopping
 sim:guards{action = "warn"}
