@@ -48,6 +48,8 @@ bilayer.api = {
     {"protect", "function", "bilayer.protect(f, ...)", "f(...), with an error it raises moved to the user's line."},
     {"paper_options", "function", "bilayer.paper_options(defaults)", "The common parameters of the paper scenarios (time, transient, jobs, dir, figures, seed)."},
     {"paper_points", "function", "bilayer.paper_points(o, name, points, stem)", "Runs a paper sweep's points through bilayer.sweep and collects their summaries."},
+    {"paper_sweep", "function", "bilayer.paper_sweep{name=, values=, point=, stem=, column=, cell=, xlabel=, title=, x=, extra=, options=}",
+     "A one-parameter paper sweep in one call: the values parameter, the runs, the markdown table and the F and T_g figures."},
     {"layers_table", "function", "bilayer.layers_table(results, xname, xvalue)", "Markdown rows of F and T_g of both layers."},
     {"write_text", "function", "bilayer.write_text(path, text)", "Writes text to a file."},
     {"mkdir", "function", "bilayer.mkdir(path)", "Makes a folder and its parents."},

@@ -69,6 +69,24 @@ function bilayer.paper_points(o, name, points, stem)
   return results
 end
 
+--- results = bilayer.paper_sweep{name=, values=, point=function(v) -> point, stem=fmt,
+---   column=, cell=fmt, xlabel=, title=, x=function(point) -> number, extra=}: the one-parameter
+---   sweeps of scenarios/paper/ in one call: the values parameter (param "values", default
+---   `values`), a point per value, the runs (paper_points), the markdown table
+---   (FIGURES/NAME.md) and the F and T_g figures (FIGURES/NAME_*.png). o = paper_options(o.options).
+function bilayer.paper_sweep(s)
+  local o = bilayer.paper_options(s.options)
+  local points = {}
+  for _, v in ipairs(bilayer.numbers(bilayer.param("values", s.values))) do
+    points[#points + 1] = s.point(v)
+  end
+  local results = bilayer.paper_points(o, s.name, points, s.stem)
+  bilayer.write_text(o.figures .. "/" .. s.name .. ".md", bilayer.layers_table(results, s.column, s.cell))
+  bilayer.sweep_figures(o.figures .. "/" .. s.name, s.xlabel, {{title = s.title, results = results}},
+                        s.x, s.extra)
+  return results, o
+end
+
 --- Markdown table of the layers' F and T_g at each point, x the swept parameter's column.
 function bilayer.layers_table(results, xname, xvalue)
   local lines = {string.format("| %s | light F (vx, vy) | light F_z | heavy F (vx, vy) | heavy F_z | " ..

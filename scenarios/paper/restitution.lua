@@ -3,17 +3,14 @@
 -- other than heavy-heavy (which stays 0.5, as in the baseline), so e = 0.7 is the baseline.
 --   bilayer scenario paper/restitution.lua [values=0.4,0.5,0.6,0.7,0.8] [time=8] [transient=2]
 --     [jobs=2] [dir=results/paper] [figures=docs/reproduction]
-local o = bilayer.paper_options()
-local values = param("values", "0.4,0.5,0.6,0.7,0.8")
-local points = {}
-for _, v in ipairs(bilayer.numbers(values)) do points[#points + 1] = {e = v} end
-local results = bilayer.paper_points(o, "restitution", points,
-                                     function(p) return string.format("e%.2f", p.e) end)
-bilayer.write_text(o.figures .. "/restitution.md", bilayer.layers_table(results, "e_n",
-  function(p) return string.format("%.2f", p.e) end))
-bilayer.sweep_figures(o.figures .. "/restitution", "restitution e_n (hl, ll, hp, lp; hh = 0.5)",
-                      {{title = "c = 0.2, Gamma = 2, f = 50 Hz", results = results}},
-                      function(p) return p.e end)
+local results, o = bilayer.paper_sweep{
+  name = "restitution", values = "0.4,0.5,0.6,0.7,0.8",
+  point = function(v) return {e = v} end,
+  stem = function(p) return string.format("e%.2f", p.e) end,
+  column = "e_n", cell = function(p) return string.format("%.2f", p.e) end,
+  xlabel = "restitution e_n (hl, ll, hp, lp; hh = 0.5)", title = "c = 0.2, Gamma = 2, f = 50 Hz",
+  x = function(p) return p.e end,
+}
 
 -- Fig. 2: P(vx/v0) of the light layer on a log scale against the unit Gaussian
 local curves = {}
