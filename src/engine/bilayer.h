@@ -87,9 +87,29 @@ typedef struct {
 bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, double t_n,
                                       double mu, double kt_kn, int clamp);
 bl_status bl_contact_set(bl_sim *sim, int a, int b, const bl_contact_law *law);
-int bl_contact_get(const bl_sim *sim, int a, int b, bl_contact_law *law); /* 0 if unset */
-/* Duration of a binary collision of this law for the pair (a, b); 0 if it does not rebound. */
-double bl_contact_duration(const bl_sim *sim, int a, int b);
+int bl_contact_get(const bl_sim *sim, int a, int b, bl_contact_law *law); /* 0 if unset or not linear */
+
+/* Any law by its model's name: "linear" (the above; options e, tn, mu, kt_kn, kn, gamma, kt,
+ * clamp) or "hertz" (Hertz-Mindlin from Young's modulus and Poisson's ratio: E, nu, e, mu,
+ * clamp), from the user's options as name-value pairs (booleans as 0 or 1). */
+typedef struct {
+  const char *name;
+  double value;
+} bl_law_option;
+#define BL_LAW_OPTIONS_MAX 16 /* options (and fields) of a model, at most */
+bl_status bl_contact_model(bl_sim *sim, int a, int b, const char *model,
+                           const bl_law_option *opts, int nopts);
+const char *const *bl_contact_model_options(const char *model); /* NULL-terminated; NULL: unknown */
+/* The pair's model name and stored fields (names[k], values[k] for k < cap); returns the number
+ * of fields, 0 if unset. */
+int bl_contact_fields(const bl_sim *sim, int a, int b, const char **model, const char **names,
+                      double *values, int cap);
+/* A head-on binary collision of the pair (a, b) at impact speed v (the linear law's answers do
+ * not depend on it): its duration (0 if it does not rebound) and restitution. */
+double bl_contact_duration(const bl_sim *sim, int a, int b, double v);
+double bl_contact_restitution(const bl_sim *sim, int a, int b, double v);
+/* The static overlap of the pair under a load force (N). */
+double bl_contact_overlap(const bl_sim *sim, int a, int b, double force);
 
 /* ---- the plate ---- */
 typedef int (*bl_motion_fn)(void *user, double t, double *z, double *vz);

@@ -1,6 +1,7 @@
-/* contact.c: forces and torques. Linear spring-dashpot normal force and Cundall-Strack
- * tangential spring with Coulomb slip, for particle pairs from the Verlet list and for
- * particle-plate contacts; gravity.
+/* contact.c: forces and torques: the pair kernel over the Verlet list and the plate kernel.
+ * Each contact's normal force and tangential stiffness come from its pair's law (law.h): the
+ * linear spring-dashpot inlined (law_linear.h), other laws through their type; the tangential
+ * force is a Cundall-Strack spring with Coulomb slip for every law.
  *
  * Two velocities meet here, on purpose:
  *  - the dashpot uses the second-order estimate e = v(t) + a(t) dt of v(t + dt), so that the
@@ -12,8 +13,10 @@
  * in the middle of a step, and the spring has a kink there. Verlet's force samples then cover
  * the contact from up to half a step too early or late: an O(dt) error in the impulse whose
  * sign depends on the phase of the step, and a systematic energy gain at e_n = 1.
- * edge_correction() adds the missing (or removes the extra) part of that impulse, locating the
- * crossing from the overlap and the normal speed. */
+ * edge_force() adds the missing (or removes the extra) part of that impulse, locating the
+ * crossing from the overlap and the normal speed (a law whose force is continuous at the
+ * edges, like Hertz's, has none). */
+#include "law_linear.h"
 #include "observer_type.h"
 
 #include <math.h>
@@ -43,27 +46,28 @@ static inline vec3 spring_rotate(vec3 zeta, vec3 n) {
 
 /* Adds the tangential displacement du, then caps |F_t| = k_t |zeta| at mu |F_n| by truncating
  * the spring (Coulomb slip). Returns F_t. */
-static inline vec3 spring_force(vec3 *zeta, vec3 du, const bl_law *law, double fn) {
+static inline vec3 spring_force(vec3 *zeta, vec3 du, double kt, double mu, double fn) {
   *zeta = add(*zeta, du);
-  vec3 ft = scale(*zeta, -law->kt);
-  double fmax = law->mu * fabs(fn), f2 = dot(ft, ft);
+  vec3 ft = scale(*zeta, -kt);
+  double fmax = mu * fabs(fn), f2 = dot(ft, ft);
   if (f2 > fmax * fmax) {
     ft = scale(ft, fmax / sqrt(f2));
-    *zeta = scale(ft, -1.0 / law->kt);
+    *zeta = scale(ft, -1.0 / kt);
   }
   return ft;
 }
 
-/* The impulse that Verlet's force samples miss at a contact edge, as a force for this step.
- * Each sample stands for the window of one step around it, so a crossing at a fraction of the
- * step mistimes the edge. With u = (time from the crossing to the in-contact sample) / dt - 1/2:
- * the dashpot's jump gamma xi' gives gamma xi' u, and the spring's kink (k xi grows linearly
- * from zero) gives k |xi'| dt u^2 / 2, both exact for a linear crossing. vn is xi', > 0 when
- * the contact starts and < 0 when it ends. */
-static inline double edge_correction(const bl_law *law, double vn, double inside, double dt) {
-  double u = inside / dt;
-  u = (u < 0 ? 0 : (u > 1 ? 1 : u)) - 0.5;
-  return law->gamma_n * vn * u + 0.5 * law->kn * fabs(vn) * dt * u * u;
+/* The law's normal force at overlap xi and rate vn (unclamped) and its tangential stiffness:
+ * the linear law inline, the others through their type (one well-predicted branch). */
+static inline double normal_force(const bl_law *law, double xi, double vn, double *kt) {
+  if (law->linear) return *kt = law->kt, bl_linear_normal(law, xi, vn);
+  return law->type->normal(law, xi, vn, kt);
+}
+
+/* The edge impulse as a force (law_linear.h); zero for a law without one. */
+static inline double edge_force(const bl_law *law, double vn, double inside, double dt) {
+  if (law->linear) return bl_linear_edge(law, vn, inside, dt);
+  return law->type->edge ? law->type->edge(law, vn, inside, dt) : 0;
 }
 
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
@@ -109,16 +113,17 @@ static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
         touch[k] = 0, zx[k] = zy[k] = zz[k] = 0;
         if (events) bl_event_push(sim, 0, i, j);
         if (law->clamp || vn >= 0) continue; /* the clamped force ends at zero: no jump */
-        const vec3 f = scale(nrm, -edge_correction(law, vn, dt + (r - s) / vn, dt));
+        const vec3 f = scale(nrm, -edge_force(law, vn, dt + (r - s) / vn, dt));
         fi = add(fi, f);
         fx[j] -= f.x, fy[j] -= f.y, fz[j] -= f.z;
         continue;
       }
       const double xi = s - r;
-      double fn = law->kn * xi + law->gamma_n * vn; /* repulsive when > 0 */
+      double kt;
+      double fn = normal_force(law, xi, vn, &kt); /* repulsive when > 0 */
       if (law->clamp && fn < 0) fn = 0;
       if (!touch[k]) {
-        if (vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
+        if (vn > 0) fn += edge_force(law, vn, xi / vn, dt);
         if (events) bl_event_push(sim, 1, i, j);
       }
       vec3 f = scale(nrm, -fn); /* on i */
@@ -129,7 +134,7 @@ static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
         vec3 vc = add(v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]), cross(w, nrm));
         vc = sub(vc, scale(nrm, dot(vc, nrm)));
         vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0);
-        const vec3 ft = spring_force(&zeta, scale(vc, dt), law, fn);
+        const vec3 ft = spring_force(&zeta, scale(vc, dt), kt, law->mu, fn);
         zx[k] = zeta.x, zy[k] = zeta.y, zz[k] = zeta.z;
         const vec3 arm = cross(nrm, ft);
         ti = add(ti, scale(arm, ai));
@@ -221,15 +226,16 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
       const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
       if (!law->clamp && vn < 0)
-        p->fz[i] += edge_correction(law, vn, dt - xi / vn, dt);
+        p->fz[i] += edge_force(law, vn, dt - xi / vn, dt);
       continue;
     }
     const bl_law *law = &sim->laws[p->species[i] * dim + plate];
     const double vn = vp - p->ez[i];
-    double fn = law->kn * xi + law->gamma_n * vn;
+    double kt;
+    double fn = normal_force(law, xi, vn, &kt);
     if (law->clamp && fn < 0) fn = 0;
     if (!p->plate_touch[i]) {
-      if (vn > 0) fn += edge_correction(law, vn, xi / vn, dt);
+      if (vn > 0) fn += edge_force(law, vn, xi / vn, dt);
       if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
     }
     p->fz[i] += fn;
@@ -237,7 +243,7 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
       /* contact point velocity: v + w x (h n), n = -z */
       const vec3 vc = v3(p->vx[i] - h * p->wy[i], p->vy[i] + h * p->wx[i], 0);
       vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0);
-      const vec3 ft = spring_force(&zeta, scale(vc, dt), law, fn);
+      const vec3 ft = spring_force(&zeta, scale(vc, dt), kt, law->mu, fn);
       p->px[i] = zeta.x, p->py[i] = zeta.y;
       p->fx[i] += ft.x, p->fy[i] += ft.y;
       p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
@@ -252,7 +258,7 @@ void bl_forces(bl_sim *sim) {
   bl_plate_forces(sim, 0, 1);
 }
 
-/* Elastic energy of the contacts now: normal springs and tangential springs. */
+/* Elastic energy of the contacts now: normal springs and tangential springs (the laws'). */
 double bl_contact_elastic_energy(bl_sim *sim, int species) {
   bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;
@@ -269,13 +275,13 @@ double bl_contact_elastic_energy(bl_sim *sim, int species) {
       if (r >= s) continue;
       const bl_law *law = &sim->laws[p->species[i] * dim + p->species[j]];
       double z2 = nl->zx[k] * nl->zx[k] + nl->zy[k] * nl->zy[k] + nl->zz[k] * nl->zz[k];
-      e += 0.5 * law->kn * (s - r) * (s - r) + 0.5 * law->kt * z2;
+      e += law->type->energy(law, s - r, z2);
     }
   for (size_t i = 0; i < p->n; i++) {
     double xi = p->radius[i] - (p->z[i] - sim->plate.z);
     if (xi <= 0 || p->glued[i] || (species >= 0 && p->species[i] != species)) continue;
     const bl_law *law = &sim->laws[p->species[i] * dim + dim - 1];
-    e += 0.5 * law->kn * xi * xi + 0.5 * law->kt * (p->px[i] * p->px[i] + p->py[i] * p->py[i]);
+    e += law->type->energy(law, xi, p->px[i] * p->px[i] + p->py[i] * p->py[i]);
   }
   return e;
 }

@@ -10,11 +10,10 @@ double bl_sim_close_packed(const bl_sim *sim, int species) {
   return sim->cfg.lx * sim->cfg.ly / (sqrt(3.0) / 2 * d * d);
 }
 
-/* Height of a particle resting on the plate: R minus the static overlap m g / k_n. */
+/* Height of a particle resting on the plate: R minus the law's static overlap under m g. */
 static double resting_height(const bl_sim *sim, int s) {
-  const bl_law *law = bl_law_at_const(sim, s, BL_PLATE);
   double r = sim->species[s].radius, m = sim->species[s].mass;
-  double sag = law->set ? m * sim->cfg.gravity / law->kn : 0;
+  double sag = bl_contact_overlap(sim, s, BL_PLATE, m * sim->cfg.gravity);
   return sim->plate.z + r - (sag < 0.5 * r ? sag : 0);
 }
 

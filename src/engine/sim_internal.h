@@ -3,6 +3,7 @@
 #define BL_SIM_INTERNAL_H
 
 #include "bilayer.h"
+#include "law.h"
 #include <gsl/gsl_rng.h>
 #include <math.h>
 
@@ -14,11 +15,6 @@ typedef struct {
   double mass, radius, inertia;
 } bl_species;
 
-/* A contact law as the kernel uses it. */
-typedef struct {
-  double kn, gamma_n, kt, mu;
-  int clamp, set;
-} bl_law;
 
 /* Particles as structure of arrays; index i is stable. */
 typedef struct {
@@ -117,10 +113,13 @@ bl_status bl_fail(bl_sim *sim, bl_status st, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
 /* species.c */
+double bl_max_radius(const bl_sim *sim);
+
+/* law.c (the law types: law.h) */
 bl_law *bl_law_at(bl_sim *sim, int a, int b);
 const bl_law *bl_law_at_const(const bl_sim *sim, int a, int b);
+bl_status bl_laws_grow(bl_sim *sim, int nspecies);
 bl_status bl_laws_check(bl_sim *sim);
-double bl_max_radius(const bl_sim *sim);
 
 /* particles.c */
 bl_status bl_particles_reserve(bl_particles *p, size_t cap);

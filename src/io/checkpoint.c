@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CHECKPOINT_FORMAT 2
+#define CHECKPOINT_FORMAT 3 /* 3: contact laws by model and field name; 2: by position */
 
 static int put(hid_t g, const char *name, hid_t type, const void *data, hsize_t n) {
   hsize_t dims = n ? n : 1;
@@ -98,6 +98,66 @@ static int write_list(hid_t f, const bl_nlist *nl, size_t n) {
   return ok;
 }
 
+/* The contact laws, by model name and field name: "law_models" (a name per table entry, ""
+ * where unset), "law_fields" (BL_LAW_FIELDS names per entry, "" after the last) and
+ * "law_values". */
+static int write_laws(hid_t g, const bl_sim *sim) {
+  size_t nl = (size_t)sim->laws_dim * sim->laws_dim, nf = BL_LAW_FIELDS, n = nl ? nl : 1;
+  char *models = calloc(n, BL_NAME_MAX), *fields = calloc(n * nf, BL_NAME_MAX);
+  double *values = calloc(n * nf, sizeof *values);
+  for (size_t k = 0; models && fields && values && k < nl; k++) {
+    const bl_law *l = &sim->laws[k];
+    if (!l->set) continue;
+    snprintf(models + k * BL_NAME_MAX, BL_NAME_MAX, "%s", l->type->name);
+    for (size_t f = 0; f < nf && l->type->fields[f]; f++) {
+      snprintf(fields + (k * nf + f) * BL_NAME_MAX, BL_NAME_MAX, "%s", l->type->fields[f]);
+      values[k * nf + f] = l->field[f];
+    }
+  }
+  int ok = models && fields && values &&
+           put(g, "law_models", H5T_NATIVE_CHAR, models, nl * BL_NAME_MAX) &&
+           put(g, "law_fields", H5T_NATIVE_CHAR, fields, nl * nf * BL_NAME_MAX) &&
+           put(g, "law_values", H5T_NATIVE_DOUBLE, values, nl * nf);
+  free(models), free(fields), free(values);
+  return ok;
+}
+
+/* Entry k's law: its model's fields looked up by name, then built (0: the sim's error says). */
+static int read_law(bl_sim *sim, size_t k, char *model, char *names, const double *values) {
+  model[BL_NAME_MAX - 1] = 0;
+  if (!*model) return 1; /* unset */
+  const bl_law_type *t = bl_law_type_find(model);
+  if (!t) return bl_fail(sim, BL_EIO, "unknown contact model '%s'", model), 0;
+  double field[BL_LAW_FIELDS] = {0};
+  for (int f = 0; f < BL_LAW_FIELDS && t->fields[f]; f++) {
+    int found = 0;
+    for (int s = 0; s < BL_LAW_FIELDS && !found; s++) {
+      char *name = names + s * BL_NAME_MAX;
+      name[BL_NAME_MAX - 1] = 0;
+      if (strcmp(name, t->fields[f]) == 0) field[f] = values[s], found = 1;
+    }
+    if (!found) return bl_fail(sim, BL_EIO, "model '%s' without field '%s'", model, t->fields[f]), 0;
+  }
+  int a, b;
+  bl_law_pair(sim, k, &a, &b);
+  return bl_law_install(sim, a, b, t, field) == BL_OK;
+}
+
+static int read_laws(hid_t g, bl_sim *sim) {
+  size_t nl = (size_t)sim->laws_dim * sim->laws_dim, nf = BL_LAW_FIELDS;
+  char *models = malloc(nl * BL_NAME_MAX), *fields = malloc(nl * nf * BL_NAME_MAX);
+  double *values = malloc(nl * nf * sizeof *values);
+  int ok = models && fields && values &&
+           get(g, "law_models", H5T_NATIVE_CHAR, models, nl * BL_NAME_MAX) &&
+           get(g, "law_fields", H5T_NATIVE_CHAR, fields, nl * nf * BL_NAME_MAX) &&
+           get(g, "law_values", H5T_NATIVE_DOUBLE, values, nl * nf);
+  if (!ok) bl_fail(sim, BL_EIO, "its law tables are missing or of the wrong size");
+  for (size_t k = 0; ok && k < nl; k++)
+    ok = read_law(sim, k, models + k * BL_NAME_MAX, fields + k * nf * BL_NAME_MAX, values + k * nf);
+  free(models), free(fields), free(values);
+  return ok;
+}
+
 static int write_setup(hid_t f, const bl_sim *sim) {
   hid_t g = H5Gcreate2(f, "simulation", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const bl_plate *pl = &sim->plate;
@@ -122,15 +182,7 @@ static int write_setup(hid_t f, const bl_sim *sim) {
   ok = ok && sp && names && put(g, "species", H5T_NATIVE_DOUBLE, sp, 2 * (hsize_t)ns) &&
        put(g, "species_names", H5T_NATIVE_CHAR, names, (hsize_t)ns * BL_NAME_MAX);
   free(sp), free(names);
-  size_t nl = (size_t)sim->laws_dim * sim->laws_dim;
-  double *laws = malloc((nl ? nl : 1) * 6 * sizeof *laws);
-  for (size_t k = 0; laws && k < nl; k++) {
-    const bl_law *l = &sim->laws[k];
-    double row[6] = {l->kn, l->gamma_n, l->kt, l->mu, l->clamp, l->set};
-    memcpy(laws + 6 * k, row, sizeof row);
-  }
-  ok = ok && laws && put(g, "laws", H5T_NATIVE_DOUBLE, laws, 6 * nl);
-  free(laws);
+  ok = ok && write_laws(g, sim);
   size_t rs = gsl_rng_size(sim->rng);
   ok = ok && put(g, "rng", H5T_NATIVE_UCHAR, gsl_rng_state(sim->rng), rs);
   H5Gclose(g);
@@ -164,7 +216,14 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   int format = 0, custom = 0, ns = 0;
   double cfg[8], plate[9];
   unsigned long long step;
-  if (g < 0 || !get(g, "format", H5T_NATIVE_INT, &format, 1) || format != CHECKPOINT_FORMAT ||
+  if (g >= 0 && get(g, "format", H5T_NATIVE_INT, &format, 1) && format != CHECKPOINT_FORMAT) {
+    H5Gclose(g);
+    return snprintf(err, errlen,
+                    "checkpoint format %d is not readable by this bilayer (it reads format %d, "
+                    "which stores contact laws by model and field name): rerun the scenario "
+                    "to write a new checkpoint", format, CHECKPOINT_FORMAT), BL_EIO;
+  }
+  if (g < 0 || !get(g, "format", H5T_NATIVE_INT, &format, 1) ||
       !get(g, "config", H5T_NATIVE_DOUBLE, cfg, 8) || !get(g, "step", H5T_NATIVE_ULLONG, &step, 1) ||
       !get(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) ||
       !get(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) ||
@@ -184,14 +243,12 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
     ok = bl_species_add(sim, names + s * BL_NAME_MAX, sp[2 * s], sp[2 * s + 1], NULL) == BL_OK;
   }
   free(sp), free(names);
-  size_t nl = (size_t)(ns + 1) * (ns + 1);
-  double *laws = malloc(nl * 6 * sizeof *laws);
-  ok = ok && laws && get(g, "laws", H5T_NATIVE_DOUBLE, laws, 6 * nl);
-  for (size_t k = 0; ok && k < nl; k++) {
-    const double *r = laws + 6 * k;
-    sim->laws[k] = (bl_law){r[0], r[1], r[2], r[3], (int)r[4], (int)r[5]};
+  if (ok && !read_laws(g, sim)) {
+    H5Gclose(g);
+    snprintf(err, errlen, "the checkpoint's contact laws are damaged: %s", bl_sim_error(sim));
+    bl_sim_free(sim), *out = NULL;
+    return BL_EIO;
   }
-  free(laws);
   size_t rs = ok ? gsl_rng_size(sim->rng) : 0;
   ok = ok && get(g, "rng", H5T_NATIVE_UCHAR, gsl_rng_state(sim->rng), rs);
   H5Gclose(g);

@@ -120,30 +120,35 @@ static int lsim_species(lua_State *L) {
   return lspecies_push(L, 1, idx);
 }
 
+/* sim:contact(a, b, {model = "linear" | "hertz", ...}): the options go to the model's law
+ * (bl_contact_model), which checks them; booleans travel as 0 or 1. */
 static int lsim_contact(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   int a = lutil_check_species(L, 2, sim, 1), b = lutil_check_species(L, 3, sim, 1);
   luaL_checktype(L, 4, LUA_TTABLE);
-  static const char *const keys[] = {"e", "tn", "mu", "kt_kn", "kn", "gamma", "kt", "clamp",
-                                     NULL};
-  lopt_only(L, 4, "sim:contact", keys);
-  double mu = lopt_number(L, 4, "mu", 0.5);
-  int clamp = lopt_boolean(L, 4, "clamp", 0);
-  bl_status st;
-  if (lopt_has(L, 4, "kn")) {
-    if (lopt_has(L, 4, "e") || lopt_has(L, 4, "tn"))
-      return luaL_error(L, "sim:contact: give either (e, tn) or (kn, gamma), not both");
-    bl_contact_law law = {.kn = lopt_required(L, 4, "kn", "sim:contact"),
-                          .gamma_n = lopt_number(L, 4, "gamma", 0), .mu = mu, .clamp = clamp};
-    law.kt = lopt_has(L, 4, "kt") ? lopt_number(L, 4, "kt", 0)
-                                 : lopt_number(L, 4, "kt_kn", 2.0 / 7) * law.kn;
-    st = bl_contact_set(sim, a, b, &law);
-  } else {
-    double e = lopt_required(L, 4, "e", "sim:contact"), tn = lopt_required(L, 4, "tn", "sim:contact");
-    st = bl_contact_from_restitution(sim, a, b, e, tn, mu, lopt_number(L, 4, "kt_kn", 2.0 / 7),
-                                     clamp);
+  const char *model = "linear";
+  if (lua_getfield(L, 4, "model") != LUA_TNIL) {
+    if (!lua_isstring(L, -1)) return luaL_error(L, "sim:contact: option 'model' must be a string");
+    model = lua_tostring(L, -1);
   }
-  if (st != BL_OK) return lsim_fail(L, sim);
+  const char *const *keys = bl_contact_model_options(model);
+  if (!keys) return luaL_error(L, "sim:contact: unknown model '%s' (known: linear, hertz)", model);
+  const char *known[BL_LAW_OPTIONS_MAX + 2] = {"model"};
+  int nkeys = 0;
+  while (keys[nkeys] && nkeys < BL_LAW_OPTIONS_MAX) known[1 + nkeys] = keys[nkeys], nkeys++;
+  known[1 + nkeys] = NULL;
+  lopt_only(L, 4, "sim:contact", known);
+  bl_law_option opts[BL_LAW_OPTIONS_MAX];
+  int n = 0;
+  for (int k = 0; k < nkeys; k++) {
+    int type = lua_getfield(L, 4, keys[k]);
+    if (type == LUA_TBOOLEAN) opts[n++] = (bl_law_option){keys[k], lua_toboolean(L, -1)};
+    else if (type == LUA_TNUMBER) opts[n++] = (bl_law_option){keys[k], lua_tonumber(L, -1)};
+    else if (type != LUA_TNIL)
+      return luaL_error(L, "sim:contact: option '%s' must be a number", keys[k]);
+    lua_pop(L, 1);
+  }
+  if (bl_contact_model(sim, a, b, model, opts, n) != BL_OK) return lsim_fail(L, sim);
   return 0;
 }
 
@@ -258,20 +263,27 @@ static int lsim_state(lua_State *L) {
   return 6;
 }
 
-/* sim:law(a, b) -> {kn=, gamma=, kt=, mu=, clamp=, tn=} of a pair (b may be "plate"). */
+/* sim:law(a, b [, v]) -> {model=, the law's fields..., tn=, e_n=} of a pair (b may be
+ * "plate"): the fields as stored (linear: kn, gamma, kt, mu, clamp; hertz: E, nu, e, mu,
+ * clamp), and the duration and restitution of a head-on collision at impact speed v (1 m/s). */
 static int lsim_law(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   int a = lutil_check_species(L, 2, sim, 1), b = lutil_check_species(L, 3, sim, 1);
-  bl_contact_law law;
-  if (!bl_contact_get(sim, a, b, &law)) return luaL_error(L, "sim:law: no contact law for this pair");
-  lua_createtable(L, 0, 6);
-  set_number(L, "kn", law.kn);
-  set_number(L, "gamma", law.gamma_n);
-  set_number(L, "kt", law.kt);
-  set_number(L, "mu", law.mu);
-  set_number(L, "tn", bl_contact_duration(sim, a, b));
-  lua_pushboolean(L, law.clamp);
-  lua_setfield(L, -2, "clamp");
+  double v = luaL_optnumber(L, 4, 1);
+  const char *model, *names[BL_LAW_OPTIONS_MAX];
+  double values[BL_LAW_OPTIONS_MAX];
+  int n = bl_contact_fields(sim, a, b, &model, names, values, BL_LAW_OPTIONS_MAX);
+  if (n == 0) return luaL_error(L, "sim:law: no contact law for this pair");
+  lua_createtable(L, 0, n + 3);
+  lua_pushstring(L, model);
+  lua_setfield(L, -2, "model");
+  for (int k = 0; k < n && k < BL_LAW_OPTIONS_MAX; k++) {
+    if (strcmp(names[k], "clamp") == 0) lua_pushboolean(L, values[k] != 0); /* the one flag */
+    else lua_pushnumber(L, values[k]);
+    lua_setfield(L, -2, names[k]);
+  }
+  set_number(L, "tn", bl_contact_duration(sim, a, b, v));
+  set_number(L, "e_n", bl_contact_restitution(sim, a, b, v));
   return 1;
 }
 

@@ -63,12 +63,10 @@ static void sample(bl_observer *o, bl_sim *sim) {
   f->nt++;
 }
 
-/* The restitution of a law, from its k_n, gamma_n and the pair's reduced mass. */
+/* The restitution of the pair's law (its own inverse question; speed-independent for the
+ * linear and Hertz laws, asked at 1 m/s). */
 static double restitution(const bl_sim *sim, int a, int b) {
-  const bl_law *l = bl_law_at_const(sim, a, b);
-  double ma = sim->species[a].mass, mb = sim->species[b].mass, m = ma * mb / (ma + mb);
-  double g = l->gamma_n / (2 * m), w = sqrt(l->kn / m - g * g);
-  return exp(-M_PI * g / w);
+  return bl_contact_restitution(sim, a, b, 1);
 }
 
 /* beta = 1 / (sqrt(A^2 + B^2) - A) in units of 1/s1^2 (PHYSICS.md section 3). */
