@@ -22,8 +22,8 @@ for m2 in 92.5e-6 22.9e-6; do
             -var m2 "$m2" -var v "$v" -var dt 1e-6 -var gap 1e-6 -log none | awk '/^RESTITUTION/ {print $2}')
       set -- $("$bilayer" scenario "$src/bench/hertz.lua" E="$E" nu="$NU" e="$e" m2="$m2" v="$v" | \
                awk '/^RESTITUTION/ {print $2, $4}')
-      d=$(echo "$l $1" | awk '{d = ($2 - $1) / $1; print d < 0 ? -d : d}')
-      worst=$(echo "$worst $d" | awk '{print $2 > $1 ? $2 : $1}')
+      d=$(echo "$l $1" | awk '{d = ($2 - $1) / $1; print (d < 0) ? -d : d}')
+      worst=$(echo "$worst $d" | awk '{print ($2 > $1) ? $2 : $1}')
       printf "%10s %5s %5s  %.7f    %.7f    %.7f    %.2e\n" "$m2" "$e" "$v" "$l" "$1" "$2" "$d"
     done
   done
