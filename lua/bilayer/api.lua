@@ -56,9 +56,9 @@ bilayer.api = {
   }},
   {type = "bilayer.sim", title = "a simulation (`sim`)", entries = entries{
     {"species", "method", "sim:species{name=, mass=, radius=}", "Adds a species and returns it."},
-    {"contact", "method", "sim:contact(a, b, {e=, tn=, mu=0.5, kt_kn=2/7, clamp=false} or {kn=, gamma=, kt=, mu=})",
-     "Sets the contact law of a pair of species; b may be \"plate\"; species may be given by name."},
-    {"law", "method", "sim:law(a, b)", "The contact law in use: {kn=, gamma=, kt=, mu=, clamp=, tn=}."},
+    {"contact", "method", "sim:contact(a, b, {e=, tn=, mu=0.5, kt_kn=2/7, clamp=false} or {kn=, gamma=, kt=, mu=} or {model=\"hertz\", E=, nu=, e=, mu=0.5, clamp=false})",
+     "Sets the contact law of a pair of species; b may be \"plate\"; species may be given by name; model = \"linear\" (default) or \"hertz\" (Hertz-Mindlin, docs/contact_laws.md)."},
+    {"law", "method", "sim:law(a, b [, v])", "The contact law in use: {model=, its fields (linear: kn, gamma, kt, mu, clamp; hertz: E, nu, e, mu, clamp), tn=, e_n=}, tn and e_n those of a head-on collision at impact speed v (default 1 m/s)."},
     {"plate", "method", "sim:plate{gamma=, frequency=} or {amplitude=, frequency=} or {motion=function(t)} or {}",
      "Sets the plate's motion and returns the plate."},
     {"lattice", "method", "sim:lattice(species, {nx=, ny=, packing=0.9})",

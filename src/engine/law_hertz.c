@@ -36,7 +36,7 @@ static void scaled_collision(double alpha, int clamp, double *tau, double *e, do
   const double h = 1e-4;
   double x = 0, u = 1, t = 0;
   *tau = 0, *e = 0, *xmax = 0;
-  for (long k = 0; k < 2000000; k++) { /* RK4; tau = 3.2 when elastic */
+  for (long k = 0; k < 2000000; k++) { /* RK4; tau = 3.218 when elastic */
     double k1x = u, k1u = scaled_accel(x, u, alpha, clamp);
     double k2x = u + 0.5 * h * k1u, k2u = scaled_accel(x + 0.5 * h * k1x, k2x, alpha, clamp);
     double k3x = u + 0.5 * h * k2u, k3u = scaled_accel(x + 0.5 * h * k2x, k3x, alpha, clamp);
