@@ -58,24 +58,29 @@ static inline vec3 spring_force(vec3 *zeta, vec3 du, double kt, double mu, doubl
 }
 
 /* The law's normal force at overlap xi and rate vn (unclamped) and its tangential stiffness:
- * the linear law inline, the others through their type (one well-predicted branch). */
-static inline double normal_force(const bl_law *law, double xi, double vn, double *kt) {
-  if (law->linear) return *kt = law->kt, bl_linear_normal(law, xi, vn);
+ * the linear law inline, the others through their type. `linear` is a constant where every law
+ * of the simulation is linear (pair_range_linear): that kernel has no call in it. */
+static inline double normal_force(const bl_law *law, double xi, double vn, double *kt,
+                                  int linear) {
+  if (linear || law->linear) return *kt = law->kt, bl_linear_normal(law, xi, vn);
   return law->type->normal(law, xi, vn, kt);
 }
 
 /* The edge impulse as a force (law_linear.h); zero for a law without one. */
-static inline double edge_force(const bl_law *law, double vn, double inside, double dt) {
-  if (law->linear) return bl_linear_edge(law, vn, inside, dt);
+static inline double edge_force(const bl_law *law, double vn, double inside, double dt,
+                                int linear) {
+  if (linear || law->linear) return bl_linear_edge(law, vn, inside, dt);
   return law->type->edge ? law->type->edge(law, vn, inside, dt) : 0;
 }
 
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
- * otherwise alias everything and force reloads. */
-static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
-                       double *restrict fy, double *restrict fz, double *restrict tx,
-                       double *restrict ty, double *restrict tz) {
+ * otherwise alias everything and force reloads. It is made twice (below): with linear = 1 for
+ * simulations whose laws are all linear, and with linear = 0 for the others. */
+static inline __attribute__((always_inline)) void
+pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restrict fy,
+           double *restrict fz, double *restrict tx, double *restrict ty, double *restrict tz,
+           const int linear) {
   bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;
   const double dt = sim->cfg.dt;
@@ -113,17 +118,17 @@ static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
         touch[k] = 0, zx[k] = zy[k] = zz[k] = 0;
         if (events) bl_event_push(sim, 0, i, j);
         if (law->clamp || vn >= 0) continue; /* the clamped force ends at zero: no jump */
-        const vec3 f = scale(nrm, -edge_force(law, vn, dt + (r - s) / vn, dt));
+        const vec3 f = scale(nrm, -edge_force(law, vn, dt + (r - s) / vn, dt, linear));
         fi = add(fi, f);
         fx[j] -= f.x, fy[j] -= f.y, fz[j] -= f.z;
         continue;
       }
       const double xi = s - r;
       double kt;
-      double fn = normal_force(law, xi, vn, &kt); /* repulsive when > 0 */
+      double fn = normal_force(law, xi, vn, &kt, linear); /* repulsive when > 0 */
       if (law->clamp && fn < 0) fn = 0;
       if (!touch[k]) {
-        if (vn > 0) fn += edge_force(law, vn, xi / vn, dt);
+        if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, linear);
         if (events) bl_event_push(sim, 1, i, j);
       }
       vec3 f = scale(nrm, -fn); /* on i */
@@ -150,6 +155,20 @@ static void pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
   }
 }
 
+static void pair_range_linear(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy,
+                              double *fz, double *tx, double *ty, double *tz) {
+  pair_range(sim, i0, i1, fx, fy, fz, tx, ty, tz, 1);
+}
+static void pair_range_any(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy, double *fz,
+                           double *tx, double *ty, double *tz) {
+  pair_range(sim, i0, i1, fx, fy, fz, tx, ty, tz, 0);
+}
+/* The kernel for this simulation's laws, chosen once per force evaluation. */
+static void pair_kernel(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy, double *fz,
+                        double *tx, double *ty, double *tz) {
+  (sim->laws_linear ? pair_range_linear : pair_range_any)(sim, i0, i1, fx, fy, fz, tx, ty, tz);
+}
+
 /* The first particle of thread t's share: the one where t/nt of the list entries are done. */
 static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
   if (t >= nt) return n;
@@ -172,7 +191,7 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   bl_particles *p = &sim->p;
   const size_t n = p->n;
   if (nt <= 1 || n == 0) { /* (no particles: no thread buffers either) */
-    if (t == 0) pair_range(sim, 0, n, p->fx, p->fy, p->fz, p->tx, p->ty, p->tz);
+    if (t == 0) pair_kernel(sim, 0, n, p->fx, p->fy, p->fz, p->tx, p->ty, p->tz);
     return;
   }
   double *b = sim->tbuf + (size_t)t * 6 * n;
@@ -183,7 +202,7 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
       memset(b + (size_t)c * n + p->mobile_runs[2 * r], 0,
              (p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r]) * sizeof *b);
   const size_t i0 = pair_share(sim->nl.first, n, t, nt), i1 = pair_share(sim->nl.first, n, t + 1, nt);
-  pair_range(sim, i0, i1, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n);
+  pair_kernel(sim, i0, i1, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n);
 }
 
 /* Adds the threads' buffers to the forces, thread t summing its share of the particles. */
@@ -226,16 +245,16 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
       const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
       if (!law->clamp && vn < 0)
-        p->fz[i] += edge_force(law, vn, dt - xi / vn, dt);
+        p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
       continue;
     }
     const bl_law *law = &sim->laws[p->species[i] * dim + plate];
     const double vn = vp - p->ez[i];
     double kt;
-    double fn = normal_force(law, xi, vn, &kt);
+    double fn = normal_force(law, xi, vn, &kt, 0);
     if (law->clamp && fn < 0) fn = 0;
     if (!p->plate_touch[i]) {
-      if (vn > 0) fn += edge_force(law, vn, xi / vn, dt);
+      if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, 0);
       if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
     }
     p->fz[i] += fn;

@@ -177,9 +177,11 @@ double bl_contact_overlap(const bl_sim *sim, int a, int b, double force) {
 /* Every pair that can touch has a law, and dt resolves every contact (dt <= t_n / 10, for
  * speed-dependent laws at the speed guard's speed, 10 m/s when it is off). */
 bl_status bl_laws_check(bl_sim *sim) {
-  sim->rotation = 0;
-  for (int k = 0; k < sim->laws_dim * sim->laws_dim; k++)
+  sim->rotation = 0, sim->laws_linear = 1;
+  for (int k = 0; k < sim->laws_dim * sim->laws_dim; k++) {
     sim->rotation |= sim->laws[k].set && sim->laws[k].mu > 0 && sim->laws[k].kt > 0;
+    sim->laws_linear &= !sim->laws[k].set || sim->laws[k].linear;
+  }
   const double vmax = sim->guards.speed > 0 ? sim->guards.speed : 10;
   for (int a = 0; a < sim->nspecies; a++)
     for (int b = a; b <= sim->nspecies; b++) {

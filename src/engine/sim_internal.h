@@ -88,6 +88,7 @@ struct bl_sim {
   gsl_rng *rng;
   int forces_valid;            /* forces match the current state */
   int rotation;                /* some law has friction: spins are integrated */
+  int laws_linear;             /* every law is linear: the pair kernel without calls */
   int threads;                 /* OpenMP threads of the force loop and the integrator */
   double *tbuf;                /* per-thread force and torque buffers, 6 n per thread */
   size_t tbuf_n;
