@@ -66,31 +66,6 @@ static double second_half_range(bl_sim *sim, size_t a, size_t b) {
   return 0;
 }
 
-/* The index before which `target` mobile particles lie. */
-static size_t mobile_boundary(const bl_particles *p, size_t target) {
-  size_t count = 0;
-  for (size_t r = 0; r < p->nmobile_runs; r++) {
-    size_t a = p->mobile_runs[2 * r], len = p->mobile_runs[2 * r + 1] - a;
-    if (count + len >= target) return a + (target - count);
-    count += len;
-  }
-  return p->n;
-}
-
-/* Thread t's particles, [lo, hi): the same partition for every per-particle loop of a step,
- * so that a thread only ever touches its own particles between the step's barriers. */
-void bl_thread_range(const bl_sim *sim, int t, int nt, size_t *lo, size_t *hi) {
-  const bl_particles *p = &sim->p;
-  if (nt <= 1) {
-    *lo = 0, *hi = p->n;
-    return;
-  }
-  size_t mobile = 0; /* equal shares of the mobile particles: glued ones cost nothing */
-  for (size_t r = 0; r < p->nmobile_runs; r++) mobile += p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r];
-  *lo = t == 0 ? 0 : mobile_boundary(p, mobile * (size_t)t / (size_t)nt);
-  *hi = t == nt - 1 ? p->n : mobile_boundary(p, mobile * (size_t)(t + 1) / (size_t)nt);
-}
-
 /* A range function over the mobile runs within thread t's particles; returns the max. */
 static double over_mobile(bl_sim *sim, int t, int nt, double (*fn)(bl_sim *, size_t, size_t)) {
   const bl_particles *p = &sim->p;

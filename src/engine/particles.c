@@ -172,14 +172,6 @@ bl_status bl_particle_glue(bl_sim *sim, size_t i, int glued) {
   return BL_OK;
 }
 
-bl_status bl_species_glue(bl_sim *sim, int s, int glued) {
-  if (s < 0 || s >= sim->nspecies) return bl_fail(sim, BL_EINVAL, "glue: unknown species");
-  for (size_t i = 0; i < sim->p.n; i++)
-    if (sim->p.species[i] == s) bl_particle_glue(sim, i, glued);
-  return BL_OK;
-}
-
-
 /* Splits [0, n) into maximal runs of equal glue state. */
 bl_status bl_particles_runs(bl_particles *p) {
   if (p->runs_valid) return BL_OK;

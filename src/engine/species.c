@@ -57,3 +57,11 @@ double bl_max_radius(const bl_sim *sim) {
     if (sim->species[s].radius > r) r = sim->species[s].radius;
   return r;
 }
+
+/* Glues (or frees) every particle of species s. */
+bl_status bl_species_glue(bl_sim *sim, int s, int glued) {
+  if (s < 0 || s >= sim->nspecies) return bl_fail(sim, BL_EINVAL, "glue: unknown species");
+  for (size_t i = 0; i < sim->p.n; i++)
+    if (sim->p.species[i] == s) bl_particle_glue(sim, i, glued);
+  return BL_OK;
+}
