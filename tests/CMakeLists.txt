@@ -66,3 +66,5 @@ add_test(NAME examples.user_regression COMMAND bilayer test ${CMAKE_CURRENT_SOUR
 add_test(NAME rings.layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rings/run.sh ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR})
 # the baseline from C with the engine library alone (examples/baseline.c), short
 add_test(NAME examples.engine_only_baseline COMMAND ${CMAKE_BINARY_DIR}/examples/baseline 0.2 0.1)
+# the library's files are require-able submodules, each loadable on its own
+add_test(NAME scenarios.lua_submodules COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/modules_test.lua root=${CMAKE_SOURCE_DIR})

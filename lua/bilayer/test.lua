@@ -93,5 +93,4 @@ function M.finish()
   print(string.format("all %d checks passed", M.checks))
 end
 
-bilayer._modules = bilayer._modules or {}
-bilayer._modules["bilayer.test"] = M
+return M -- require "bilayer.test" (its checks stay out of the bilayer table)

@@ -11,6 +11,7 @@ cp "$cases/params.lua" suite/not_collected.lua
 "$bilayer" test suite -j 2 --timeout 3 --junit report.xml > out.txt 2>&1
 st=$?
 cat out.txt
+cp out.txt suite.out
 [ $st = 1 ] || fail "status $st (want 1)"
 grep -q "^1 passed, 3 failed, 1 skipped (1 timed out) (1 crashed) in " out.txt || fail "summary line"
 grep -q "^FAIL .*fail_test.lua" out.txt || fail "the failing test"
@@ -32,4 +33,6 @@ assert len(s.findall('testcase')) == 5
 grep -q "^1 passed, 0 failed in" out.txt || fail "parameters summary"
 "$bilayer" test --timeout x > out.txt 2>&1; [ $? = 2 ] || fail "a bad option is a usage error"
 "$bilayer" test empty_dir_that_does_not_exist > out.txt 2>&1; [ $? = 1 ] || fail "a missing folder"
+# the folders kept for the failed cases, named in the report, are this test's to remove
+grep -o "its folder: [^)]*" out.txt suite.out 2>/dev/null | sed 's/.*its folder: //' | xargs -r rm -rf
 echo "ok: bilayer test"
