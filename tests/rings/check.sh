@@ -50,7 +50,8 @@ done
 if [ -n "$build" ]; then
   check_nm() { lib=$1 pattern=$2
     [ -f "$lib" ] || { bad "no $lib"; return; }
-    nm -g --defined-only "$lib" | awk 'NF == 3 { print $3 }' | grep -Ev "$pattern" |
+    nm -g --defined-only "$lib" | awk 'NF == 3 { print $3 }' | grep -v '^__odr_asan\.' | # AddressSanitizer's own markers
+      grep -Ev "$pattern" |
       while read -r s; do bad "$(basename "$lib") exports '$s' (wants $pattern)"; done
   }
   check_nm "$build/libbilayer.a" '^bl_'

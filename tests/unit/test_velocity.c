@@ -77,6 +77,7 @@ static void run(int uniform, double want) {
   int ok3 = fabs(integral - 1) < 1e-9 && scalar(&r, "overflow_h") == 0;
   printf("%s: the histogram integrates to %.12f: %s\n", what, integral, ok3 ? "ok" : "FAIL");
   fails += !ok3;
+  bl_result_free(&r);
   gsl_rng_free(rng);
   bl_sim_free(sim);
 }
