@@ -73,6 +73,25 @@ static inline double edge_force(const bl_law *law, double vn, double inside, dou
   return law->type->edge ? law->type->edge(law, vn, inside, dt) : 0;
 }
 
+/* How long a contact that was not touching at the last sample has been touching: xi / xi'
+ * for one that is closing (the crossing located as edge_force does), one step otherwise. The
+ * new spring starts as the relative displacement over that time, not over the whole step. */
+static inline double start_time(double xi, double vn, double dt) {
+  return vn > 0 && xi < vn * dt ? xi / vn : dt;
+}
+
+/* Where the unclamped F_n changes sign (the dashpot's pull near a contact's end) the cap
+ * mu |F_n| touches zero: the spring is truncated to nothing there and starts again, as a new
+ * one, from that instant. Returns how long ago the sign changed (the fraction of the step
+ * from a linear interpolation between this sample and the previous one), or -1 if it did not
+ * in this step. Only the linear law is rebuilt at the previous sample; other laws go on. */
+static inline double cap_restart(const bl_law *law, double fn, double xi, double vh, double vn,
+                                 double dt, int linear) {
+  if (law->clamp || !(linear || law->linear)) return -1;
+  const double before = bl_linear_previous(law, xi, vh, vn, dt);
+  return (before > 0) != (fn > 0) ? dt * fn / (fn - before) : -1;
+}
+
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
  * otherwise alias everything and force reloads. It is made twice (below): with linear = 1 for
@@ -137,9 +156,14 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
         const double ai = ri * r / s, aj = rad[j] * r / s;
         const vec3 w = add(scale(v3(wx[i], wy[i], wz[i]), ai), scale(v3(wx[j], wy[j], wz[j]), aj));
         vec3 vc = add(v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]), cross(w, nrm));
-        vc = sub(vc, scale(nrm, dot(vc, nrm)));
+        const double vh = dot(vc, nrm); /* the half-step overlap rate (w x n has none) */
+        vc = sub(vc, scale(nrm, vh));
         vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0);
-        const vec3 ft = spring_force(&zeta, scale(vc, dt), kt, law->mu, fn);
+        double tau = dt;
+        if (!touch[k]) tau = start_time(xi, vn, dt);
+        else if ((tau = cap_restart(law, fn, xi, vh, vn, dt, linear)) >= 0) zeta = v3(0, 0, 0);
+        else tau = dt;
+        const vec3 ft = spring_force(&zeta, scale(vc, tau), kt, law->mu, fn);
         zx[k] = zeta.x, zy[k] = zeta.y, zz[k] = zeta.z;
         const vec3 arm = cross(nrm, ft);
         ti = add(ti, scale(arm, ai));
@@ -262,7 +286,11 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
       /* contact point velocity: v + w x (h n), n = -z */
       const vec3 vc = v3(p->vx[i] - h * p->wy[i], p->vy[i] + h * p->wx[i], 0);
       vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0);
-      const vec3 ft = spring_force(&zeta, scale(vc, dt), kt, law->mu, fn);
+      double tau = dt;
+      if (!p->plate_touch[i]) tau = start_time(xi, vn, dt);
+      else if ((tau = cap_restart(law, fn, xi, vp - p->vz[i], vn, dt, 0)) >= 0) zeta = v3(0, 0, 0);
+      else tau = dt;
+      const vec3 ft = spring_force(&zeta, scale(vc, tau), kt, law->mu, fn);
       p->px[i] = zeta.x, p->py[i] = zeta.y;
       p->fx[i] += ft.x, p->fy[i] += ft.y;
       p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;

@@ -24,4 +24,12 @@ static inline double bl_linear_edge(const bl_law *law, double vn, double inside,
   return law->gamma_n * vn * u + 0.5 * law->kn * fabs(vn) * dt * u * u;
 }
 
+/* The normal force at the previous sample, rebuilt from this one: with vh the half-step overlap
+ * rate (the drift's) and vn the estimate of the rate now, the overlap then was xi - vh dt and
+ * its rate 2 vh - vn (velocity Verlet: v(t+dt/2) is the mean of v(t) and v(t) + a(t) dt). */
+static inline double bl_linear_previous(const bl_law *law, double xi, double vh, double vn,
+                                        double dt) {
+  return bl_linear_normal(law, xi - vh * dt, 2 * vh - vn);
+}
+
 #endif
