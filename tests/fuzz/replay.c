@@ -1,24 +1,48 @@
-/* replay.c: runs saved fuzzer inputs (the crashes it found, kept as regressions) through the
- * same script generator in the normal and sanitizer builds, so that each finding stays a test.
- *   fuzz_replay [--print] FILE...   (--print: show the generated Lua instead of running it) */
+/* replay.c: runs saved fuzzer inputs (the crashes they found, kept as regressions) through the
+ * same harnesses in the normal and sanitizer builds, so that each finding stays a test.
+ *   fuzz_replay [--print] FILE...     the Lua API harness (script_gen.c; --print: the Lua)
+ *   fuzz_replay --options [--print] FILE...   the option-layer harness (options_gen.c)
+ *   fuzz_replay --files FILE...       the file-reader harness (files_gen.c)
+ *   fuzz_replay --seeds CK.h5 OUT.h5  writes the file-reader harness's seeds */
+#include "files_gen.h"
+#include "options_gen.h"
 #include "script_gen.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+static uint8_t data[1 << 22];
+
+static size_t slurp(const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return (size_t)-1;
+  size_t n = fread(data, 1, sizeof data, f);
+  fclose(f);
+  return n;
+}
+
 int main(int argc, char **argv) {
   static char script[1 << 16];
-  int print = argc > 1 && !strcmp(argv[1], "--print");
-  for (int k = 1 + print; k < argc; k++) {
-    FILE *f = fopen(argv[k], "rb");
-    if (!f) return fprintf(stderr, "fuzz_replay: cannot open %s\n", argv[k]), 1;
-    static uint8_t data[1 << 16];
-    size_t n = fread(data, 1, sizeof data, f);
-    fclose(f);
-    bl_script_from_bytes(data, n, script, sizeof script);
+  int k = 1, options = 0, files = 0, print = 0, status = 0;
+  if (k < argc && !strcmp(argv[k], "--seeds"))
+    return argc == 4 && bl_files_seeds(argv[2], argv[3]) ? 0 : 1;
+  if (k < argc && !strcmp(argv[k], "--options")) options = 1, k++;
+  else if (k < argc && !strcmp(argv[k], "--files")) files = 1, k++;
+  if (k < argc && !strcmp(argv[k], "--print")) print = 1, k++;
+  for (; k < argc; k++) {
+    size_t n = slurp(argv[k]);
+    if (n == (size_t)-1) return fprintf(stderr, "fuzz_replay: cannot open %s\n", argv[k]), 1;
+    if (files) {
+      int leak = bl_files_run(data, n);
+      status |= leak;
+      printf("%s %s\n", leak ? "LEAK" : "ok", argv[k]);
+      continue;
+    }
+    if (options) bl_options_from_bytes(data, n, script, sizeof script);
+    else bl_script_from_bytes(data, n, script, sizeof script);
     if (print) printf("-- %s\n%s", argv[k], script);
-    else bl_script_run(script), printf("ok %s\n", argv[k]);
+    else (options ? bl_options_run : bl_script_run)(script), printf("ok %s\n", argv[k]);
   }
-  return 0;
+  return status;
 }

@@ -1,26 +1,39 @@
 #!/bin/sh
-# run.sh: fuzzes the Lua API with libFuzzer for a fixed budget: random sequences of API calls
-# with random arguments (script_gen.c), under AddressSanitizer and UBSan, in build-fuzz (clang).
+# run.sh: fuzzes bilayer with libFuzzer under AddressSanitizer and UBSan, in build-fuzz (clang),
+# for a fixed budget of seconds or of executions. Three targets:
+#   lua_api  random sequences of API calls with random arguments (script_gen.c)
+#   options  a small scene and API calls with hostile option tables (options_gen.c), in-process
+#            and fast (a million executions in well under an hour)
+#   files    real checkpoint and output files, mutated, through the resume, restore, export and
+#            plot readers (files_gen.c)
 # The whole budget is spent (fork mode, crashes collected, not fatal); every crash, sanitizer
-# report or timeout is written to tests/fuzz/findings/; copy it to
-# tests/fuzz/regressions/ with the fix, and ctest's fuzz.replay runs it from then on.
-#   tests/fuzz/run.sh [SECONDS=300] [JOBS=1]
+# report, timeout or oversized allocation is written to tests/fuzz/findings/; copy it with the fix
+# to the target's regressions folder (tests/fuzz/regressions/, tests/fuzz/options/regressions/,
+# tests/fuzz/files/regressions/) and ctest's fuzz.replay* tests run it from then on.
+#   tests/fuzz/run.sh [TARGET=lua_api] [SECONDS=300] [JOBS=1] [RUNS=-1] [CORPUS=a temporary one]
 set -e
-budget=${1:-300} jobs=${2:-1}
+target=${1:-lua_api} budget=${2:-300} jobs=${3:-1} runs=${4:--1}
 root=$(cd "$(dirname "$0")/../.." && pwd)
+case $target in
+  lua_api) seeds="$root/tests/fuzz/seeds $root/tests/fuzz/regressions"; len=512 ;;
+  options) seeds="$root/tests/fuzz/options/seeds $root/tests/fuzz/options/regressions"; len=256 ;;
+  files) seeds="$root/tests/fuzz/files/seeds $root/tests/fuzz/files/regressions"; len=262144 ;;
+  *) echo "run.sh: unknown target '$target' (lua_api, options, files)" >&2; exit 2 ;;
+esac
 CC=clang cmake -S "$root" -B "$root/build-fuzz" -DBILAYER_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
-cmake --build "$root/build-fuzz" -j2 --target fuzz_lua_api > /dev/null
-work=$(mktemp -d)
+cmake --build "$root/build-fuzz" -j2 --target "fuzz_$target" > /dev/null
+# the harnesses write their files (checkpoints, outputs, the input) to the current folder: tmpfs
+work=${5:-$(mktemp -d -p /dev/shm 2>/dev/null || mktemp -d)}
 mkdir -p "$work/corpus" "$root/tests/fuzz/findings"
-cp "$root"/tests/fuzz/seeds/* "$work/corpus/"
-cp "$root"/tests/fuzz/regressions/* "$work/corpus/" 2>/dev/null || true
+for d in $seeds; do cp "$d"/* "$work/corpus/" 2>/dev/null || true; done
 cd "$work"
-echo "fuzzing the Lua API for $budget s ($jobs job(s)), work in $work"
+echo "fuzzing $target for $budget s or $runs runs ($jobs job(s)), work in $work"
 status=0
 ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  "$root/build-fuzz/tests/fuzz_lua_api" -max_total_time="$budget" -timeout=60 -rss_limit_mb=4096 \
-  -max_len=512 -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -print_final_stats=1 \
-  -artifact_prefix="$root/tests/fuzz/findings/" corpus > fuzz.log 2>&1 || status=$?
-grep -E "^(#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY)" fuzz.log | tail -8
+  "$root/build-fuzz/tests/fuzz_$target" -max_total_time="$budget" -runs="$runs" -timeout=60 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len="$len" -close_fd_mask=1 -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 \
+  -ignore_ooms=1 -print_final_stats=1 \
+  -artifact_prefix="$root/tests/fuzz/findings/$target-" corpus > fuzz.log 2>&1 || status=$?
+grep -E "^(#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY)|INFO: exiting|fuzz: elapsed" fuzz.log | tail -8
 echo "corpus: $(ls corpus | wc -l) inputs; findings: $(ls "$root/tests/fuzz/findings" | wc -l) (in tests/fuzz/findings)"
 exit $status

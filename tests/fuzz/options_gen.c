@@ -1,0 +1,304 @@
+/* options_gen.c: the option-layer fuzzer's input language. Each input builds a small scene (a
+ * few particles) and calls the Lua API with option tables whose keys and values the bytes pick:
+ * a known key with a sensible value, a known key with a hostile value (wrong type, NaN, inf,
+ * huge, negative, a string where a number goes, nested tables, tables whose __index raises or
+ * answers differently each time, functions that raise, handles of the wrong kind) or an
+ * unknown key. Runs are a few steps; the state is reused between inputs, so that a million
+ * inputs take minutes, not hours. A Lua error is the expected outcome; a crash, a sanitizer
+ * report or a hang is a bug. */
+#include "options_gen.h"
+
+#include "bilayer.h"
+
+#include <lauxlib.h>
+#include <lua.h>
+#include <lualib.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/time.h>
+
+int luaopen_bilayer(lua_State *L);
+
+typedef struct {
+  const uint8_t *d;
+  size_t n, at;
+} bytes;
+
+static unsigned next(bytes *b) { return b->at < b->n ? b->d[b->at++] : 0; }
+
+#define COUNT(table) (sizeof table / sizeof *table)
+#define PICK(table) table[next(b) % COUNT(table)]
+
+/* Values that no option should take without a clear error. */
+static const char *const hostile[] = {
+    "0", "-1", "0/0", "-(0/0)", "math.huge", "-math.huge", "1e308", "-1e308", "1e-308", "5e-324",
+    "math.maxinteger", "math.mininteger", "2^63", "-2^63", "2^53 + 1", "-0.0", "0.5", "1e9",
+    "'1e-3'", "'2'", "'abc'", "''", "'0x10'", "' 3 '", "string.rep('a', 300)", "true", "false",
+    "{}", "{1, 2, 3}", "{{}}", "{0/0, 0, 0}", "{x = 1, y = 2, z = 3}", "{1, 2}", "{math.huge, 1, 1}",
+    "{'a', 'b', 'c'}", "function() end", "function() return 0/0 end", "function() error('fn') end",
+    "print", "sim", "sp[1]", "sp[2]", "plate", "obs[1]", "io.stdout", "coroutine.create(print)",
+    "raising", "flipping", "proxy", "nil"};
+
+typedef struct {
+  const char *key;
+  const char *good[4]; /* sensible values; NULL ends a shorter list */
+} key_values;
+
+#define KEYS(name, ...) static const key_values name[] = {__VA_ARGS__}
+KEYS(k_new, {"dt", {"1e-5", "2e-5"}}, {"box", {"{0.01, 0.01}", "{0.006, 0.008}"}},
+     {"gravity", {"9.81", "0"}}, {"seed", {"1", "7"}}, {"skin", {"2e-4", "0"}},
+     {"threads", {"1", "2"}});
+KEYS(k_species, {"name", {"'a'", "'b'", "'c'"}}, {"mass", {"1e-4", "2e-5"}},
+     {"radius", {"1e-3", "5e-4"}});
+KEYS(k_contact, {"e", {"0.7", "0.5", "1"}}, {"tn", {"1e-3", "1e-4"}}, {"mu", {"0.5", "0"}},
+     {"kt_kn", {"2/7", "0"}}, {"kn", {"1e3", "10"}}, {"gamma", {"0.1", "0"}},
+     {"kt", {"100", "0"}}, {"clamp", {"true", "false"}});
+KEYS(k_lattice, {"nx", {"2", "3", "1"}}, {"ny", {"2", "1", "3"}}, {"packing", {"0.9", "0.5"}});
+KEYS(k_scatter, {"count", {"2", "3", "0"}}, {"coverage", {"0.01", "0.05"}});
+KEYS(k_run, {"steps", {"1", "2", "5", "0"}}, {"time", {"1e-5", "3e-5", "0"}},
+     {"every", {"1", "2"}}, {"interval", {"1e-5", "2e-5"}},
+     {"callback",
+      {"function(s) end", "function(s) return false end", "function(s) s:particle(1).vz = 1 end",
+       "function(s) s:close() end"}},
+     {"progress", {"false", "true"}},
+     {"checkpoint", {"{file = 'fz_o.ck.h5', interval = 1e-5}", "{file = 'fz_o.ck.h5'}", "{}"}});
+KEYS(k_observe, {"interval", {"1e-5", "0"}}, {"every", {"1", "2"}}, {"start", {"0", "1e-5"}},
+     {"species", {"sp[1]", "sp[2]", "'a'"}}, {"partner", {"sp[2]", "sp[1]", "'plate'"}},
+     {"bins", {"4", "1", "10"}}, {"range", {"5", "1e-3"}}, {"rmax", {"3e-3", "1e-3"}},
+     {"frame", {"0", "1e-5"}}, {"particles", {"{1, 2}", "{1}", "{}"}},
+     {"max_events", {"10", "1"}});
+KEYS(k_output, {"file", {"'fz_o.h5'", "'fz_o2.h5'"}}, {"interval", {"1e-5", "1"}},
+     {"flush", {"1e-9", "10"}}, {"overwrite", {"true", "true", "false"}});
+KEYS(k_plate, {"gamma", {"2", "0"}}, {"frequency", {"50", "10"}}, {"amplitude", {"1e-4", "0"}},
+     {"motion", {"function(t) return 0, 0 end", "function(t) return t, 1 end"}},
+     {"ramp", {"1e-4", "0"}});
+KEYS(k_ramp, {"gamma", {"3", "0"}}, {"frequency", {"60", "20"}}, {"amplitude", {"2e-4"}},
+     {"time", {"1e-4", "0"}});
+KEYS(k_guards, {"overlap", {"0.1", "0.5"}}, {"speed", {"10", "100"}}, {"height", {"1", "0.1"}},
+     {"action", {"'stop'", "'warn'"}}, {"checkpoint", {"'fz_g.ck.h5'"}});
+KEYS(k_baseline, {"nx", {"2", "3"}}, {"ny", {"2", "3"}}, {"c", {"0.05", "0.2"}},
+     {"gamma", {"2"}}, {"frequency", {"50"}}, {"mu", {"0.5"}}, {"e", {"0.7"}},
+     {"e_hh", {"0.5"}}, {"mass_ratio", {"0.25"}}, {"dt", {"1e-5"}}, {"tn", {"1e-3"}},
+     {"seed", {"3"}}, {"clamp", {"true"}}, {"threads", {"1", "2"}}, {"skin", {"1e-4"}});
+
+typedef struct {
+  const key_values *keys;
+  size_t n;
+} key_set;
+
+#define SET(k) {k, COUNT(k)}
+static const key_set sets[] = {SET(k_new),     SET(k_species), SET(k_contact),
+                               SET(k_lattice), SET(k_scatter), SET(k_run),
+                               SET(k_observe), SET(k_output),  SET(k_plate),
+                               SET(k_ramp),    SET(k_guards),  SET(k_baseline)};
+enum { O_NEW, O_SPECIES, O_CONTACT, O_LATTICE, O_SCATTER, O_RUN, O_OBSERVE, O_OUTPUT, O_PLATE,
+       O_RAMP, O_GUARDS, O_BASELINE };
+
+static const char *const unknown_keys[] = {"nope", "[1]", "[true]", "DT", "['']", "[2.5]"};
+static const char *const species_args[] = {"sp[1]", "sp[2]", "'a'", "'plate'", "'nope'", "7",
+                                           "nil", "sp[3]", "other_sp", "plate", "{}"};
+static const char *const observers[] = {"'energy'", "'velocity'", "'collisions'",
+                                        "'first_collision'", "'trajectory'", "'correlation'",
+                                        "'mixing'", "'height'", "'nope'", "function(s) end",
+                                        "function() error('boom') end", "7", "nil"};
+static const char *const indices[] = {"1", "2", "3", "0", "-1", "sim.n", "sim.n + 1", "0/0",
+                                      "math.maxinteger", "1.5", "'1'", "nil"};
+static const char *const fields[] = {"position", "velocity", "spin", "glued", "x", "vz",
+                                     "species", "index", "nope"};
+
+static void put(char *out, size_t cap, size_t *len, const char *s) {
+  size_t k = strlen(s);
+  if (*len + k + 1 >= cap) return;
+  memcpy(out + *len, s, k + 1);
+  *len += k;
+}
+
+/* A value for key kv: mostly a sensible one, else a hostile one. */
+static const char *value(bytes *b, const key_values *kv) {
+  unsigned r = next(b);
+  if (r % 8 < 5) {
+    int n = 0;
+    while (n < 4 && kv->good[n]) n++;
+    return kv->good[(r / 8) % n];
+  }
+  return PICK(hostile);
+}
+
+/* An option table of set s: up to 5 entries; once in a while a proxy that answers every key
+ * through __index (lua_next sees no keys, so it passes the unknown-key check). */
+static void options(bytes *b, int s, char *out, size_t cap, size_t *len) {
+  const key_set *ks = &sets[s];
+  unsigned shape = next(b);
+  int proxy = shape % 16 == 0;
+  put(out, cap, len, proxy ? "setmetatable({}, {__index = {" : "{");
+  int n = 1 + (int)(shape / 16) % 5;
+  for (int k = 0; k < n; k++) {
+    unsigned r = next(b);
+    if (r % 16 == 0) {
+      put(out, cap, len, PICK(unknown_keys));
+      put(out, cap, len, " = 1, ");
+      continue;
+    }
+    const key_values *kv = &ks->keys[(r / 16) % ks->n];
+    put(out, cap, len, kv->key), put(out, cap, len, " = ");
+    put(out, cap, len, value(b, kv)), put(out, cap, len, ", ");
+  }
+  put(out, cap, len, proxy ? "}})" : "}");
+}
+
+/* One call: %O<c> an option table of set c ('a' + the enum), %p a species argument, %o an
+ * observer type, %i an index, %h a hostile value, %f a particle field. */
+static const char *const calls[] = {
+    "sim = bilayer.new(%Oa); sp = {}",
+    "sp[#sp + 1] = sim:species(%Ob)",
+    "sim:contact(%p, %p, %Oc)",
+    "sim:lattice(%p, %Od)",
+    "sim:scatter(%p, %Oe)",
+    "sim:run(%Of)",
+    "sim:run(%Of)",
+    "sim:run{steps = 2}",
+    "obs[#obs + 1] = sim:observe(%o, %Og)",
+    "obs[#obs + 1] = sim:observe(%o)",
+    "sim:output(%Oh)",
+    "plate = sim:plate(%Oi)",
+    "plate:ramp(%Oj)",
+    "sim:guards(%Ok)",
+    "sim:guards()",
+    "sim, sp[1], sp[2], plate = bilayer.baseline(%Ol)",
+    "sim:add(%p, %h, %h)",
+    "sim:add(%p, {0.002, 0.003, 0.002}, {%h, 0, 0})",
+    "sim:particle(%i).%f = %h",
+    "local _ = sim:particle(%i).%f",
+    "sim:glue(%i)",
+    "sim:unglue(%i)",
+    "(%p):glue()",
+    "(%p):unglue()",
+    "local _ = (%p):count()",
+    "sim:state(%p)",
+    "sim:energy(%p)",
+    "sim:law(%p, %p)",
+    "sim:get_species(%h)",
+    "sim:stats()",
+    "plate.%f = %h",
+    "plate.gamma = %h",
+    "plate.frequency = %h",
+    "plate.ramp_time = %h",
+    "plate.motion = %h",
+    "local _ = plate.gamma_now + plate.phase",
+    "local o = obs[%i] or obs[1]; if o then o:result() end",
+    "sim:checkpoint('fz_o.ck.h5')",
+    "sim:checkpoint(%h)",
+    "sim:restore('fz_o.ck.h5')",
+    "sim:restore(%h)",
+    "sim = bilayer.restore('fz_o.ck.h5'); sp = {sim:get_species('a'), sim:get_species('b')}",
+    "bilayer.mean_height(sim, %p)",
+    "bilayer.param('fz' .. %i, %h)",
+    "bilayer.numbers(%h)",
+    "other = bilayer.new{dt = 1e-5, box = {0.01, 0.01}}; other_sp = other:species{name = 'a', mass = 1, radius = 1e-3}",
+    "sim:close()",
+    "tostring(sim); tostring(%p); tostring(plate); local _ = sim.time + sim.step + sim.n",
+    "sim[%h] = %h",
+    "local _ = sim[%h]",
+    "sim.methods = nil; local _ = sim.box",
+};
+
+/* The scene every input starts from: two species, their contact laws, a few particles. */
+static const char scene[] =
+    "sp, obs = {}, {}\n"
+    "sim = bilayer.new{dt = 1e-5, box = {0.01, 0.01}, seed = 5}\n"
+    "sp[1] = sim:species{name = 'a', mass = 1e-4, radius = 1e-3}\n"
+    "sp[2] = sim:species{name = 'b', mass = 2e-5, radius = 1e-3}\n"
+    "for _, p in ipairs{{sp[1], sp[1]}, {sp[1], sp[2]}, {sp[2], sp[2]}, {sp[1], 'plate'}, "
+    "{sp[2], 'plate'}} do sim:contact(p[1], p[2], {e = 0.7, tn = 1e-3, mu = 0.5}) end\n"
+    "plate = sim:plate{gamma = 2, frequency = 50}\n"
+    "sim:lattice(sp[1], {nx = 2, ny = 2, packing = 0.9})\n"
+    "sim:add(sp[2], {0.005, 0.005, 0.004}, {0.1, 0, 0})\n"
+    "raising = setmetatable({}, {__index = function() error('index raises') end})\n"
+    "local flip = 0\n"
+    "flipping = setmetatable({}, {__index = function() flip = flip + 1; "
+    "if flip % 2 == 0 then return 1 end end})\n"
+    "proxy = setmetatable({}, {__index = function() return 1e-5 end})\n";
+
+size_t bl_options_from_bytes(const uint8_t *data, size_t size, char *out, size_t cap) {
+  bytes bb = {data, size, 0}, *b = &bb;
+  size_t len = 0;
+  put(out, cap, &len, scene);
+  for (int k = 0; k < 24 && b->at < b->n && len + 1024 < cap; k++) {
+    const char *t = PICK(calls);
+    put(out, cap, &len, "pcall(function() ");
+    for (; *t && len + 512 < cap; t++) {
+      if (*t != '%') {
+        out[len++] = *t, out[len] = 0;
+        continue;
+      }
+      switch (*++t) {
+        case 'O': options(b, *++t - 'a', out, cap, &len); break;
+        case 'p': put(out, cap, &len, PICK(species_args)); break;
+        case 'o': put(out, cap, &len, PICK(observers)); break;
+        case 'i': put(out, cap, &len, PICK(indices)); break;
+        case 'h': put(out, cap, &len, PICK(hostile)); break;
+        case 'f': put(out, cap, &len, PICK(fields)); break;
+        default: break;
+      }
+    }
+    put(out, cap, &len, " end)\n");
+  }
+  return len;
+}
+
+/* A run that asks for millions of steps is stopped as Ctrl-C would stop it, after 20 ms of
+ * CPU (SIGVTALRM: libFuzzer keeps SIGALRM for its timeouts). */
+static void on_timer(int sig) {
+  (void)sig;
+  bl_interrupt();
+}
+
+static void set_timer(double every) {
+  struct itimerval t = {{0, (suseconds_t)(1e6 * every)}, {0, (suseconds_t)(1e6 * every)}};
+  setitimer(ITIMER_VIRTUAL, &t, NULL);
+}
+
+static void budget(lua_State *L, lua_Debug *ar) {
+  (void)ar;
+  luaL_error(L, "instruction budget spent");
+}
+
+static lua_State *state(void) {
+  lua_State *L = luaL_newstate();
+  if (!L) return NULL;
+  luaL_openlibs(L);
+  luaL_requiref(L, "bilayer", luaopen_bilayer, 1);
+  lua_pop(L, 1);
+  struct sigaction sa = {0};
+  sa.sa_handler = on_timer;
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGVTALRM, &sa, NULL);
+  return L;
+}
+
+/* One Lua state serves many inputs: each script runs with its own globals (an _ENV table
+ * that reads through to the real ones), and a full collection afterwards closes what it made.
+ * The state is made again every 1000 inputs, so that nothing a script left behind builds up. */
+int bl_options_run(const char *script) {
+  static lua_State *L;
+  static int uses;
+  if (L && ++uses % 1000 == 0) lua_close(L), L = NULL;
+  if (!L && !(L = state())) return 0;
+  lua_sethook(L, budget, LUA_MASKCOUNT, 1000000);
+  set_timer(0.02);
+  if (luaL_loadbufferx(L, script, strlen(script), "=options", "t") == LUA_OK) {
+    lua_newtable(L); /* the script's globals */
+    lua_createtable(L, 0, 1);
+    lua_pushglobaltable(L);
+    lua_setfield(L, -2, "__index");
+    lua_setmetatable(L, -2);
+    lua_setupvalue(L, -2, 1);
+    lua_pcall(L, 0, 0, 0);
+  }
+  lua_settop(L, 0);
+  lua_gc(L, LUA_GCCOLLECT);
+  set_timer(0);
+  bl_interrupt_clear();
+  return 0;
+}
