@@ -15,6 +15,7 @@
 
 int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errlen);
 double bl_output_next_frame(const bl_output *o);
+hssize_t bl_h5_count(hid_t d);
 void bl_output_set_next_frame(bl_output *o, double t);
 
 static int put(hid_t g, const char *name, hid_t type, const void *data, hsize_t n) {
@@ -32,11 +33,10 @@ static int put(hid_t g, const char *name, hid_t type, const void *data, hsize_t 
 static int get(hid_t g, const char *name, hid_t type, void *data, hsize_t n) {
   hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
   if (d < 0) return 0;
-  hid_t space = H5Dget_space(d);
-  hssize_t len = H5Sget_simple_extent_npoints(space);
-  int ok = (hsize_t)len == (n ? n : 1);
+  hssize_t len = bl_h5_count(d);
+  int ok = len >= 0 && (hsize_t)len == (n ? n : 1);
   if (ok && n) ok = H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
-  H5Sclose(space), H5Dclose(d);
+  H5Dclose(d);
   return ok;
 }
 
@@ -163,6 +163,15 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
   return BL_OK;
 }
 
+/* GSL's mt19937 state is {unsigned long mt[624]; int mti;} (gsl/rng/mt.c), and mt_get reads
+ * mt[mti] for any mti below 624: a damaged index would read outside the state. */
+static int rng_ok(const gsl_rng *r) {
+  int mti;
+  if (gsl_rng_size(r) < 624 * sizeof(unsigned long) + sizeof mti) return 0;
+  memcpy(&mti, (const char *)gsl_rng_state(r) + 624 * sizeof(unsigned long), sizeof mti);
+  return mti >= 0 && mti <= 624;
+}
+
 static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   hid_t g = H5Gopen2(f, "simulation", H5P_DEFAULT);
   int format = 0, custom = 0, ns = 0;
@@ -175,6 +184,10 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
       !get(g, "nspecies", H5T_NATIVE_INT, &ns, 1) || ns < 0 || ns > 1000) {
     if (g >= 0) H5Gclose(g);
     return snprintf(err, errlen, "not a bilayer checkpoint (format %d)", CHECKPOINT_FORMAT), BL_EIO;
+  }
+  if (!(cfg[6] >= 1 && cfg[6] <= 1024 && cfg[7] >= 1 && cfg[7] < 1.8e19)) { /* casts */
+    H5Gclose(g);
+    return snprintf(err, errlen, "the checkpoint's setup is damaged (threads, seed)"), BL_EIO;
   }
   bl_config c = {cfg[0], cfg[1], cfg[2], cfg[3], (unsigned long)cfg[7], cfg[4]};
   bl_status st = bl_sim_new(&c, out, err, errlen);
@@ -193,11 +206,12 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   ok = ok && laws && get(g, "laws", H5T_NATIVE_DOUBLE, laws, 6 * nl);
   for (size_t k = 0; ok && k < nl; k++) {
     const double *r = laws + 6 * k;
-    sim->laws[k] = (bl_law){r[0], r[1], r[2], r[3], (int)r[4], (int)r[5]};
+    ok = (r[4] == 0 || r[4] == 1) && (r[5] == 0 || r[5] == 1); /* flags, cast to int */
+    if (ok) sim->laws[k] = (bl_law){r[0], r[1], r[2], r[3], (int)r[4], (int)r[5]};
   }
   free(laws);
   size_t rs = ok ? gsl_rng_size(sim->rng) : 0;
-  ok = ok && get(g, "rng", H5T_NATIVE_UCHAR, gsl_rng_state(sim->rng), rs);
+  ok = ok && get(g, "rng", H5T_NATIVE_UCHAR, gsl_rng_state(sim->rng), rs) && rng_ok(sim->rng);
   H5Gclose(g);
   if (!ok) {
     if (st == BL_OK) bl_sim_free(sim), *out = NULL;
@@ -216,9 +230,7 @@ static int read_particles(hid_t f, bl_sim *sim) {
   hid_t g = H5Gopen2(f, "particles", H5P_DEFAULT);
   if (g < 0) return 0;
   hid_t d = H5Dopen2(g, "x", H5P_DEFAULT);
-  hid_t space = d >= 0 ? H5Dget_space(d) : -1;
-  hssize_t n = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
-  if (space >= 0) H5Sclose(space);
+  hssize_t n = d >= 0 ? bl_h5_count(d) : -1; /* the count the file holds, not one it claims */
   if (d >= 0) H5Dclose(d);
   bl_particles *p = &sim->p;
   int ok = n >= 0 && bl_particles_reserve(p, (size_t)n + 1) == BL_OK;
@@ -249,6 +261,11 @@ static int read_list(hid_t f, bl_sim *sim) {
   size_t n = sim->p.n;
   int ok = g >= 0 && get(g, "counts", H5T_NATIVE_ULLONG, count, 2) &&
            get(g, "plate_z0", H5T_NATIVE_DOUBLE, &nl->plate_z0, 1);
+  hid_t d = ok ? H5Dopen2(g, "nbr", H5P_DEFAULT) : -1;
+  hssize_t held = d >= 0 ? bl_h5_count(d) : -1;
+  if (d >= 0) H5Dclose(d);
+  ok = ok && held >= 0 && (unsigned long long)held == (count[0] ? count[0] : 1) &&
+       count[1] <= n; /* the counts the file holds, before allocating */
   size_t np = ok ? (size_t)count[0] : 0, cap = np + 1;
   ok = ok && (nl->first = malloc((n + 1) * sizeof *nl->first)) &&
        (nl->nbr = malloc(cap * sizeof *nl->nbr)) && (nl->ox = malloc(cap * sizeof *nl->ox)) &&
@@ -261,6 +278,8 @@ static int read_list(hid_t f, bl_sim *sim) {
        get(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, np) && get(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, np) &&
        get(g, "touch", H5T_NATIVE_UCHAR, nl->touch, np);
   for (size_t k = 0; ok && k < np; k++) ok = nl->nbr[k] < n;
+  ok = ok && nl->first[0] == 0 && nl->first[n] == np; /* each particle's slice of nbr */
+  for (size_t i = 0; ok && i < n; i++) ok = nl->first[i] <= nl->first[i + 1];
   if (ok) {
     nl->npairs = np, nl->cap = nl->shift_cap = cap, nl->first_cap = n + 1;
     nl->built_n = (size_t)count[1], nl->valid = 1;
@@ -373,9 +392,13 @@ char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *
   hid_t r = H5Gopen2(f, "resume", H5P_DEFAULT);
   if (r >= 0 && H5Aexists(r, key) > 0) {
     hid_t a = H5Aopen(r, key, H5P_DEFAULT);
-    hid_t type = H5Aget_type(a);
+    hid_t type = H5Aget_type(a), space = H5Aget_space(a);
     size_t n = H5Tget_size(type);
-    out = calloc(n + 1, 1);
+    /* one fixed-length string of a sane size, or nothing: H5Aread writes every element */
+    int one = H5Sget_simple_extent_npoints(space) == 1 && H5Tget_class(type) == H5T_STRING &&
+              H5Tis_variable_str(type) == 0 && n > 0 && n < (1 << 26);
+    H5Sclose(space);
+    out = one ? calloc(n + 1, 1) : NULL;
     hid_t mem = H5Tcopy(H5T_C_S1);
     H5Tset_size(mem, n);
     if (out && H5Aread(a, mem, out) < 0) free(out), out = NULL;

@@ -430,16 +430,26 @@ bl_status bl_output_close(bl_output *o) {
   return st;
 }
 
+hssize_t bl_h5_count(hid_t d); /* state_io.c: the count the file holds, -1 if it holds less */
+
 /* Reads a whole dataset of doubles; returns its element count (0 on failure). */
 static size_t read_all(hid_t file, const char *path, double **out) {
   hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
   if (d < 0) return 0;
-  hid_t sp = H5Dget_space(d);
-  hssize_t n = H5Sget_simple_extent_npoints(sp);
+  hssize_t n = bl_h5_count(d);
   *out = n > 0 ? malloc((size_t)n * sizeof **out) : NULL;
-  if (*out) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *out);
-  H5Sclose(sp), H5Dclose(d);
+  if (*out && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *out) < 0)
+    free(*out), *out = NULL;
+  H5Dclose(d);
   return *out ? (size_t)n : 0;
+}
+
+/* Whether attribute a holds one element (H5Aread writes them all). */
+static int attr_one(hid_t a) {
+  hid_t sp = H5Aget_space(a);
+  int one = sp >= 0 && H5Sget_simple_extent_npoints(sp) == 1;
+  if (sp >= 0) H5Sclose(sp);
+  return one;
 }
 
 typedef struct {
@@ -483,14 +493,15 @@ bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, char
     snprintf(path, sizeof path, "/particles/%.63s/position/value", sp[nsp].name);
     size_t np = read_all(f, path, &sp[nsp].pos);
     snprintf(path, sizeof path, "/particles/%.63s/velocity/value", sp[nsp].name);
-    read_all(f, path, &sp[nsp].vel);
+    size_t nv = read_all(f, path, &sp[nsp].vel);
     snprintf(path, sizeof path, "/particles/%.63s/position/step", sp[nsp].name);
-    sp[nsp].frames = read_all(f, path, &sp[nsp].time);
+    sp[nsp].frames = nv == np ? read_all(f, path, &sp[nsp].time) : 0; /* a damaged file */
     sp[nsp].n = sp[nsp].frames ? np / 3 / sp[nsp].frames : 0;
     hid_t g = H5Gopen2(f, sp[nsp].name[0] ? "particles" : "/", H5P_DEFAULT);
     hid_t sg = H5Gopen2(g, sp[nsp].name, H5P_DEFAULT);
     hid_t a = H5Aopen(sg, "radius", H5P_DEFAULT);
-    if (a >= 0) H5Aread(a, H5T_NATIVE_DOUBLE, &sp[nsp].radius), H5Aclose(a);
+    if (a >= 0 && attr_one(a)) H5Aread(a, H5T_NATIVE_DOUBLE, &sp[nsp].radius);
+    if (a >= 0) H5Aclose(a);
     H5Gclose(sg), H5Gclose(g);
     if (sp[nsp].frames < frames) frames = sp[nsp].frames;
   }
@@ -572,7 +583,7 @@ static void attr_done(hid_t f, hid_t o, hid_t a) {
 /* A numeric attribute of an object; 0 if absent. */
 int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value) {
   hid_t f, o, a = attr_open(file, obj, name, &f, &o);
-  int ok = a >= 0 && H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
+  int ok = a >= 0 && attr_one(a) && H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
   attr_done(f, o, a);
   return ok;
 }
@@ -582,10 +593,11 @@ int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, 
                            size_t len) {
   hid_t f, o, a = attr_open(file, obj, name, &f, &o);
   int ok = 0;
-  if (a >= 0) {
+  if (a >= 0 && attr_one(a)) {
     hid_t t = H5Aget_type(a);
     size_t n = H5Tget_size(t);
-    char *buf = malloc(n + 1);
+    int text = H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 && n < (1 << 26);
+    char *buf = text ? malloc(n + 1) : NULL; /* a fixed-length string of a sane size */
     if (buf && H5Aread(a, t, buf) >= 0) {
       buf[n] = 0;
       snprintf(out, len, "%s", buf);

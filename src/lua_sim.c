@@ -145,7 +145,7 @@ static int sim_lattice(lua_State *L) {
   static const char *const keys[] = {"nx", "ny", "packing", NULL};
   opt_only(L, 3, "sim:lattice", keys);
   lua_Integer nx = opt_integer(L, 3, "nx", 0), ny = opt_integer(L, 3, "ny", 0);
-  if (nx < 1 || ny < 1 || nx * ny > 100000000)
+  if (nx < 1 || ny < 1 || nx > 100000000 / ny) /* no nx * ny: it may overflow */
     return luaL_error(L, "sim:lattice: nx and ny must be positive, nx*ny <= 1e8");
   double eta = opt_number(L, 3, "packing", 0.9);
   size_t before = bl_particle_count(sim);

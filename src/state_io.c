@@ -15,12 +15,24 @@ struct bl_state_io {
 
 int bl_io_loading(const bl_state_io *io) { return io->loading; }
 
+/* The element count of dataset d if the file holds all of its elements, else -1. A damaged or
+ * hostile file may declare more elements than it stores (or than its compact storage holds):
+ * nothing is allocated for, or read from, such a dataset. Shared by checkpoint.c and h5md.c. */
+hssize_t bl_h5_count(hid_t d) {
+  hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
+  hssize_t n = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+  size_t size = t >= 0 ? H5Tget_size(t) : 0;
+  if (sp >= 0) H5Sclose(sp);
+  if (t >= 0) H5Tclose(t);
+  if (n < 0 || !size || (hsize_t)n > ((hsize_t)1 << 50) / size) return -1;
+  return H5Dget_storage_size(d) >= (hsize_t)n * size ? n : -1;
+}
+
 static hssize_t length(hid_t g, const char *name) {
   hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
   if (d < 0) return -1;
-  hid_t sp = H5Dget_space(d);
-  hssize_t n = H5Sget_simple_extent_npoints(sp);
-  H5Sclose(sp), H5Dclose(d);
+  hssize_t n = bl_h5_count(d);
+  H5Dclose(d);
   return n;
 }
 
@@ -61,6 +73,7 @@ void bl_io_series(bl_state_io *io, const char *name, bl_series *s) {
   if (!io->ok) return;
   if (io->loading) {
     size_t cap = n ? (size_t)n : 1;
+    if (length(io->group, name) != (hssize_t)cap) { io->ok = 0; return; } /* before allocating */
     double *v = realloc(s->v, cap * sizeof *v);
     if (!v) { io->ok = 0; return; }
     s->v = v, s->cap = cap, s->n = (size_t)n;

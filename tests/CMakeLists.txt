@@ -43,6 +43,10 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work)
 add_test(NAME fuzz.replay_options COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --options ${FUZZ_OPTIONS})
 file(GLOB FUZZ_FILES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/seeds/* ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/regressions/*)
 add_test(NAME fuzz.replay_files COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --files ${FUZZ_FILES})
+# libhdf5 itself asks for a huge block on one damaged file and leaks on its error paths
+# (tests/fuzz/lsan.supp); under the sanitizers that allocation fails instead of aborting
+set_tests_properties(fuzz.replay_files PROPERTIES ENVIRONMENT
+  "ASAN_OPTIONS=allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
 if(BILAYER_FUZZ)
   foreach(target fuzz_lua_api:script_gen fuzz_options:options_gen fuzz_files:files_gen)
     string(REPLACE ":" ";" pair ${target})

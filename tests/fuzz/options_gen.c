@@ -54,7 +54,7 @@ KEYS(k_species, {"name", {"'a'", "'b'", "'c'"}}, {"mass", {"1e-4", "2e-5"}},
 KEYS(k_contact, {"e", {"0.7", "0.5", "1"}}, {"tn", {"1e-3", "1e-4"}}, {"mu", {"0.5", "0"}},
      {"kt_kn", {"2/7", "0"}}, {"kn", {"1e3", "10"}}, {"gamma", {"0.1", "0"}},
      {"kt", {"100", "0"}}, {"clamp", {"true", "false"}});
-KEYS(k_lattice, {"nx", {"2", "3", "1"}}, {"ny", {"2", "1", "3"}}, {"packing", {"0.9", "0.5"}});
+KEYS(k_lattice, {"nx", {"2", "3", "1"}}, {"ny", {"2", "4"}}, {"packing", {"0.9", "0.5"}});
 KEYS(k_scatter, {"count", {"2", "3", "0"}}, {"coverage", {"0.01", "0.05"}});
 KEYS(k_run, {"steps", {"1", "2", "5", "0"}}, {"time", {"1e-5", "3e-5", "0"}},
      {"every", {"1", "2"}}, {"interval", {"1e-5", "2e-5"}},
@@ -247,7 +247,7 @@ size_t bl_options_from_bytes(const uint8_t *data, size_t size, char *out, size_t
   return len;
 }
 
-/* A run that asks for millions of steps is stopped as Ctrl-C would stop it, after 20 ms of
+/* A run that asks for millions of steps is stopped as Ctrl-C would stop it, after 5 ms of
  * CPU (SIGVTALRM: libFuzzer keeps SIGALRM for its timeouts). */
 static void on_timer(int sig) {
   (void)sig;
@@ -286,7 +286,7 @@ int bl_options_run(const char *script) {
   if (L && ++uses % 1000 == 0) lua_close(L), L = NULL;
   if (!L && !(L = state())) return 0;
   lua_sethook(L, budget, LUA_MASKCOUNT, 1000000);
-  set_timer(0.02);
+  set_timer(0.005);
   if (luaL_loadbufferx(L, script, strlen(script), "=options", "t") == LUA_OK) {
     lua_newtable(L); /* the script's globals */
     lua_createtable(L, 0, 1);

@@ -11,7 +11,7 @@
 size_t bl_options_from_bytes(const uint8_t *data, size_t size, char *out, size_t cap);
 
 /* Runs a script in a Lua state reused between calls (its globals apart), runs of more than
- * 20 ms of CPU interrupted; returns 0 (errors inside the script are expected). */
+ * 5 ms of CPU interrupted; returns 0 (errors inside the script are expected). */
 int bl_options_run(const char *script);
 
 #endif

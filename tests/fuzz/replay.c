@@ -1,7 +1,8 @@
 /* replay.c: runs saved fuzzer inputs (the crashes they found, kept as regressions) through the
  * same harnesses in the normal and sanitizer builds, so that each finding stays a test.
  *   fuzz_replay [--print] FILE...     the Lua API harness (script_gen.c; --print: the Lua)
- *   fuzz_replay --options [--print] FILE...   the option-layer harness (options_gen.c)
+ *   fuzz_replay --options [--print] FILE...   the option-layer harness (options_gen.c); a
+ *                                    FILE.lua is run as it is (a finding, reduced by hand)
  *   fuzz_replay --files FILE...       the file-reader harness (files_gen.c)
  *   fuzz_replay --seeds CK.h5 OUT.h5  writes the file-reader harness's seeds */
 #include "files_gen.h"
@@ -39,7 +40,10 @@ int main(int argc, char **argv) {
       printf("%s %s\n", leak ? "LEAK" : "ok", argv[k]);
       continue;
     }
-    if (options) bl_options_from_bytes(data, n, script, sizeof script);
+    size_t len = strlen(argv[k]);
+    if (options && len > 4 && !strcmp(argv[k] + len - 4, ".lua"))
+      snprintf(script, sizeof script, "%.*s", (int)n, (const char *)data);
+    else if (options) bl_options_from_bytes(data, n, script, sizeof script);
     else bl_script_from_bytes(data, n, script, sizeof script);
     if (print) printf("-- %s\n%s", argv[k], script);
     else (options ? bl_options_run : bl_script_run)(script), printf("ok %s\n", argv[k]);

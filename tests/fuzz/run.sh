@@ -29,7 +29,8 @@ for d in $seeds; do cp "$d"/* "$work/corpus/" 2>/dev/null || true; done
 cd "$work"
 echo "fuzzing $target for $budget s or $runs runs ($jobs job(s)), work in $work"
 status=0
-ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp \
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   "$root/build-fuzz/tests/fuzz_$target" -max_total_time="$budget" -runs="$runs" -timeout=60 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len="$len" -close_fd_mask=1 -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 \
   -ignore_ooms=1 -print_final_stats=1 \
