@@ -132,6 +132,7 @@ static void options(bytes *b, int s, char *out, size_t cap, size_t *len) {
   unsigned shape = next(b);
   int proxy = shape % 16 == 0;
   put(out, cap, len, proxy ? "setmetatable({}, {__index = {" : "{");
+  if (s == O_BASELINE) put(out, cap, len, "nx = 3, ny = 4, "); /* not 50 x 50 unless asked */
   int n = 1 + (int)(shape / 16) % 5;
   for (int k = 0; k < n; k++) {
     unsigned r = next(b);

@@ -12,6 +12,7 @@
 # tests/fuzz/files/regressions/) and ctest's fuzz.replay* tests run it from then on.
 #   tests/fuzz/run.sh [TARGET=lua_api] [SECONDS=300] [JOBS=1] [RUNS=-1] [CORPUS=a temporary one]
 set -e
+case ${1:-} in [0-9]*) set -- lua_api "$@" ;; esac # the old form: run.sh SECONDS [JOBS]
 target=${1:-lua_api} budget=${2:-300} jobs=${3:-1} runs=${4:--1}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 case $target in
@@ -30,7 +31,7 @@ cd "$work"
 echo "fuzzing $target for $budget s or $runs runs ($jobs job(s)), work in $work"
 status=0
 LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp \
-  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  OMP_WAIT_POLICY=passive ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   "$root/build-fuzz/tests/fuzz_$target" -max_total_time="$budget" -runs="$runs" -timeout=60 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len="$len" -close_fd_mask=1 -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 \
   -ignore_ooms=1 -print_final_stats=1 \
