@@ -77,6 +77,21 @@ static int callback(lua_State *L, int fn) {
   return !stop;
 }
 
+/* Counts s as running until sim:run returns or raises (a to-be-closed value). */
+static int running_end(lua_State *L) {
+  (*(lsim **)lua_touserdata(L, 1))->running--;
+  return 0;
+}
+
+static void running_begin(lua_State *L, lsim *s) {
+  *(lsim **)lua_newuserdatauv(L, sizeof s, 0) = s; /* s lives: the sim is argument 1 */
+  if (luaL_newmetatable(L, "bilayer.running"))
+    lua_pushcfunction(L, running_end), lua_setfield(L, -2, "__close");
+  lua_setmetatable(L, -2);
+  s->running++;
+  lua_toclose(L, -1);
+}
+
 int lsim_run(lua_State *L) {
   lsim *s = lsim_check(L, 1);
   bl_sim *sim = s->sim;
@@ -145,6 +160,7 @@ int lsim_run(lua_State *L) {
                  bl_sim_step(sim) - done, total};
   s->L = L;
   s->motion_err[0] = 0;
+  running_begin(L, s);
   bl_interrupt_clear();
   while (done < total) {
     uint64_t chunk = total - done;

@@ -96,6 +96,14 @@ int sim_gc(lua_State *L) {
   return 0;
 }
 
+/* sim:close() (and <close>): refused from a callback of a running sim:run, whose step would
+ * go on with the freed simulation. */
+static int sim_close(lua_State *L) {
+  lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
+  if (s->running) return luaL_error(L, "sim:close: the simulation is running (close it after sim:run)");
+  return sim_gc(L);
+}
+
 static int sim_species(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
@@ -354,12 +362,12 @@ static const luaL_Reg methods[] = {
     {"scatter", sim_scatter}, {"add", sim_add},           {"particle", sim_particle},
     {"glue", sim_glue},       {"unglue", sim_unglue},     {"run", lsim_run},
     {"energy", sim_energy},   {"state", sim_state},       {"observe", lsim_observe},
-    {"output", lsim_output},  {"close", sim_gc},         {"law", sim_law},
+    {"output", lsim_output},  {"close", sim_close},        {"law", sim_law},
     {"checkpoint", sim_checkpoint}, {"restore", sim_restore}, {"guards", sim_guards},
     {"stats", sim_stats},     {"get_species", sim_species_get}, {"plate", lplate_configure},
     {NULL, NULL}};
 
-static const luaL_Reg meta[] = {{"__index", sim_index}, {"__gc", sim_gc}, {"__close", sim_gc},
+static const luaL_Reg meta[] = {{"__index", sim_index}, {"__gc", sim_gc}, {"__close", sim_close},
                                 {"__tostring", sim_tostring}, {NULL, NULL}};
 
 /* bilayer.clock(): wall-clock seconds (monotonic), for timing runs; os.clock() counts the CPU

@@ -21,6 +21,7 @@ typedef struct {
   char motion_err[256];
   double ramp_time;   /* seconds over which plate changes act; < 0: one plate period */
   unsigned long warnings_seen; /* guard warnings already reported */
+  int running;        /* sim:run calls under way (a callback may not close the simulation) */
 } lsim;
 
 /* A handle to something inside a simulation: the sim userdata is its user value. */

@@ -1,0 +1,9 @@
+/* crafted.h: hand-made damage to the file-reader harness's seeds (crafted.c). */
+#ifndef BL_CRAFTED_H
+#define BL_CRAFTED_H
+
+/* Edits copies of SEEDS/checkpoint and SEEDS/output, one damage each, and runs each through
+ * the file readers (bl_files_run); returns 1 if a reader left an HDF5 identifier open. */
+int bl_crafted_run(const char *seeds);
+
+#endif
