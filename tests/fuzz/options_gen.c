@@ -48,7 +48,7 @@ typedef struct {
 #define KEYS(name, ...) static const key_values name[] = {__VA_ARGS__}
 KEYS(k_new, {"dt", {"1e-5", "2e-5"}}, {"box", {"{0.01, 0.01}", "{0.006, 0.008}"}},
      {"gravity", {"9.81", "0"}}, {"seed", {"1", "7"}}, {"skin", {"2e-4", "0"}},
-     {"threads", {"1", "2"}});
+     {"threads", {"1"}}); /* 2 only from the hostile values: threads cost wall time */
 KEYS(k_species, {"name", {"'a'", "'b'", "'c'"}}, {"mass", {"1e-4", "2e-5"}},
      {"radius", {"1e-3", "5e-4"}});
 KEYS(k_contact, {"e", {"0.7", "0.5", "1"}}, {"tn", {"1e-3", "1e-4"}}, {"mu", {"0.5", "0"}},
@@ -80,7 +80,7 @@ KEYS(k_guards, {"overlap", {"0.1", "0.5"}}, {"speed", {"10", "100"}}, {"height",
 KEYS(k_baseline, {"nx", {"2", "3"}}, {"ny", {"2", "3"}}, {"c", {"0.05", "0.2"}},
      {"gamma", {"2"}}, {"frequency", {"50"}}, {"mu", {"0.5"}}, {"e", {"0.7"}},
      {"e_hh", {"0.5"}}, {"mass_ratio", {"0.25"}}, {"dt", {"1e-5"}}, {"tn", {"1e-3"}},
-     {"seed", {"3"}}, {"clamp", {"true"}}, {"threads", {"1", "2"}}, {"skin", {"1e-4"}});
+     {"seed", {"3"}}, {"clamp", {"true"}}, {"threads", {"1"}}, {"skin", {"1e-4"}});
 
 typedef struct {
   const key_values *keys;
