@@ -15,17 +15,35 @@ struct bl_state_io {
 
 int bl_io_loading(const bl_state_io *io) { return io->loading; }
 
-/* The element count of dataset d if the file holds all of its elements, else -1. A damaged or
- * hostile file may declare more elements than it stores (or than its compact storage holds):
- * nothing is allocated for, or read from, such a dataset. Shared by checkpoint.c and h5md.c. */
+/* The bytes dataset d may occupy: its elements, rounded up to whole chunks when chunked. */
+static hsize_t most_bytes(hid_t d, hid_t sp, size_t size) {
+  hsize_t dims[H5S_MAX_RANK], chunk[H5S_MAX_RANK], bytes = size;
+  int rank = H5Sget_simple_extent_dims(sp, dims, NULL);
+  hid_t pl = H5Dget_create_plist(d);
+  int chunked = pl >= 0 && H5Pget_layout(pl) == H5D_CHUNKED && H5Pget_chunk(pl, rank, chunk) == rank;
+  if (pl >= 0) H5Pclose(pl);
+  for (int k = 0; k < rank; k++) {
+    hsize_t c = chunked && chunk[k] ? chunk[k] : 1, m = (dims[k] + c - 1) / c * c;
+    if (m && bytes > ((hsize_t)1 << 50) / m) return 0;
+    bytes *= m;
+  }
+  return bytes;
+}
+
+/* The element count of dataset d if the file holds all of its elements, and no more than
+ * they fill, else -1. A damaged or hostile file may declare more elements than it stores (or
+ * than its compact storage holds), or chunks larger than they can be: nothing is allocated for,
+ * or read from, such a dataset. Shared by checkpoint.c and h5md.c. */
 hssize_t bl_h5_count(hid_t d) {
   hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
   hssize_t n = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
   size_t size = t >= 0 ? H5Tget_size(t) : 0;
+  hsize_t most = n >= 0 && size ? most_bytes(d, sp, size) : 0;
   if (sp >= 0) H5Sclose(sp);
   if (t >= 0) H5Tclose(t);
   if (n < 0 || !size || (hsize_t)n > ((hsize_t)1 << 50) / size) return -1;
-  return H5Dget_storage_size(d) >= (hsize_t)n * size ? n : -1;
+  hsize_t stored = H5Dget_storage_size(d);
+  return stored >= (hsize_t)n * size && stored <= most ? n : -1;
 }
 
 static hssize_t length(hid_t g, const char *name) {
