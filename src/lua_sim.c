@@ -100,7 +100,8 @@ int sim_gc(lua_State *L) {
  * go on with the freed simulation. */
 static int sim_close(lua_State *L) {
   lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
-  if (s->running) return luaL_error(L, "sim:close: the simulation is running (close it after sim:run)");
+  if (s->running)
+    return luaL_error(L, "sim:close: the simulation is running (close it after sim:run)");
   return sim_gc(L);
 }
 

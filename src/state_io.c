@@ -20,7 +20,8 @@ static hsize_t most_bytes(hid_t d, hid_t sp, size_t size) {
   hsize_t dims[H5S_MAX_RANK], chunk[H5S_MAX_RANK], bytes = size;
   int rank = H5Sget_simple_extent_dims(sp, dims, NULL);
   hid_t pl = H5Dget_create_plist(d);
-  int chunked = pl >= 0 && H5Pget_layout(pl) == H5D_CHUNKED && H5Pget_chunk(pl, rank, chunk) == rank;
+  int chunked = pl >= 0 && H5Pget_layout(pl) == H5D_CHUNKED &&
+                H5Pget_chunk(pl, rank, chunk) == rank;
   if (pl >= 0) H5Pclose(pl);
   for (int k = 0; k < rank; k++) {
     hsize_t c = chunked && chunk[k] ? chunk[k] : 1, m = (dims[k] + c - 1) / c * c;

@@ -58,7 +58,9 @@ static hid_t fixed_string(size_t size) {
   return t;
 }
 
-static void huge_particle_count(hid_t f) { unstored(f, "particles/x", 1, (hsize_t[]){1000000000000ULL}); }
+static void huge_particle_count(hid_t f) {
+  unstored(f, "particles/x", 1, (hsize_t[]){1000000000000ULL});
+}
 static void huge_pair_count(hid_t f) { set_ull(f, "neighbours/counts", 0, 1000000000000000ULL); }
 static void first_out_of_range(hid_t f) { set_ull(f, "neighbours/first", 3, 1000000000ULL); }
 static void built_n_too_big(hid_t f) { set_ull(f, "neighbours/counts", 1, 1000000ULL); }
@@ -103,7 +105,9 @@ static void radius_array(hid_t f) {
   attr(f, "particles/a", "radius", H5T_NATIVE_DOUBLE, 100, v);
 }
 static void no_velocity(hid_t f) { H5Ldelete(f, "particles/b/velocity/value", H5P_DEFAULT); }
-static void short_velocity(hid_t f) { unstored(f, "particles/b/velocity/value", 3, (hsize_t[]){1, 1, 3}); }
+static void short_velocity(hid_t f) {
+  unstored(f, "particles/b/velocity/value", 3, (hsize_t[]){1, 1, 3});
+}
 static void huge_positions(hid_t f) {
   unstored(f, "particles/a/position/value", 3, (hsize_t[]){1000000, 1000000, 3});
 }
@@ -162,10 +166,11 @@ static int copy(const char *from, const char *to) {
   return out != NULL;
 }
 
-int bl_crafted_run(const char *seeds) {
+int bl_crafted_run(const char *seeds, const char *only) {
   static unsigned char data[1 << 20];
   int status = 0;
   for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+    if (only && strcmp(only, cases[k].name)) continue;
     char from[1024];
     snprintf(from, sizeof from, "%s/%s", seeds, cases[k].seed);
     if (!copy(from, "fz_craft.h5")) return fprintf(stderr, "crafted: cannot read %s\n", from), 1;

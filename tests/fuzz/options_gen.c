@@ -34,7 +34,8 @@ static unsigned next(bytes *b) { return b->at < b->n ? b->d[b->at++] : 0; }
 static const char *const hostile[] = {
     "0", "-1", "0/0", "-(0/0)", "math.huge", "-math.huge", "1e308", "-1e308", "1e-308", "5e-324",
     "math.maxinteger", "math.mininteger", "2^63", "-2^63", "2^53 + 1", "-0.0", "0.5", "1e9",
-    "'1e-3'", "'2'", "'abc'", "''", "'0x10'", "' 3 '", "string.rep('a', 300)", "true", "false",
+    "'1e-3'", "'2'", "'abc'", "''", "'0x10'", "' 3 '", "string.rep('a', 300)", "true",
+    "false",
     "{}", "{1, 2, 3}", "{{}}", "{0/0, 0, 0}", "{x = 1, y = 2, z = 3}", "{1, 2}", "{math.huge, 1, 1}",
     "{'a', 'b', 'c'}", "function() end", "function() return 0/0 end", "function() error('fn') end",
     "print", "sim", "sp[1]", "sp[2]", "plate", "obs[1]", "io.stdout", "coroutine.create(print)",
@@ -196,7 +197,8 @@ static const char *const calls[] = {
     "bilayer.mean_height(sim, %p)",
     "bilayer.param('fz' .. %i, %h)",
     "bilayer.numbers(%h)",
-    "other = bilayer.new{dt = 1e-5, box = {0.01, 0.01}}; other_sp = other:species{name = 'a', mass = 1, radius = 1e-3}",
+    "other = bilayer.new{dt = 1e-5, box = {0.01, 0.01}}; "
+    "other_sp = other:species{name = 'a', mass = 1, radius = 1e-3}",
     "sim:close()",
     "tostring(sim); tostring(%p); tostring(plate); local _ = sim.time + sim.step + sim.n",
     "sim[%h] = %h",

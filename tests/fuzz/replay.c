@@ -5,7 +5,7 @@
  *                                    FILE.lua is run as it is (a finding, reduced by hand)
  *   fuzz_replay --files FILE...       the file-reader harness (files_gen.c)
  *   fuzz_replay --seeds CK.h5 OUT.h5  writes the file-reader harness's seeds
- *   fuzz_replay --crafted SEEDS       hand-made damage to the seeds in SEEDS (crafted.c) */
+ *   fuzz_replay --crafted SEEDS [NAME]   hand-made damage to the seeds in SEEDS (crafted.c) */
 #include "crafted.h"
 #include "files_gen.h"
 #include "options_gen.h"
@@ -30,7 +30,8 @@ int main(int argc, char **argv) {
   int k = 1, options = 0, files = 0, print = 0, status = 0;
   if (k < argc && !strcmp(argv[k], "--seeds"))
     return argc == 4 && bl_files_seeds(argv[2], argv[3]) ? 0 : 1;
-  if (k < argc && !strcmp(argv[k], "--crafted")) return argc == 3 ? bl_crafted_run(argv[2]) : 2;
+  if (k < argc && !strcmp(argv[k], "--crafted"))
+    return argc == 3 || argc == 4 ? bl_crafted_run(argv[2], argc == 4 ? argv[3] : NULL) : 2;
   if (k < argc && !strcmp(argv[k], "--options")) options = 1, k++;
   else if (k < argc && !strcmp(argv[k], "--files")) files = 1, k++;
   if (k < argc && !strcmp(argv[k], "--print")) print = 1, k++;
