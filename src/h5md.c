@@ -414,7 +414,10 @@ bl_status bl_output_tick(bl_output *o) {
     if (n != sim->p.n || o->nsp != sim->nspecies)
       return bl_fail(sim, BL_EIO, "output: particles were added after the output was opened");
     st = write_frame(o);
-    while (o->next_frame <= sim->time + 1e-6 * sim->cfg.dt) o->next_frame += o->interval;
+    double now = sim->time + 1e-6 * sim->cfg.dt;
+    /* shorter than a step: every step (adding interval = 1e-308 would never get past now) */
+    if (o->interval < sim->cfg.dt) o->next_frame = now;
+    else while (o->next_frame <= now) o->next_frame += o->interval;
   }
   if (st == BL_OK && wall() - o->last_flush_wall > o->flush) st = bl_output_flush(o);
   return st;

@@ -86,7 +86,9 @@ bl_status bl_observers_sample(bl_sim *sim) {
     if (sim->time + eps < o->next || !o->type->sample) continue;
     sim->observer_failed = 0;
     o->type->sample(o, sim);
-    while (o->next <= sim->time + eps) o->next += o->opts.interval;
+    /* shorter than a step: every step (adding interval = 5e-324 would never get past time) */
+    if (o->opts.interval < sim->cfg.dt) o->next = sim->time + eps;
+    else while (o->next <= sim->time + eps) o->next += o->opts.interval;
     if (sim->observer_failed)
       return bl_fail(sim, BL_EOBSERVER, "observer '%s' failed at t = %.6g s", o->type->name,
                      sim->time);

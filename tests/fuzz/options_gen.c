@@ -197,8 +197,8 @@ static const char *const calls[] = {
     "bilayer.mean_height(sim, %p)",
     "bilayer.param('fz' .. %i, %h)",
     "bilayer.numbers(%h)",
-    "other = bilayer.new{dt = 1e-5, box = {0.01, 0.01}}; "
-    "other_sp = other:species{name = 'a', mass = 1, radius = 1e-3}",
+    ("other = bilayer.new{dt = 1e-5, box = {0.01, 0.01}}; "
+     "other_sp = other:species{name = 'a', mass = 1, radius = 1e-3}"),
     "sim:close()",
     "tostring(sim); tostring(%p); tostring(plate); local _ = sim.time + sim.step + sim.n",
     "sim[%h] = %h",
