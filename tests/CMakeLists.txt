@@ -40,15 +40,31 @@ add_test(NAME files.kill_early COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/kill_ea
 # export and plot on checkpoints, other HDF5 files, text, missing files; export --overwrite
 add_test(NAME files.commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/commands.sh $<TARGET_FILE:bilayer>)
 
-# the fuzzer's input language, replayed on its seeds and on every finding kept as a regression
-add_executable(fuzz_replay fuzz/replay.c fuzz/script_gen.c)
+# the fuzzers' input languages, replayed on their seeds and on every finding kept as a regression
+add_executable(fuzz_replay fuzz/replay.c fuzz/script_gen.c fuzz/options_gen.c fuzz/files_gen.c
+  fuzz/crafted.c)
 target_link_libraries(fuzz_replay PRIVATE bilayer_lua)
 file(GLOB FUZZ_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/* ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/*)
 add_test(NAME fuzz.replay COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:fuzz_replay> ${FUZZ_INPUTS})
+file(GLOB FUZZ_OPTIONS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/options/seeds/* ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/options/regressions/*)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work)
+add_test(NAME fuzz.replay_options COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --options ${FUZZ_OPTIONS})
+file(GLOB FUZZ_FILES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/seeds/* ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/regressions/*)
+add_test(NAME fuzz.replay_files COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --files ${FUZZ_FILES})
+add_test(NAME fuzz.replay_crafted COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --crafted ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/seeds)
+# libhdf5 itself asks for a huge block on one damaged file and leaks on its error paths
+# (tests/fuzz/lsan.supp); under the sanitizers that allocation fails instead of aborting
+set_tests_properties(fuzz.replay_files fuzz.replay_crafted PROPERTIES ENVIRONMENT
+  "ASAN_OPTIONS=allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
 if(BILAYER_FUZZ)
-  add_executable(fuzz_lua_api fuzz/fuzz_lua_api.c fuzz/script_gen.c)
-  target_link_libraries(fuzz_lua_api PRIVATE bilayer_lua)
-  target_link_options(fuzz_lua_api PRIVATE -fsanitize=fuzzer)
+  foreach(target fuzz_lua_api:script_gen fuzz_options:options_gen fuzz_files:files_gen)
+    string(REPLACE ":" ";" pair ${target})
+    list(GET pair 0 name)
+    list(GET pair 1 gen)
+    add_executable(${name} fuzz/${name}.c fuzz/${gen}.c)
+    target_link_libraries(${name} PRIVATE bilayer_lua)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 # SIGINT and SIGTERM at several moments of a Gamma ramp, then bilayer resume: bit-identical
 add_test(NAME checkpoint.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/interrupt.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)

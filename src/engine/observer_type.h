@@ -32,6 +32,8 @@ typedef enum { BL_IO_DOUBLE, BL_IO_UCHAR, BL_IO_ULLONG, BL_IO_INT, BL_IO_CHAR } 
 typedef struct bl_state_io bl_state_io;
 struct bl_state_io {
   void (*raw)(bl_state_io *io, const char *name, bl_io_kind kind, void *p, size_t n);
+  /* the elements stored under name (-1: none, or fewer than declared): asked before allocating */
+  long long (*length)(bl_state_io *io, const char *name);
   int loading, ok;
   void *impl; /* the implementation's handle (an HDF5 group) */
 };

@@ -439,7 +439,10 @@ static bl_status output_tick(void *user, bl_sim *sim) {
     if (n != sim->p.n || o->nsp != sim->nspecies)
       return bl_fail(sim, BL_EIO, "output: particles were added after the output was opened");
     st = write_frame(o);
-    while (o->next_frame <= sim->time + 1e-6 * sim->cfg.dt) o->next_frame += o->interval;
+    double now = sim->time + 1e-6 * sim->cfg.dt;
+    /* shorter than a step: every step (adding interval = 1e-308 would never get past now) */
+    if (o->interval < sim->cfg.dt) o->next_frame = now;
+    else while (o->next_frame <= now) o->next_frame += o->interval;
   }
   if (st == BL_OK && wall() - o->last_flush_wall > o->flush) st = bl_output_flush(o);
   return st;
@@ -466,12 +469,20 @@ bl_status bl_output_close(bl_output *o) {
 static size_t read_all(hid_t file, const char *path, double **out) {
   hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
   if (d < 0) return 0;
-  hid_t sp = H5Dget_space(d);
-  hssize_t n = H5Sget_simple_extent_npoints(sp);
+  hssize_t n = bl_h5_count(d);
   *out = n > 0 ? malloc((size_t)n * sizeof **out) : NULL;
-  if (*out) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *out);
-  H5Sclose(sp), H5Dclose(d);
+  if (*out && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *out) < 0)
+    free(*out), *out = NULL;
+  H5Dclose(d);
   return *out ? (size_t)n : 0;
+}
+
+/* Whether attribute a holds one element (H5Aread writes them all). */
+static int attr_one(hid_t a) {
+  hid_t sp = H5Aget_space(a);
+  int one = sp >= 0 && H5Sget_simple_extent_npoints(sp) == 1;
+  if (sp >= 0) H5Sclose(sp);
+  return one;
 }
 
 typedef struct {
@@ -547,6 +558,7 @@ static double *read_frames(hid_t f, const char *path, size_t *frames, size_t *n)
   hsize_t dims[3] = {0, 0, 0};
   if (H5Sget_simple_extent_ndims(sp) == 3 && H5Sget_simple_extent_dims(sp, dims, NULL) == 3 &&
       dims[0] > 0 && dims[1] > 0 && dims[2] == 3 &&
+      bl_h5_count(d) == (hssize_t)(dims[0] * dims[1] * 3) && /* the file holds what it declares */
       (data = malloc(dims[0] * dims[1] * 3 * sizeof *data)) &&
       H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0)
     *frames = dims[0], *n = dims[1];
@@ -571,7 +583,8 @@ static void read_species(hid_t f, export_species *s) {
   snprintf(path, sizeof path, "/particles/%s", s->name);
   hid_t g = H5Gopen2(f, path, H5P_DEFAULT);
   hid_t a = g >= 0 && H5Aexists(g, "radius") > 0 ? H5Aopen(g, "radius", H5P_DEFAULT) : -1;
-  if (a >= 0) H5Aread(a, H5T_NATIVE_DOUBLE, &s->radius), H5Aclose(a);
+  if (a >= 0 && attr_one(a)) H5Aread(a, H5T_NATIVE_DOUBLE, &s->radius);
+  if (a >= 0) H5Aclose(a);
   if (g >= 0) H5Gclose(g);
 }
 
@@ -684,7 +697,7 @@ static void attr_done(hid_t f, hid_t o, hid_t a) {
 /* A numeric attribute of an object; 0 if absent. */
 int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value) {
   hid_t f, o, a = attr_open(file, obj, name, &f, &o);
-  int ok = a >= 0 && H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
+  int ok = a >= 0 && attr_one(a) && H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
   attr_done(f, o, a);
   return ok;
 }
@@ -694,10 +707,11 @@ int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, 
                            size_t len) {
   hid_t f, o, a = attr_open(file, obj, name, &f, &o);
   int ok = 0;
-  if (a >= 0) {
+  if (a >= 0 && attr_one(a)) {
     hid_t t = H5Aget_type(a);
     size_t n = H5Tget_size(t);
-    char *buf = malloc(n + 1);
+    int text = H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 && n < (1 << 26);
+    char *buf = text ? malloc(n + 1) : NULL; /* a fixed-length string of a sane size */
     if (buf && H5Aread(a, t, buf) >= 0) {
       buf[n] = 0;
       snprintf(out, len, "%s", buf);

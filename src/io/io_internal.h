@@ -16,4 +16,8 @@ int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errl
 double bl_output_next_frame(const bl_output *o);
 void bl_output_set_next_frame(bl_output *o, double t);
 
+/* The element count a dataset declares if the file stores all of it (and no more than whole
+ * chunks hold), else -1: nothing is allocated from a count the file does not back. */
+hssize_t bl_h5_count(hid_t d);
+
 #endif

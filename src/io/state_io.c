@@ -19,13 +19,49 @@ static hid_t kind_type(bl_io_kind kind) {
   return H5T_NATIVE_UCHAR;
 }
 
+/* The bytes dataset d may occupy: its elements, rounded up to whole chunks when chunked. */
+static hsize_t most_bytes(hid_t d, hid_t sp, size_t size) {
+  hsize_t dims[H5S_MAX_RANK], chunk[H5S_MAX_RANK], bytes = size;
+  int rank = H5Sget_simple_extent_dims(sp, dims, NULL);
+  hid_t pl = H5Dget_create_plist(d);
+  int chunked = pl >= 0 && H5Pget_layout(pl) == H5D_CHUNKED &&
+                H5Pget_chunk(pl, rank, chunk) == rank;
+  if (pl >= 0) H5Pclose(pl);
+  for (int k = 0; k < rank; k++) {
+    hsize_t c = chunked && chunk[k] ? chunk[k] : 1, m = (dims[k] + c - 1) / c * c;
+    if (m && bytes > ((hsize_t)1 << 50) / m) return 0;
+    bytes *= m;
+  }
+  return bytes;
+}
+
+/* The element count of dataset d if the file holds all of its elements, and no more than
+ * they fill, else -1. A damaged or hostile file may declare more elements than it stores (or
+ * than its compact storage holds), or chunks larger than they can be: nothing is allocated for,
+ * or read from, such a dataset. Shared by checkpoint.c and h5md.c. */
+hssize_t bl_h5_count(hid_t d) {
+  hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
+  hssize_t n = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+  size_t size = t >= 0 ? H5Tget_size(t) : 0;
+  hsize_t most = n >= 0 && size ? most_bytes(d, sp, size) : 0;
+  if (sp >= 0) H5Sclose(sp);
+  if (t >= 0) H5Tclose(t);
+  if (n < 0 || !size || (hsize_t)n > ((hsize_t)1 << 50) / size) return -1;
+  hsize_t stored = H5Dget_storage_size(d);
+  return stored >= (hsize_t)n * size && stored <= most ? n : -1;
+}
+
 static hssize_t length(hid_t g, const char *name) {
   hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
   if (d < 0) return -1;
-  hid_t sp = H5Dget_space(d);
-  hssize_t n = H5Sget_simple_extent_npoints(sp);
-  H5Sclose(sp), H5Dclose(d);
+  hssize_t n = bl_h5_count(d);
+  H5Dclose(d);
   return n;
+}
+
+/* The visitor's question before an allocation: the elements stored under name, -1 if none. */
+static long long stored(bl_state_io *io, const char *name) {
+  return (long long)length(*(hid_t *)io->impl, name);
 }
 
 /* The visitor's primitive: one dataset of n elements of the group io->impl (n = 0 is stored
@@ -56,7 +92,7 @@ static void raw(bl_state_io *io, const char *name, bl_io_kind kind, void *p, siz
 int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errlen) {
   int n = sim->nobservers;
   int saved = n;
-  bl_state_io top = {raw, loading, 1, &g};
+  bl_state_io top = {raw, stored, loading, 1, &g};
   raw(&top, "count", BL_IO_INT, &saved, 1);
   if (!top.ok) return snprintf(err, errlen, "no observer state in the checkpoint"), 0;
   if (saved != n)
@@ -69,7 +105,7 @@ int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errl
     hid_t og = loading ? H5Gopen2(g, gname, H5P_DEFAULT)
                        : H5Gcreate2(g, gname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (og < 0) return snprintf(err, errlen, "observer %d: missing from the checkpoint", k + 1), 0;
-    bl_state_io io = {raw, loading, 1, &og};
+    bl_state_io io = {raw, stored, loading, 1, &og};
     snprintf(type, sizeof type, "%s", o->type->name);
     char want[64];
     memcpy(want, type, sizeof want);

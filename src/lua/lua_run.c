@@ -346,6 +346,22 @@ static void report_warnings(lua_State *L, lsim *s) {
   s->warnings_seen = g->warnings;
 }
 
+/* Counts s as running until sim:run returns or raises (a to-be-closed value): sim:close from a
+ * callback is refused meanwhile (lsim_close). */
+static int running_end(lua_State *L) {
+  (*(lsim **)lua_touserdata(L, 1))->running--;
+  return 0;
+}
+
+static void running_begin(lua_State *L, lsim *s) {
+  *(lsim **)lua_newuserdatauv(L, sizeof s, 0) = s; /* s lives: the sim is argument 1 */
+  if (luaL_newmetatable(L, "bilayer.running"))
+    lua_pushcfunction(L, running_end), lua_setfield(L, -2, "__close");
+  lua_setmetatable(L, -2);
+  s->running++;
+  lua_toclose(L, -1);
+}
+
 /* Returns the steps of the run (skipped ones of a resume included) and the steps integrated. */
 int lsim_run(lua_State *L) {
   lsim *s = lsim_check(L, 1);
@@ -357,6 +373,7 @@ int lsim_run(lua_State *L) {
   run_state rs = {0, 0, now, 0, now, 0};
   s->L = L;
   s->motion_err[0] = 0;
+  running_begin(L, s);
   bl_interrupt_clear();
   if (!resume_pending_run(L, s->sim, &o, &rs)) run_loop(L, s, &o, &rs);
   report_warnings(L, s);

@@ -95,14 +95,23 @@ static int lbilayer_new(lua_State *L) {
   return 1;
 }
 
-int lsim_close(lua_State *L);
-int lsim_close(lua_State *L) {
+/* The simulation's end (its userdata collected, or closed): output and observers finished. */
+static int lsim_gc(lua_State *L) {
   lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
   if (s->motion_ref != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, s->motion_ref);
   s->motion_ref = LUA_NOREF;
   bl_sim_free(s->sim); /* closes an open output file, writing the observers' results */
   s->sim = NULL;
   return 0;
+}
+
+/* sim:close() (and <close>): refused from a callback of a running sim:run, whose step would
+ * go on with the freed simulation. */
+static int lsim_close(lua_State *L) {
+  lsim *s = luaL_checkudata(L, 1, BL_SIM_MT);
+  if (s->running)
+    return luaL_error(L, "sim:close: the simulation is running (close it after sim:run)");
+  return lsim_gc(L);
 }
 
 static int lsim_species(lua_State *L) {
@@ -159,7 +168,7 @@ static int lsim_lattice(lua_State *L) {
   static const char *const keys[] = {"nx", "ny", "packing", NULL};
   lopt_only(L, 3, "sim:lattice", keys);
   lua_Integer nx = lopt_integer(L, 3, "nx", 0), ny = lopt_integer(L, 3, "ny", 0);
-  if (nx < 1 || ny < 1 || nx * ny > 100000000)
+  if (nx < 1 || ny < 1 || nx > 100000000 / ny) /* no nx * ny: it may overflow */
     return luaL_error(L, "sim:lattice: nx and ny must be positive, nx*ny <= 1e8");
   double eta = lopt_number(L, 3, "packing", 0.9);
   size_t before = bl_particle_count(sim);
@@ -390,7 +399,7 @@ static const luaL_Reg methods[] = {
     {"all_species", lsim_all_species}, {"plate", lsim_plate},
     {NULL, NULL}};
 
-static const luaL_Reg meta[] = {{"__index", lsim_index}, {"__gc", lsim_close}, {"__close", lsim_close},
+static const luaL_Reg meta[] = {{"__index", lsim_index}, {"__gc", lsim_gc}, {"__close", lsim_close},
                                 {"__tostring", lsim_tostring}, {NULL, NULL}};
 
 /* bilayer.clock(): wall-clock seconds (monotonic), for timing runs; os.clock() counts the CPU

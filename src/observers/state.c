@@ -27,6 +27,7 @@ void bl_io_series(bl_state_io *io, const char *name, bl_series *s) {
   if (!io->ok) return;
   if (io->loading) {
     size_t cap = n ? (size_t)n : 1;
+    if (io->length(io, name) != (long long)cap) { io->ok = 0; return; } /* before allocating */
     double *v = realloc(s->v, cap * sizeof *v);
     if (!v) { io->ok = 0; return; }
     s->v = v, s->cap = cap, s->n = (size_t)n;

@@ -4,7 +4,7 @@
  * hang on any script is a bug; a Lua error is the expected outcome of a bad call. */
 #include "script_gen.h"
 
-#include "bilayer.h"
+#include "bilayer_observers.h"
 
 #include <lauxlib.h>
 #include <lua.h>
