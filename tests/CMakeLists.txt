@@ -84,3 +84,5 @@ add_test(NAME rings.layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rings/run.sh ${
 add_test(NAME examples.engine_only_baseline COMMAND ${CMAKE_BINARY_DIR}/examples/baseline 0.2 0.1)
 # the library's files are require-able submodules, each loadable on its own
 add_test(NAME scenarios.lua_submodules COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/modules_test.lua root=${CMAKE_SOURCE_DIR})
+# the C code as .clang-format says (clang-format --dry-run --Werror)
+add_test(NAME format.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check.sh ${CMAKE_SOURCE_DIR})

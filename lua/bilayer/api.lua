@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- api.lua: the declarations of the Lua API, one entry per function and field: help(x) at the
 -- prompt, tab completion and docs/api.md (bilayer.api_markdown(), kept current by a test) all
 -- read this table. Keep it in step with the bindings: tests/scenarios/api_test.lua checks that

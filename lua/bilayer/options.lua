@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- options.lua: the library's option tables checked as the engine checks its own (an unknown
 -- name with the known ones listed, a wrong type, a value out of range), and its errors raised
 -- at the line of the script that called the library, never at a line of lua/bilayer/.

@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- paper.lua: the baseline system of Burdeau & Viot (docs/model.md) as one function,
 -- and small helpers that scenarios share.
 local bilayer = ...

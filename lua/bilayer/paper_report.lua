@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- paper_report.lua: what the scenarios of scenarios/paper share: their common parameters, a
 -- sweep of paper/point.lua over one parameter, the results table (markdown) and the figures of
 -- F and T_g against the swept parameter.

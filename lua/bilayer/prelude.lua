@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- prelude.lua: scenario parameters. param(name, default) reads name=value from the command
 -- line (converted to the default's type); check_params rejects names nobody declared. It runs
 -- at the first sim:run (and in bilayer.default_output, before the file is made); a parameter

@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- repl.lua: what the prompt (bilayer -i) adds to Lua: values printed readably (tables, and a
 -- one-paragraph summary of bilayer objects), help(x) from the declarations of api.lua, and the
 -- candidates for tab completion.

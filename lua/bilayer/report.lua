@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- report.lua: the measurement loop the layer scenarios share: a transient, then horizontal
 -- velocity moments of every species sampled at an interval incommensurate with the plate.
 local bilayer = ...

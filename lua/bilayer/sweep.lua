@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- sweep.lua: sweeps of independent points run side by side (one bilayer process per point,
 -- `jobs` at a time), the small table files the points leave for the sweep to collect, and
 -- figures drawn with gnuplot.

@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: GPL-3.0-or-later
 -- test.lua: checks for scenario-based tests, `require "bilayer.test"`. Each check prints one
 -- line with the measured value and, when it fails, the test file's line; finish() ends the test
 -- with a summary (an error when a check failed), skip(reason) ends it as skipped. `bilayer test`

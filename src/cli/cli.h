@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cli.h: what the files of the bilayer command share: the signal state, the protected call
  * that reports errors, the prompt and the plot command. */
 #ifndef BL_CLI_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* main.c: the bilayer command: scenario runner, resume, export, help (the prompt is repl.c).
  * Modelled on lua.c: everything runs under lua_pcall, and SIGINT only sets the engine's
  * interrupt flag and a hook that stops Lua code at its next instruction. */
@@ -20,7 +21,7 @@ enum { EXIT_ERROR = 1, EXIT_USAGE = 2, EXIT_INTERRUPTED = 130 };
 
 volatile sig_atomic_t cli_signal, cli_reading;
 static volatile sig_atomic_t got_signal; /* as cli_signal, but never cleared: the exit status */
-static lua_State *running; /* for the signal handler, as lua.c's globalL */
+static lua_State *running;               /* for the signal handler, as lua.c's globalL */
 
 /* Raised at the next Lua instruction after a signal: stops code stuck in Lua (a loop at the
  * prompt, a callback that never returns), as the engine's flag stops sim:run. The message names
@@ -105,7 +106,8 @@ static void keep_locals(lua_State *L, lua_Debug *ar) {
 /* The frame of the kept chunk on the stack, from level `from` up; 1 if found. */
 static int find_kept_frame(lua_State *L, int from, lua_Debug *ar) {
   for (int level = from; keep_source && lua_getstack(L, level, ar); level++)
-    if (lua_getinfo(L, "S", ar) && strcmp(ar->what, "main") == 0 && strcmp(ar->source, keep_source) == 0)
+    if (lua_getinfo(L, "S", ar) && strcmp(ar->what, "main") == 0 &&
+        strcmp(ar->source, keep_source) == 0)
       return 1;
   return 0;
 }
@@ -230,7 +232,8 @@ static int run_text(lua_State *L, const char *text, size_t len, const char *path
   lua_pop(L, 1);
   char chunk[1100];
   snprintf(chunk, sizeof chunk, "@%s", path);
-  if (luaL_loadbufferx(L, text, len, chunk, "t") != LUA_OK) { /* text only: bytecode can crash Lua */
+  if (luaL_loadbufferx(L, text, len, chunk, "t") !=
+      LUA_OK) { /* text only: bytecode can crash Lua */
     const char *msg = lua_tostring(L, -1);
     int named = strstr(msg, path) != NULL; /* syntax errors already say file:line */
     fprintf(stderr, "bilayer: %s%s%s\n", named ? "" : path, named ? "" : ": ", msg);
@@ -268,16 +271,21 @@ static int export_command(int argc, char **argv) {
   const char *files[2] = {NULL, NULL};
   int nfiles = 0, overwrite = 0;
   for (int k = 2; k < argc; k++) {
-    if (!strcmp(argv[k], "--overwrite")) overwrite = 1;
-    else if (argv[k][0] == '-' || nfiles == 2) return usage(stderr), EXIT_USAGE;
-    else files[nfiles++] = argv[k];
+    if (!strcmp(argv[k], "--overwrite"))
+      overwrite = 1;
+    else if (argv[k][0] == '-' || nfiles == 2)
+      return usage(stderr), EXIT_USAGE;
+    else
+      files[nfiles++] = argv[k];
   }
   if (!nfiles) return usage(stderr), EXIT_USAGE;
   char out[4096], err[1024];
   size_t n = strlen(files[0]);
   if (n > 3 && !strcmp(files[0] + n - 3, ".h5")) n -= 3;
-  if (files[1]) snprintf(out, sizeof out, "%s", files[1]);
-  else snprintf(out, sizeof out, "%.*s.dump", (int)n, files[0]);
+  if (files[1])
+    snprintf(out, sizeof out, "%s", files[1]);
+  else
+    snprintf(out, sizeof out, "%.*s.dump", (int)n, files[0]);
   if (bl_output_export_lammps(files[0], out, overwrite, err, sizeof err) != BL_OK)
     return fprintf(stderr, "bilayer: export: %s\n", err), EXIT_ERROR;
   printf("wrote %s\n", out);
@@ -295,7 +303,8 @@ static void install_signals(void) {
  * parameters (those given here override them); its runs before the checkpoint are skipped, and
  * the one during which it was written restores the state and continues (lua_run.c). */
 static int resume_command(lua_State *L, int argc, char **argv) {
-  if (argc < 3) return fprintf(stderr, "usage: bilayer resume CHECKPOINT.h5 [name=value ...]\n"), EXIT_USAGE;
+  if (argc < 3)
+    return fprintf(stderr, "usage: bilayer resume CHECKPOINT.h5 [name=value ...]\n"), EXIT_USAGE;
   const char *ck = argv[2];
   unsigned long long step = 0;
   char *text = bl_checkpoint_meta(ck, "scenario", &step);
@@ -304,8 +313,10 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   int status = EXIT_ERROR;
   char **args = NULL;
   if (!text || !*text) {
-    fprintf(stderr, "bilayer: resume: '%s' is not a checkpoint with a scenario in it (written by "
-                    "`bilayer scenario`, format 2)\n", ck);
+    fprintf(stderr,
+            "bilayer: resume: '%s' is not a checkpoint with a scenario in it (written by "
+            "`bilayer scenario`, format 2)\n",
+            ck);
     goto done;
   }
   int n = 0;
@@ -315,19 +326,25 @@ static int resume_command(lua_State *L, int argc, char **argv) {
        line = strtok_r(NULL, "\n", &save))
     args[n++] = line;
   for (int k = 3; k < argc; k++) args[n++] = argv[k]; /* later ones win */
-  if (!set_params(L, n, args, file && *file ? file : ck)) { status = EXIT_USAGE; goto done; }
+  if (!set_params(L, n, args, file && *file ? file : ck)) {
+    status = EXIT_USAGE;
+    goto done;
+  }
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   lua_pushstring(L, ck);
   lua_setfield(L, -2, "_resume");
   lua_pushinteger(L, (lua_Integer)step);
   lua_setfield(L, -2, "_resume_step");
   lua_pop(L, 1);
-  fprintf(stderr, "bilayer: resuming %s from %s (step %llu)\n", file && *file ? file : "?", ck, step);
+  fprintf(stderr, "bilayer: resuming %s from %s (step %llu)\n", file && *file ? file : "?", ck,
+          step);
   int ok = run_text(L, text, strlen(text), file && *file ? file : ck);
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   if (lua_getfield(L, -1, "_resume") != LUA_TNIL) {
-    fprintf(stderr, "bilayer: resume: the scenario ended before reaching step %llu of the "
-                    "checkpoint (other parameters?)\n", step);
+    fprintf(stderr,
+            "bilayer: resume: the scenario ended before reaching step %llu of the "
+            "checkpoint (other parameters?)\n",
+            step);
     ok = 0;
   }
   status = exit_status(ok);
@@ -359,12 +376,14 @@ int main(int argc, char **argv) {
   const char *script = NULL;
   char buf[4096];
   int first_param = 2;
-  if (argc > 2 && !strchr(argv[2], '=')) script = resolve(argv[2], buf, sizeof buf), first_param = 3;
+  if (argc > 2 && !strchr(argv[2], '='))
+    script = resolve(argv[2], buf, sizeof buf), first_param = 3;
   if (!script && !interactive)
     return fprintf(stderr, "bilayer: scenario needs a FILE.lua\n"), EXIT_USAGE;
   if (script && !file_exists(script))
     return fprintf(stderr, "bilayer: cannot open scenario '%s': no such file here or in %s\n",
-                   argv[2], BL_SCENARIO_DIR), EXIT_ERROR;
+                   argv[2], BL_SCENARIO_DIR),
+           EXIT_ERROR;
   install_signals();
   lua_State *L = luaL_newstate();
   if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* plot.c: bilayer plot FILE.h5 [PREFIX]: the paper's pictures as PNG, drawn by gnuplot from an
  * output file: velocity distributions against the Gaussian on a log scale (Fig. 2), the
  * temperature series, the mixing order parameter, P(z) (Fig. 6), C(r), a trajectory with its
@@ -55,15 +56,19 @@ static void velocity(plotter *p, const char *g, const char *name) {
   if (block(p, "H", hg, h, 3)) {
     snprintf(what, sizeof what, "%s_horizontal", name);
     out(p, what, "horizontal velocity distribution (vx, vy pooled) against the Gaussian");
-    fprintf(p->gp, "set logscale y\nset xlabel 'v / v0'\nset ylabel 'P'\n"
-                   "plot $H u 1:($2>0?$2:1/0) w p pt 7 t '%s', $H u 1:3 w l lw 2 t 'Gaussian'\n"
-                   "unset logscale y\n", name);
+    fprintf(p->gp,
+            "set logscale y\nset xlabel 'v / v0'\nset ylabel 'P'\n"
+            "plot $H u 1:($2>0?$2:1/0) w p pt 7 t '%s', $H u 1:3 w l lw 2 t 'Gaussian'\n"
+            "unset logscale y\n",
+            name);
   }
   if (block(p, "Z", hg, z, 3)) {
     snprintf(what, sizeof what, "%s_vertical", name);
     out(p, what, "vertical velocity distribution against the Gaussian");
-    fprintf(p->gp, "set logscale y\nplot $Z u 1:($2>0?$2:1/0) w p pt 7 t '%s', $Z u 1:3 w l "
-                   "lw 2 t 'Gaussian'\nunset logscale y\n", name);
+    fprintf(p->gp,
+            "set logscale y\nplot $Z u 1:($2>0?$2:1/0) w p pt 7 t '%s', $Z u 1:3 w l "
+            "lw 2 t 'Gaussian'\nunset logscale y\n",
+            name);
   }
   if (block(p, "T", g, t, 2)) {
     snprintf(what, sizeof what, "%s_temperature", name);
@@ -112,13 +117,16 @@ static void first_collision(plotter *p, const char *g, const char *name) {
   bl_h5_read_attr(p->file, g, "beta_same", &bs), bl_h5_read_attr(p->file, g, "beta_other", &bo);
   double cs = tail_prefactor(p, hg, "same_h", bs), co = tail_prefactor(p, hg, "other_h", bo);
   out(p, name, "P(z), z = v . v* in units of <v1x^2>, and the predicted tails exp(beta z)");
-  fprintf(p->gp, "set logscale y\nset xlabel 'z'\nset ylabel 'P(z)'\nset xrange [-12:12]\nset yrange [1e-6:*]\n"
-                 "plot $P0 u 1:($2>0?$2:1/0) w p pt 7 t 'same species, horizontal', "
-                 "$P1 u 1:($2>0?$2:1/0) w p pt 5 t 'other species, horizontal', "
-                 "$P2 u 1:($2>0?$2:1/0) w p pt 6 t 'same, 3D', $P3 u 1:($2>0?$2:1/0) w p pt 4 "
-                 "t 'other, 3D', (x<0 ? %g*exp(%g*x) : 1/0) w l lw 2 t 'exp(%.3f z), same', "
-                 "(x<0 ? %g*exp(%g*x) : 1/0) w l lw 2 dt 2 t 'exp(%.3f z), other'\n"
-                 "unset logscale y\nset xrange [*:*]\nset yrange [*:*]\n", cs, bs, bs, co, bo, bo);
+  fprintf(p->gp,
+          "set logscale y\nset xlabel 'z'\nset ylabel 'P(z)'\nset xrange [-12:12]\nset yrange "
+          "[1e-6:*]\n"
+          "plot $P0 u 1:($2>0?$2:1/0) w p pt 7 t 'same species, horizontal', "
+          "$P1 u 1:($2>0?$2:1/0) w p pt 5 t 'other species, horizontal', "
+          "$P2 u 1:($2>0?$2:1/0) w p pt 6 t 'same, 3D', $P3 u 1:($2>0?$2:1/0) w p pt 4 "
+          "t 'other, 3D', (x<0 ? %g*exp(%g*x) : 1/0) w l lw 2 t 'exp(%.3f z), same', "
+          "(x<0 ? %g*exp(%g*x) : 1/0) w l lw 2 dt 2 t 'exp(%.3f z), other'\n"
+          "unset logscale y\nset xrange [*:*]\nset yrange [*:*]\n",
+          cs, bs, bs, co, bo, bo);
 }
 
 static void correlation(plotter *p, const char *g, const char *name) {
@@ -185,7 +193,8 @@ static void trajectory(plotter *p, const char *g, const char *name) {
     }
     fprintf(p->gp, "EOD\n");
     free(wx), free(wy);
-    out(p, name, "path of a followed particle seen from above, from its start, with its collisions");
+    out(p, name,
+        "path of a followed particle seen from above, from its start, with its collisions");
     fprintf(p->gp, "set size ratio -1\nset xlabel 'x (mm)'\nset ylabel 'y (mm)'\nplot $J u 1:2 "
                    "w l lc rgb 'gray40' t 'path'");
     char species[8][64];
@@ -292,8 +301,10 @@ static int sweep(char **files, int n, const char *prefix) {
         fprintf(p.gp, "%g %g %g\n", x, y, e);
       }
       fprintf(p.gp, "EOD\n");
-      snprintf(plot + strlen(plot), sizeof plot - strlen(plot), "%s$S%d u 1:2:3 w yerrorlines "
-               "pt 7 t '%s'", curves++ ? ", " : "", g, groups[g]);
+      snprintf(plot + strlen(plot), sizeof plot - strlen(plot),
+               "%s$S%d u 1:2:3 w yerrorlines "
+               "pt 7 t '%s'",
+               curves++ ? ", " : "", g, groups[g]);
     }
     if (!curves) continue;
     char name[128];
@@ -322,8 +333,10 @@ int bl_plot_command(int argc, char **argv) {
   for (int f = 0; f < nfiles; f++) {
     const char *file = argv[2 + f];
     char prefix[1024];
-    if (given && nfiles == 1) snprintf(prefix, sizeof prefix, "%s", given);
-    else snprintf(prefix, sizeof prefix, "%.*s", (int)strlen(file) - 3, file);
+    if (given && nfiles == 1)
+      snprintf(prefix, sizeof prefix, "%s", given);
+    else
+      snprintf(prefix, sizeof prefix, "%.*s", (int)strlen(file) - 3, file);
     char groups[64][64], err[1024];
     if (bl_output_check(file, err, sizeof err) != BL_OK)
       return fprintf(stderr, "bilayer: plot: %s\n", err), 1;
@@ -335,21 +348,27 @@ int bl_plot_command(int argc, char **argv) {
       char g[128];
       snprintf(g, sizeof g, "/observables/%s", groups[k]);
       const char *name = groups[k];
-      if (!strncmp(name, "velocity", 8)) velocity(&p, g, name);
+      if (!strncmp(name, "velocity", 8))
+        velocity(&p, g, name);
       else if (!strncmp(name, "mixing", 6))
         series(&p, g, name, "time", "mixing", "mixing order parameter", "t (s)", "fraction mixed");
       else if (!strncmp(name, "energy", 6))
         series(&p, g, name, "time", "total", "total energy", "t (s)", "E (J)");
-      else if (!strncmp(name, "first_collision", 15)) first_collision(&p, g, name);
-      else if (!strncmp(name, "correlation", 11)) correlation(&p, g, name);
-      else if (!strncmp(name, "trajectory", 10)) trajectory(&p, g, name);
+      else if (!strncmp(name, "first_collision", 15))
+        first_collision(&p, g, name);
+      else if (!strncmp(name, "correlation", 11))
+        correlation(&p, g, name);
+      else if (!strncmp(name, "trajectory", 10))
+        trajectory(&p, g, name);
     }
     top_view(&p);
     int st = pclose(p.gp);
-    if (st != 0) fprintf(stderr, "bilayer: plot: gnuplot failed (status %d)\n", st), status = 1;
+    if (st != 0)
+      fprintf(stderr, "bilayer: plot: gnuplot failed (status %d)\n", st), status = 1;
     else if (!p.made)
       fprintf(stderr, "bilayer: plot: '%s' holds no frames and no results yet\n", file), status = 1;
-    else fprintf(stderr, "bilayer: %d figure(s) from %s\n", p.made, file);
+    else
+      fprintf(stderr, "bilayer: %d figure(s) from %s\n", p.made, file);
   }
   if (nfiles > 1) status |= sweep(argv + 2, nfiles, given ? given : "sweep");
   return status;

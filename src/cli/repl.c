@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* repl.c: the interactive prompt (bilayer -i), modelled on lua.c: a line is tried as an
  * expression first (its values printed by bilayer.pretty), an incomplete statement continues on
  * the next line, Tab completes names, fields and methods (bilayer.complete), history is kept
@@ -202,10 +203,12 @@ static int one_statement(lua_State *L, const char *history, int *quit) {
 /* Names the script left behind, so that the user knows what is at hand. */
 static void greet(lua_State *L) {
   printf("bilayer %s interactive (Lua 5.4). help() for the API; Tab completes; Ctrl-C stops "
-         "running code, Ctrl-D quits.\n", BL_VERSION);
+         "running code, Ctrl-D quits.\n",
+         BL_VERSION);
   lua_getglobal(L, "bilayer");
   lua_getfield(L, -1, "_kept_locals");
-  if (lua_isstring(L, -1)) printf("The scenario's locals are globals here: %s\n", lua_tostring(L, -1));
+  if (lua_isstring(L, -1))
+    printf("The scenario's locals are globals here: %s\n", lua_tostring(L, -1));
   lua_pop(L, 2);
 }
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_command.c: bilayer test [FILES or DIRS] [-j N] [--timeout S] [--junit FILE]
  * [name=value ...]: runs every *_test.lua found (or the files given), each as `bilayer scenario`
  * in its own process and its own temporary folder, N at a time, with a time limit; prints one
@@ -23,14 +24,14 @@ enum { SKIP_STATUS = 77, MAX_TESTS = 4096, MAX_PARAMS = 200 };
 typedef enum { PENDING, RUNNING, PASSED, FAILED, SKIPPED, TIMED_OUT, CRASHED } test_state;
 
 typedef struct {
-  char *path;     /* absolute */
-  char *name;     /* as found or given, for the report */
-  char dir[256];  /* its temporary folder */
+  char *path;    /* absolute */
+  char *name;    /* as found or given, for the report */
+  char dir[256]; /* its temporary folder */
   pid_t pid;
   test_state state;
-  int code;       /* exit status or signal */
+  int code; /* exit status or signal */
   double start, wall;
-  int killed;     /* SIGTERM sent at the time limit; SIGKILL follows */
+  int killed; /* SIGTERM sent at the time limit; SIGKILL follows */
 } test_case;
 
 typedef struct {
@@ -93,13 +94,15 @@ static int parse(test_run *r, int argc, char **argv, char ***paths, int *npaths)
       r->jobs = (int)j;
     } else if (!strcmp(a, "--timeout")) {
       r->timeout = strtod(argv[++k], &end);
-      if (*end || !(r->timeout > 0)) return fprintf(stderr, "bilayer test: --timeout wants seconds > 0\n"), 0;
+      if (*end || !(r->timeout > 0))
+        return fprintf(stderr, "bilayer test: --timeout wants seconds > 0\n"), 0;
     } else if (!strcmp(a, "--junit")) {
       r->junit = argv[++k];
     } else if (a[0] == '-') {
       return fprintf(stderr, "bilayer test: unknown option '%s'\n", a), 0;
     } else if (strchr(a, '=') && a[0] != '=') {
-      if (r->nparams == MAX_PARAMS) return fprintf(stderr, "bilayer test: too many parameters\n"), 0;
+      if (r->nparams == MAX_PARAMS)
+        return fprintf(stderr, "bilayer test: too many parameters\n"), 0;
       r->params[r->nparams++] = argv[k];
     } else {
       (*paths)[(*npaths)++] = argv[k];
@@ -178,7 +181,8 @@ static int remove_entry(const char *path, const struct stat *st, int type, struc
 }
 
 static const char *state_word(const test_case *t) {
-  static const char *const words[] = {"pending", "running", "ok", "FAIL", "skip", "TIMEOUT", "CRASH"};
+  static const char *const words[] = {"pending", "running", "ok",   "FAIL",
+                                      "skip",    "TIMEOUT", "CRASH"};
   return words[t->state];
 }
 
@@ -200,11 +204,16 @@ static void show_log(const test_case *t, FILE *out, int max, int skip_line_only)
 
 static void finished(test_case *t, int status) {
   t->wall = now() - t->start;
-  if (t->killed) t->state = TIMED_OUT;
-  else if (WIFSIGNALED(status)) t->state = CRASHED, t->code = WTERMSIG(status);
-  else if (WEXITSTATUS(status) == 0) t->state = PASSED;
-  else if (WEXITSTATUS(status) == SKIP_STATUS) t->state = SKIPPED;
-  else t->state = FAILED, t->code = WEXITSTATUS(status);
+  if (t->killed)
+    t->state = TIMED_OUT;
+  else if (WIFSIGNALED(status))
+    t->state = CRASHED, t->code = WTERMSIG(status);
+  else if (WEXITSTATUS(status) == 0)
+    t->state = PASSED;
+  else if (WEXITSTATUS(status) == SKIP_STATUS)
+    t->state = SKIPPED;
+  else
+    t->state = FAILED, t->code = WEXITSTATUS(status);
   printf("%-7s %s (%.1f s)", state_word(t), t->name ? t->name : t->path, t->wall);
   if (t->state == CRASHED) printf(": crashed by signal %d (%s)", t->code, strsignal(t->code));
   if (t->state == TIMED_OUT) printf(": stopped at the time limit");
@@ -258,12 +267,18 @@ static void run_all(test_run *r) {
 
 static void xml_text(FILE *f, const char *s) {
   for (; *s; s++) {
-    if (*s == '<') fputs("&lt;", f);
-    else if (*s == '>') fputs("&gt;", f);
-    else if (*s == '&') fputs("&amp;", f);
-    else if (*s == '"') fputs("&quot;", f);
-    else if ((unsigned char)*s < 0x20 && *s != '\n' && *s != '\t') fputc(' ', f);
-    else fputc(*s, f);
+    if (*s == '<')
+      fputs("&lt;", f);
+    else if (*s == '>')
+      fputs("&gt;", f);
+    else if (*s == '&')
+      fputs("&amp;", f);
+    else if (*s == '"')
+      fputs("&quot;", f);
+    else if ((unsigned char)*s < 0x20 && *s != '\n' && *s != '\t')
+      fputc(' ', f);
+    else
+      fputc(*s, f);
   }
 }
 
@@ -278,11 +293,13 @@ static void xml_log(FILE *f, const test_case *t) {
 
 static int write_junit(const test_run *r, const int count[7], double wall) {
   FILE *f = fopen(r->junit, "w");
-  if (!f) return fprintf(stderr, "bilayer test: cannot write '%s': %s\n", r->junit, strerror(errno)), 0;
+  if (!f)
+    return fprintf(stderr, "bilayer test: cannot write '%s': %s\n", r->junit, strerror(errno)), 0;
   fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n");
-  fprintf(f, "<testsuite name=\"bilayer\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" skipped=\"%d\" "
-             "time=\"%.3f\">\n", r->n, count[FAILED], count[TIMED_OUT] + count[CRASHED],
-          count[SKIPPED], wall);
+  fprintf(f,
+          "<testsuite name=\"bilayer\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" skipped=\"%d\" "
+          "time=\"%.3f\">\n",
+          r->n, count[FAILED], count[TIMED_OUT] + count[CRASHED], count[SKIPPED], wall);
   for (size_t k = 0; k < r->n; k++) {
     const test_case *t = &r->t[k];
     fprintf(f, "  <testcase classname=\"bilayer\" name=\"");
@@ -309,7 +326,10 @@ int bl_test_command(int argc, char **argv) {
   char **paths = calloc((size_t)argc, sizeof *paths);
   int npaths = 0, status = 1;
   if (!r.t || !r.params || !paths) return fprintf(stderr, "bilayer test: out of memory\n"), 1;
-  if (!parse(&r, argc, argv, &paths, &npaths)) { status = usage(); goto done; }
+  if (!parse(&r, argc, argv, &paths, &npaths)) {
+    status = usage();
+    goto done;
+  }
   if (!collect(&r, paths, npaths)) goto done;
   if (r.n == 0) {
     fprintf(stderr, "bilayer test: no *_test.lua found\n");
@@ -328,7 +348,8 @@ int bl_test_command(int argc, char **argv) {
   printf(" in %.1f s\n", wall);
   if (r.junit && !write_junit(&r, count, wall)) bad++;
   for (size_t k = 0; k < r.n; k++) /* the folders of failed tests stay, to look into */
-    if (r.t[k].state == PASSED || r.t[k].state == SKIPPED) nftw(r.t[k].dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+    if (r.t[k].state == PASSED || r.t[k].state == SKIPPED)
+      nftw(r.t[k].dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
   status = stop_all ? 130 : bad ? 1 : 0;
 done:
   for (size_t k = 0; k < r.n; k++) free(r.t[k].path), free(r.t[k].name);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bilayer.h: the one public header of the bilayer DEM engine (libbilayer).
  *
  * Units are SI throughout: metres, kilograms, seconds, radians. z points up; the plate is the
@@ -16,17 +17,17 @@
 
 typedef enum {
   BL_OK = 0,
-  BL_EINVAL,       /* a bad argument: the message says which */
-  BL_ENOMEM,       /* out of memory */
-  BL_EOVERLAP,     /* a placement overlaps an existing particle */
-  BL_ENOCONTACT,   /* a pair of species that can touch has no contact law */
-  BL_EDT,          /* dt too large for a contact law */
-  BL_ENONFINITE,   /* a position or velocity became NaN or infinite */
-  BL_EMOTION,      /* a custom plate motion failed */
-  BL_EOBSERVER,    /* an observer failed (a scripted one raised an error) */
-  BL_EIO,          /* an output file could not be written */
-  BL_EGUARD,       /* a guard stopped the run (bl_guards) */
-  BL_INTERRUPTED   /* bl_interrupt() was called (SIGINT); the state is consistent */
+  BL_EINVAL,     /* a bad argument: the message says which */
+  BL_ENOMEM,     /* out of memory */
+  BL_EOVERLAP,   /* a placement overlaps an existing particle */
+  BL_ENOCONTACT, /* a pair of species that can touch has no contact law */
+  BL_EDT,        /* dt too large for a contact law */
+  BL_ENONFINITE, /* a position or velocity became NaN or infinite */
+  BL_EMOTION,    /* a custom plate motion failed */
+  BL_EOBSERVER,  /* an observer failed (a scripted one raised an error) */
+  BL_EIO,        /* an output file could not be written */
+  BL_EGUARD,     /* a guard stopped the run (bl_guards) */
+  BL_INTERRUPTED /* bl_interrupt() was called (SIGINT); the state is consistent */
 } bl_status;
 
 typedef struct bl_sim bl_sim;
@@ -84,10 +85,11 @@ typedef struct {
 } bl_contact_law;
 
 /* From restitution e_n in (0, 1], duration t_n and the pair's reduced mass (docs/model.md). */
-bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, double t_n,
-                                      double mu, double kt_kn, int clamp);
+bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, double t_n, double mu,
+                                      double kt_kn, int clamp);
 bl_status bl_contact_set(bl_sim *sim, int a, int b, const bl_contact_law *law);
-int bl_contact_get(const bl_sim *sim, int a, int b, bl_contact_law *law); /* 0 if unset or not linear */
+int bl_contact_get(const bl_sim *sim, int a, int b,
+                   bl_contact_law *law); /* 0 if unset or not linear */
 
 /* Any law by its model's name: "linear" (the above; options e, tn, mu, kt_kn, kn, gamma, kt,
  * clamp) or "hertz" (Hertz-Mindlin from Young's modulus and Poisson's ratio: E, nu, e, mu,
@@ -97,8 +99,8 @@ typedef struct {
   double value;
 } bl_law_option;
 #define BL_LAW_OPTIONS_MAX 16 /* options (and fields) of a model, at most */
-bl_status bl_contact_model(bl_sim *sim, int a, int b, const char *model,
-                           const bl_law_option *opts, int nopts);
+bl_status bl_contact_model(bl_sim *sim, int a, int b, const char *model, const bl_law_option *opts,
+                           int nopts);
 const char *const *bl_contact_model_options(const char *model); /* NULL-terminated; NULL: unknown */
 /* The pair's model name and stored fields (names[k], values[k] for k < cap); returns the number
  * of fields, 0 if unset. */
@@ -120,8 +122,8 @@ bl_status bl_plate_gamma(bl_sim *sim, double gamma, double frequency, double ram
 void bl_plate_custom(bl_sim *sim, bl_motion_fn fn, void *user); /* fn NULL: a fixed plate */
 double bl_plate_height(const bl_sim *sim);
 double bl_plate_velocity(const bl_sim *sim);
-double bl_plate_amplitude(const bl_sim *sim);  /* the target amplitude */
-double bl_plate_frequency(const bl_sim *sim);  /* the target frequency */
+double bl_plate_amplitude(const bl_sim *sim); /* the target amplitude */
+double bl_plate_frequency(const bl_sim *sim); /* the target frequency */
 double bl_plate_phase(const bl_sim *sim);
 /* The amplitude and frequency in effect now (they differ from the targets during a ramp). */
 void bl_plate_now(const bl_sim *sim, double *amplitude, double *frequency);
@@ -170,9 +172,9 @@ size_t bl_sim_pairs_brute(bl_sim *sim, double margin, size_t *pairs, size_t cap)
 
 /* ---- statistics of the run ---- */
 typedef struct {
-  uint64_t rebuilds;       /* Verlet-list rebuilds */
-  uint64_t pair_checks;    /* candidate pairs visited in force loops */
-  size_t list_pairs;       /* pairs in the current list */
+  uint64_t rebuilds;    /* Verlet-list rebuilds */
+  uint64_t pair_checks; /* candidate pairs visited in force loops */
+  size_t list_pairs;    /* pairs in the current list */
 } bl_stats;
 void bl_sim_stats(const bl_sim *sim, bl_stats *st);
 
@@ -220,8 +222,8 @@ typedef struct {
   double value;
 } bl_option_value;
 typedef struct {
-  double interval;         /* seconds between samples; 0: the observer's default */
-  double start;            /* nothing is recorded before this time */
+  double interval; /* seconds between samples; 0: the observer's default */
+  double start;    /* nothing is recorded before this time */
   bl_option_value values[BL_OPTION_VALUES_MAX];
   int nvalues;
   const size_t *particles; /* the "particles" option (0-based), when the type has one */
@@ -289,7 +291,7 @@ typedef struct {
   int warn;             /* 1: count and remember, do not stop */
   char checkpoint[512]; /* written when a guard stops the run ("": none) */
   unsigned long warnings;
-  char message[320];    /* the last warning */
+  char message[320]; /* the last warning */
 } bl_guards;
 void bl_guards_default(bl_guards *g);
 bl_guards *bl_sim_guards(bl_sim *sim);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cells.c: the neighbour search. A cell grid over xy (the layers are thin, so columns suffice)
  * builds a Verlet list with a skin; it is rebuilt only when a particle has moved half the skin.
  * Spring histories are carried across rebuilds. A brute-force search is the reference. */
@@ -29,8 +30,7 @@ static int pairs_reserve(bl_nlist *nl, size_t cap) {
   int ok = resize((void **)&nl->nbr, cap, sizeof(size_t)) &&
            resize((void **)&nl->zx, cap, sizeof(double)) &&
            resize((void **)&nl->zy, cap, sizeof(double)) &&
-           resize((void **)&nl->zz, cap, sizeof(double)) &&
-           resize((void **)&nl->touch, cap, 1);
+           resize((void **)&nl->zz, cap, sizeof(double)) && resize((void **)&nl->touch, cap, 1);
   if (ok) nl->cap = cap;
   return ok;
 }
@@ -132,14 +132,30 @@ static int list_brute(bl_sim *sim, size_t i) {
 
 /* Moves the current list into the "old" arrays, keeping both allocations. */
 static void swap_old(bl_nlist *nl) {
-  size_t *t = nl->old_first; nl->old_first = nl->first; nl->first = t;
-  t = nl->old_nbr; nl->old_nbr = nl->nbr; nl->nbr = t;
-  double *d = nl->ozx; nl->ozx = nl->zx; nl->zx = d;
-  d = nl->ozy; nl->ozy = nl->zy; nl->zy = d;
-  d = nl->ozz; nl->ozz = nl->zz; nl->zz = d;
-  unsigned char *u = nl->otouch; nl->otouch = nl->touch; nl->touch = u;
-  size_t c = nl->old_cap; nl->old_cap = nl->cap; nl->cap = c;
-  c = nl->old_first_cap; nl->old_first_cap = nl->first_cap; nl->first_cap = c;
+  size_t *t = nl->old_first;
+  nl->old_first = nl->first;
+  nl->first = t;
+  t = nl->old_nbr;
+  nl->old_nbr = nl->nbr;
+  nl->nbr = t;
+  double *d = nl->ozx;
+  nl->ozx = nl->zx;
+  nl->zx = d;
+  d = nl->ozy;
+  nl->ozy = nl->zy;
+  nl->zy = d;
+  d = nl->ozz;
+  nl->ozz = nl->zz;
+  nl->zz = d;
+  unsigned char *u = nl->otouch;
+  nl->otouch = nl->touch;
+  nl->touch = u;
+  size_t c = nl->old_cap;
+  nl->old_cap = nl->cap;
+  nl->cap = c;
+  c = nl->old_first_cap;
+  nl->old_first_cap = nl->first_cap;
+  nl->first_cap = c;
 }
 
 /* Finds the old spring of pair (a, b) in a's old list; returns its slot or SIZE_MAX. */
@@ -169,8 +185,8 @@ bl_status bl_nlist_build(bl_sim *sim) {
   nl->cutoff = 2 * bl_max_radius(sim) + sim->cfg.skin;
   if (p->n && (lx < 2 * nl->cutoff || ly < 2 * nl->cutoff))
     return bl_fail(sim, BL_EINVAL,
-                   "the box (%g x %g m) must be at least twice the interaction range %g m",
-                   lx, ly, nl->cutoff);
+                   "the box (%g x %g m) must be at least twice the interaction range %g m", lx, ly,
+                   nl->cutoff);
   for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
   int had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
   size_t old_n = nl->built_n;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* contact.c: forces and torques: the pair kernel over the Verlet list and the plate kernel.
  * Each contact's normal force and tangential stiffness come from its pair's law (law.h): the
  * linear spring-dashpot inlined (law_linear.h), other laws through their type; the tangential
@@ -60,8 +61,7 @@ static inline vec3 spring_force(vec3 *zeta, vec3 du, double kt, double mu, doubl
 /* The law's normal force at overlap xi and rate vn (unclamped) and its tangential stiffness:
  * the linear law inline, the others through their type. `linear` is a constant where every law
  * of the simulation is linear (pair_range_linear): that kernel has no call in it. */
-static inline double normal_force(const bl_law *law, double xi, double vn, double *kt,
-                                  int linear) {
+static inline double normal_force(const bl_law *law, double xi, double vn, double *kt, int linear) {
   if (linear || law->linear) return *kt = law->kt, bl_linear_normal(law, xi, vn);
   return law->type->normal(law, xi, vn, kt);
 }
@@ -133,7 +133,7 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
       const vec3 nrm = scale(v3(dx, dy, dz), 1.0 / r); /* from i to j */
       const double vn = (ex[i] - ex[j]) * nrm.x + (ey[i] - ey[j]) * nrm.y +
                         (ez[i] - ez[j]) * nrm.z; /* the overlap rate xi' */
-      if (r2 >= s * s) { /* the contact just ended */
+      if (r2 >= s * s) {                         /* the contact just ended */
         touch[k] = 0, zx[k] = zy[k] = zz[k] = 0;
         if (events) bl_event_push(sim, 0, i, j);
         if (law->clamp || vn >= 0) continue; /* the clamped force ends at zero: no jump */
@@ -160,9 +160,12 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
         vc = sub(vc, scale(nrm, vh));
         vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0);
         double tau = dt;
-        if (!touch[k]) tau = start_time(xi, vn, dt);
-        else if ((tau = cap_restart(law, fn, xi, vh, vn, dt, linear)) >= 0) zeta = v3(0, 0, 0);
-        else tau = dt;
+        if (!touch[k])
+          tau = start_time(xi, vn, dt);
+        else if ((tau = cap_restart(law, fn, xi, vh, vn, dt, linear)) >= 0)
+          zeta = v3(0, 0, 0);
+        else
+          tau = dt;
         const vec3 ft = spring_force(&zeta, scale(vc, tau), kt, law->mu, fn);
         zx[k] = zeta.x, zy[k] = zeta.y, zz[k] = zeta.z;
         const vec3 arm = cross(nrm, ft);
@@ -179,8 +182,8 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
   }
 }
 
-static void pair_range_linear(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy,
-                              double *fz, double *tx, double *ty, double *tz) {
+static void pair_range_linear(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy, double *fz,
+                              double *tx, double *ty, double *tz) {
   pair_range(sim, i0, i1, fx, fy, fz, tx, ty, tz, 1);
 }
 static void pair_range_any(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy, double *fz,
@@ -199,8 +202,10 @@ static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
   size_t target = first[n] / (size_t)nt * (size_t)t, lo = 0, hi = n;
   while (lo < hi) { /* the smallest i with first[i] >= target */
     size_t mid = lo + (hi - lo) / 2;
-    if (first[mid] < target) lo = mid + 1;
-    else hi = mid;
+    if (first[mid] < target)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   return lo;
 }
@@ -225,7 +230,8 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
     for (size_t r = 0; r < p->nmobile_runs; r++)
       memset(b + (size_t)c * n + p->mobile_runs[2 * r], 0,
              (p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r]) * sizeof *b);
-  const size_t i0 = pair_share(sim->nl.first, n, t, nt), i1 = pair_share(sim->nl.first, n, t + 1, nt);
+  const size_t i0 = pair_share(sim->nl.first, n, t, nt),
+               i1 = pair_share(sim->nl.first, n, t + 1, nt);
   pair_kernel(sim, i0, i1, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n);
 }
 
@@ -261,42 +267,44 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
     for (size_t i = p->mobile_runs[2 * r] > tlo ? p->mobile_runs[2 * r] : tlo,
                 end = p->mobile_runs[2 * r + 1] < thi ? p->mobile_runs[2 * r + 1] : thi;
          i < end; i++) {
-    const double h = p->z[i] - zp, xi = p->radius[i] - h;
-    if (xi <= 0) {
-      if (!p->plate_touch[i]) continue;
-      p->plate_touch[i] = 0, p->px[i] = p->py[i] = 0;
-      if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
+      const double h = p->z[i] - zp, xi = p->radius[i] - h;
+      if (xi <= 0) {
+        if (!p->plate_touch[i]) continue;
+        p->plate_touch[i] = 0, p->px[i] = p->py[i] = 0;
+        if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
+        const bl_law *law = &sim->laws[p->species[i] * dim + plate];
+        const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
+        if (!law->clamp && vn < 0) p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
+        continue;
+      }
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
-      const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
-      if (!law->clamp && vn < 0)
-        p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
-      continue;
+      const double vn = vp - p->ez[i];
+      double kt;
+      double fn = normal_force(law, xi, vn, &kt, 0);
+      if (law->clamp && fn < 0) fn = 0;
+      if (!p->plate_touch[i]) {
+        if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, 0);
+        if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
+      }
+      p->fz[i] += fn;
+      if (law->mu > 0 && law->kt > 0) {
+        /* contact point velocity: v + w x (h n), n = -z */
+        const vec3 vc = v3(p->vx[i] - h * p->wy[i], p->vy[i] + h * p->wx[i], 0);
+        vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0);
+        double tau = dt;
+        if (!p->plate_touch[i])
+          tau = start_time(xi, vn, dt);
+        else if ((tau = cap_restart(law, fn, xi, vp - p->vz[i], vn, dt, 0)) >= 0)
+          zeta = v3(0, 0, 0);
+        else
+          tau = dt;
+        const vec3 ft = spring_force(&zeta, scale(vc, tau), kt, law->mu, fn);
+        p->px[i] = zeta.x, p->py[i] = zeta.y;
+        p->fx[i] += ft.x, p->fy[i] += ft.y;
+        p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
+      }
+      p->plate_touch[i] = 1;
     }
-    const bl_law *law = &sim->laws[p->species[i] * dim + plate];
-    const double vn = vp - p->ez[i];
-    double kt;
-    double fn = normal_force(law, xi, vn, &kt, 0);
-    if (law->clamp && fn < 0) fn = 0;
-    if (!p->plate_touch[i]) {
-      if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, 0);
-      if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
-    }
-    p->fz[i] += fn;
-    if (law->mu > 0 && law->kt > 0) {
-      /* contact point velocity: v + w x (h n), n = -z */
-      const vec3 vc = v3(p->vx[i] - h * p->wy[i], p->vy[i] + h * p->wx[i], 0);
-      vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0);
-      double tau = dt;
-      if (!p->plate_touch[i]) tau = start_time(xi, vn, dt);
-      else if ((tau = cap_restart(law, fn, xi, vp - p->vz[i], vn, dt, 0)) >= 0) zeta = v3(0, 0, 0);
-      else tau = dt;
-      const vec3 ft = spring_force(&zeta, scale(vc, tau), kt, law->mu, fn);
-      p->px[i] = zeta.x, p->py[i] = zeta.y;
-      p->fx[i] += ft.x, p->fy[i] += ft.y;
-      p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
-    }
-    p->plate_touch[i] = 1;
-  }
 }
 
 /* Adds the contact forces to the accumulators, which hold gravity already (one thread). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* energy.c: the energies of the mobile particles now (sim:energy, the energy observer, thermo). */
 #include "observer_type.h"
 
@@ -14,4 +15,3 @@ void bl_sim_energy(bl_sim *sim, int species, bl_energy *e) {
   e->kinetic = kin, e->rotational = rot, e->potential = pot;
   e->elastic = bl_contact_elastic_energy(sim, species);
 }
-

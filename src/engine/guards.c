@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* guards.c: cheap checks every 64 steps that a run is still physical: no overlap beyond a
  * fraction of the smaller radius, no particle faster than a limit or higher than a limit above
  * the plate. A tripped guard stops the run with one line naming the time, the step, the
@@ -10,9 +11,9 @@
 #include <string.h>
 
 void bl_guards_default(bl_guards *g) {
-  g->overlap = 0.5;   /* of the smaller radius: 25 times the baseline's largest (2 %) */
-  g->speed = 10;      /* m/s: 50 times the plate's peak speed at Gamma = 6, f = 50 Hz */
-  g->height = 1;      /* m above the plate: the open top */
+  g->overlap = 0.5; /* of the smaller radius: 25 times the baseline's largest (2 %) */
+  g->speed = 10;    /* m/s: 50 times the plate's peak speed at Gamma = 6, f = 50 Hz */
+  g->height = 1;    /* m above the plate: the open top */
   g->warn = 0;
   snprintf(g->checkpoint, sizeof g->checkpoint, "guard.ck.h5");
   g->warnings = 0;
@@ -54,18 +55,22 @@ static int diagnose(const bl_sim *sim, char *msg, size_t len) {
       snprintf(msg, len, "particle %zu overlaps the plate by %.0f %% of its radius (limit %.0f %%)",
                i + 1, 100 * f, 100 * g->overlap);
     else
-      snprintf(msg, len, "particles %zu and %zu overlap by %.0f %% of the smaller radius (limit "
-               "%.0f %%)", i + 1, j + 1, 100 * f, 100 * g->overlap);
+      snprintf(msg, len,
+               "particles %zu and %zu overlap by %.0f %% of the smaller radius (limit "
+               "%.0f %%)",
+               i + 1, j + 1, 100 * f, 100 * g->overlap);
     return 1;
   }
   for (size_t k = 0; k < p->n; k++) {
     double v = sqrt(p->vx[k] * p->vx[k] + p->vy[k] * p->vy[k] + p->vz[k] * p->vz[k]);
     if (g->speed > 0 && v > g->speed)
       return snprintf(msg, len, "particle %zu moves at %.3g m/s (limit %.3g m/s)", k + 1, v,
-                      g->speed), 1;
+                      g->speed),
+             1;
     if (g->height > 0 && p->z[k] - sim->plate.z > g->height)
       return snprintf(msg, len, "particle %zu is %.3g m above the plate (limit %.3g m)", k + 1,
-                      p->z[k] - sim->plate.z, g->height), 1;
+                      p->z[k] - sim->plate.z, g->height),
+             1;
   }
   return 0;
 }
@@ -73,8 +78,7 @@ static int diagnose(const bl_sim *sim, char *msg, size_t len) {
 bl_status bl_guards_check(bl_sim *sim) {
   bl_guards *g = &sim->guards;
   char what[256];
-  if (!diagnose(sim, what, sizeof what))
-    return BL_OK;
+  if (!diagnose(sim, what, sizeof what)) return BL_OK;
   const char *cause = "dt too large for this t_n, a drive too strong, or particles placed too "
                       "close";
   if (g->warn) {
@@ -84,6 +88,8 @@ bl_status bl_guards_check(bl_sim *sim) {
     return BL_OK;
   }
   /* the caller saves the state (g->checkpoint): the engine never writes files */
-  return bl_fail(sim, BL_EGUARD, "guard stopped the run at t = %.6g s (step %llu): %s; likely "
-                 "cause: %s", sim->time, (unsigned long long)sim->step, what, cause);
+  return bl_fail(sim, BL_EGUARD,
+                 "guard stopped the run at t = %.6g s (step %llu): %s; likely "
+                 "cause: %s",
+                 sim->time, (unsigned long long)sim->step, what, cause);
 }

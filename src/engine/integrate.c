@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* integrate.c: velocity Verlet over the mobile particles (translation, and rotation when some
  * contact has friction); glued particles ride the plate instead of being integrated. The loops
  * run over contiguous runs of mobile particles, without branches, so that they vectorise. */
@@ -48,9 +49,8 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
 
 /* v += (h / m) f over [a, b): the half kick, for velocities (inv = 1/m) or spins (1/I). */
 static void kick(double *restrict vx, double *restrict vy, double *restrict vz,
-                 const double *restrict fx, const double *restrict fy,
-                 const double *restrict fz, const double *restrict inv, double h, size_t a,
-                 size_t b) {
+                 const double *restrict fx, const double *restrict fy, const double *restrict fz,
+                 const double *restrict inv, double h, size_t a, size_t b) {
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
     const double k = h * inv[i];

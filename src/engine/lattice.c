@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lattice.c: initial states: a triangular layer resting on the plate, and a random
  * non-overlapping layer scattered above everything else. */
 #include "sim_internal.h"
@@ -23,11 +24,11 @@ bl_status bl_sim_lattice(bl_sim *sim, int species, int nx, int ny, double eta) {
   if (nx < 1 || ny < 2 || ny % 2)
     return bl_fail(sim, BL_EINVAL,
                    "lattice: nx must be >= 1 and ny even and >= 2 for a periodic triangular "
-                   "lattice (got nx = %d, ny = %d)", nx, ny);
+                   "lattice (got nx = %d, ny = %d)",
+                   nx, ny);
   double eta_max = M_PI / (2 * sqrt(3.0));
   if (!(eta > 0 && eta <= eta_max))
-    return bl_fail(sim, BL_EINVAL, "lattice: packing must be in (0, %.4f] (got %g)", eta_max,
-                   eta);
+    return bl_fail(sim, BL_EINVAL, "lattice: packing must be in (0, %.4f] (got %g)", eta_max, eta);
   double d = 2 * sim->species[species].radius;
   double a = d * sqrt(M_PI / (2 * sqrt(3.0) * eta)), lx = nx * a, ly = ny * a * sqrt(3.0) / 2;
   if (sim->p.n == 0 || !(sim->cfg.lx > 0)) {
@@ -35,7 +36,8 @@ bl_status bl_sim_lattice(bl_sim *sim, int species, int nx, int ny, double eta) {
   } else if (fabs(sim->cfg.lx - lx) > 1e-9 * lx || fabs(sim->cfg.ly - ly) > 1e-9 * ly) {
     return bl_fail(sim, BL_EINVAL,
                    "lattice: needs a %g x %g m box but the box is %g x %g m and holds "
-                   "particles already", lx, ly, sim->cfg.lx, sim->cfg.ly);
+                   "particles already",
+                   lx, ly, sim->cfg.lx, sim->cfg.ly);
   }
   double z = resting_height(sim, species), zero[3] = {0, 0, 0};
   int others = sim->p.n > 0; /* the lattice cannot overlap itself; check only the others */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* law.c: the (species + plate) x (species + plate) table of contact laws, the registry of law
  * types (law.h: BL_LAWS) and the public contact API, which asks the laws' types. */
 #include "sim_internal.h"
@@ -98,14 +99,15 @@ bl_status bl_law_install(bl_sim *sim, int a, int b, const bl_law_type *t, const 
   return BL_OK;
 }
 
-bl_status bl_contact_model(bl_sim *sim, int a, int b, const char *model,
-                           const bl_law_option *opts, int nopts) {
+bl_status bl_contact_model(bl_sim *sim, int a, int b, const char *model, const bl_law_option *opts,
+                           int nopts) {
   const bl_law_type *t = bl_law_type_find(model ? model : "linear");
   if (!t) return bl_fail(sim, BL_EINVAL, "contact: unknown model '%s'", model);
   if (!valid_pair(sim, a, b)) return bl_fail(sim, BL_EINVAL, "contact: unknown species");
   for (int k = 0; k < nopts; k++) {
     int known = 0;
-    for (const char *const *o = t->options; *o && !known; o++) known = strcmp(*o, opts[k].name) == 0;
+    for (const char *const *o = t->options; *o && !known; o++)
+      known = strcmp(*o, opts[k].name) == 0;
     if (!known)
       return bl_fail(sim, BL_EINVAL, "contact: model '%s' has no option '%s'", t->name,
                      opts[k].name);
@@ -127,16 +129,17 @@ bl_status bl_contact_set(bl_sim *sim, int a, int b, const bl_contact_law *law) {
   return bl_law_install(sim, a, b, &bl_law_linear, f);
 }
 
-bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, double t_n,
-                                      double mu, double kt_kn, int clamp) {
-  const bl_law_option o[] = {{"e", e_n}, {"tn", t_n}, {"mu", mu}, {"kt_kn", kt_kn},
-                             {"clamp", clamp != 0}};
+bl_status bl_contact_from_restitution(bl_sim *sim, int a, int b, double e_n, double t_n, double mu,
+                                      double kt_kn, int clamp) {
+  const bl_law_option o[] = {
+      {"e", e_n}, {"tn", t_n}, {"mu", mu}, {"kt_kn", kt_kn}, {"clamp", clamp != 0}};
   return bl_contact_model(sim, a, b, "linear", o, 5);
 }
 
 /* The pair's law, NULL if unset or not a pair. */
 static const bl_law *law_get(const bl_sim *sim, int a, int b) {
-  if (!sim->laws || !valid_species(sim, a) || !valid_species(sim, b)) return NULL; /* no species yet */
+  if (!sim->laws || !valid_species(sim, a) || !valid_species(sim, b))
+    return NULL; /* no species yet */
   const bl_law *l = bl_law_at_const(sim, a, b);
   return l->set ? l : NULL;
 }
@@ -197,8 +200,7 @@ bl_status bl_laws_check(bl_sim *sim) {
         return bl_fail(sim, BL_EDT,
                        "dt = %g s is larger than t_n/10 = %g s for the contact '%s'-'%s': "
                        "use dt <= %g",
-                       sim->cfg.dt, t / 10, sim->species[a].name, bl_species_name(sim, bb),
-                       t / 10);
+                       sim->cfg.dt, t / 10, sim->species[a].name, bl_species_name(sim, bb), t / 10);
     }
   return BL_OK;
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* law.h: contact laws as const type objects, one file per law (law_<name>.c) and one line in
  * the registry below. A law computes its force, builds its parameters from what users give
  * and answers the inverse questions (duration, restitution, static overlap) that the time-step
@@ -16,11 +17,11 @@ typedef struct bl_law_type bl_law_type;
 typedef struct {
   double kn, gamma_n, kt, mu; /* the kernel's coefficients (the linear law's by these names) */
   int clamp, set;
-  int linear;                 /* the inlined linear law: the kernels skip the type's calls */
+  int linear; /* the inlined linear law: the kernels skip the type's calls */
   const bl_law_type *type;
-  double m_eff, r_eff;        /* the pair's reduced mass and radius (the plate: the particle's) */
+  double m_eff, r_eff;         /* the pair's reduced mass and radius (the plate: the particle's) */
   double field[BL_LAW_FIELDS]; /* the stored parameters, named by type->fields */
-  double aux[4];              /* what the law derives once (build) for its own use */
+  double aux[4];               /* what the law derives once (build) for its own use */
 } bl_law;
 
 struct bl_law_type {

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* law_hertz.c: the Hertz-Mindlin law from Young's modulus E, Poisson's ratio nu and the
  * restitution e_n, as LAMMPS `pair_style granular` writes it with `hertz/material E e nu
  * damping tsuji tangential mindlin NULL 0 mu` (the LAMMPS manual, pair_style granular):
@@ -57,7 +58,8 @@ static int hertz_from_user(bl_law *law, const bl_law_option *o, int n, char *err
   static const char *const required[] = {"E", "nu", "e"};
   for (int k = 0; k < 3; k++)
     if (!bl_law_option_has(o, n, required[k]))
-      return snprintf(err, len, "contact: option '%s' is required for model 'hertz'", required[k]), 0;
+      return snprintf(err, len, "contact: option '%s' is required for model 'hertz'", required[k]),
+             0;
   law->field[E_YOUNG] = bl_law_option_get(o, n, "E", 0);
   law->field[NU] = bl_law_option_get(o, n, "nu", 0);
   law->field[E_N] = bl_law_option_get(o, n, "e", 0);
@@ -68,7 +70,8 @@ static int hertz_from_user(bl_law *law, const bl_law_option *o, int n, char *err
 
 static int hertz_build(bl_law *law, char *err, size_t len) {
   const double *f = law->field, E = f[E_YOUNG], nu = f[NU], e = f[E_N];
-  if (!(E > 0) || !isfinite(E)) return snprintf(err, len, "contact: E must be positive (got %g)", E), 0;
+  if (!(E > 0) || !isfinite(E))
+    return snprintf(err, len, "contact: E must be positive (got %g)", E), 0;
   if (!(nu > -1 && nu <= 0.5))
     return snprintf(err, len, "contact: nu must be in (-1, 0.5] (got %g)", nu), 0;
   if (!(e > 0 && e <= 1)) return snprintf(err, len, "contact: e must be in (0, 1] (got %g)", e), 0;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* law_linear.c: the linear spring-dashpot law with a Cundall-Strack tangential spring (the
  * paper's; docs/model.md): parameters from (e_n, t_n) or raw (k_n, gamma_n, k_t), and its
  * inverse questions. Its force is inlined into the kernels from law_linear.h. */
@@ -82,8 +83,8 @@ static double linear_resolve(const bl_law *law, double vmax) {
 
 static double linear_overlap(const bl_law *law, double force) { return force / law->kn; }
 
-static const char *const linear_options[] = {"e", "tn", "mu", "kt_kn", "kn", "gamma", "kt",
-                                             "clamp", NULL};
+static const char *const linear_options[] = {"e",     "tn", "mu",    "kt_kn", "kn",
+                                             "gamma", "kt", "clamp", NULL};
 static const char *const linear_fields[] = {"kn", "gamma", "kt", "mu", "clamp", NULL};
 
 const bl_law_type bl_law_linear = {

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* observer.c: the engine's side of observers: attaching one of a given type, scheduling
  * samples, delivering contact events, results. Observers sample between steps at their own
  * interval; contact events are collected only while some observer asks for them, so a
@@ -38,7 +39,9 @@ double bl_option(const bl_observer *o, const char *name) {
   return d ? d->dflt : 0;
 }
 
-int bl_option_given(const bl_observer *o, const char *name) { return given(&o->opts, name) != NULL; }
+int bl_option_given(const bl_observer *o, const char *name) {
+  return given(&o->opts, name) != NULL;
+}
 
 /* The type's option names, for an error message. */
 static void option_names(const bl_observer_type *type, char *buf, size_t len) {
@@ -123,8 +126,10 @@ bl_status bl_observers_sample(bl_sim *sim) {
     sim->observer_failed = 0;
     o->type->sample(o, sim);
     /* shorter than a step: every step (adding interval = 5e-324 would never get past time) */
-    if (o->opts.interval < sim->cfg.dt) o->next = sim->time + eps;
-    else while (o->next <= sim->time + eps) o->next += o->opts.interval;
+    if (o->opts.interval < sim->cfg.dt)
+      o->next = sim->time + eps;
+    else
+      while (o->next <= sim->time + eps) o->next += o->opts.interval;
     if (sim->observer_failed)
       return bl_fail(sim, BL_EOBSERVER, "observer '%s' failed at t = %.6g s", o->type->name,
                      sim->time);
@@ -190,7 +195,10 @@ static int room(void **list, int n, int *cap, size_t size) {
 }
 
 void bl_result_array(bl_result *r, const char *name, const double *data, size_t len) {
-  if (!room((void **)&r->arrays, r->narrays, &r->arrays_cap, sizeof *r->arrays)) { r->failed = 1; return; }
+  if (!room((void **)&r->arrays, r->narrays, &r->arrays_cap, sizeof *r->arrays)) {
+    r->failed = 1;
+    return;
+  }
   r->arrays[r->narrays++] = (bl_array){name, data, len, r->group};
 }
 void bl_result_group(bl_result *r, const char *group) { r->group = group; }
@@ -198,11 +206,17 @@ void bl_result_series(bl_result *r, const char *name, const bl_series *s) {
   bl_result_array(r, name, s->v, s->n);
 }
 void bl_result_scalar(bl_result *r, const char *name, double value) {
-  if (!room((void **)&r->scalars, r->nscalars, &r->scalars_cap, sizeof *r->scalars)) { r->failed = 1; return; }
+  if (!room((void **)&r->scalars, r->nscalars, &r->scalars_cap, sizeof *r->scalars)) {
+    r->failed = 1;
+    return;
+  }
   r->scalars[r->nscalars++] = (bl_scalar){name, value};
 }
 void bl_result_attr(bl_result *r, const char *name, const char *value) {
-  if (!room((void **)&r->attrs, r->nattrs, &r->attrs_cap, sizeof *r->attrs)) { r->failed = 1; return; }
+  if (!room((void **)&r->attrs, r->nattrs, &r->attrs_cap, sizeof *r->attrs)) {
+    r->failed = 1;
+    return;
+  }
   r->attrs[r->nattrs++] = (bl_attr){name, value};
 }
 void bl_result_free(bl_result *r) {
@@ -219,4 +233,3 @@ void bl_event_push(bl_sim *sim, int start, size_t i, size_t j) {
   }
   sim->events[sim->nevents++] = (bl_event){start, i, j};
 }
-

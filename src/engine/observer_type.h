@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* observer_type.h: how an observer plugs into the engine: a const type object (the observers
  * ring defines them, src/observers/), the observer it attaches, the contact events of a step,
  * the results it publishes, and the visitor through which its accumulators are checkpointed
@@ -43,8 +44,8 @@ typedef struct {
   const bl_option_decl *options; /* the type's own options, ended by a NULL name */
   int needs_events;              /* contact starts and ends are delivered to event() */
   double default_interval;       /* s; 0: 100 steps */
-  bl_status (*init)(bl_observer *o, bl_sim *sim);  /* checks options, allocates state */
-  void (*sample)(bl_observer *o, bl_sim *sim);      /* at each sampling time */
+  bl_status (*init)(bl_observer *o, bl_sim *sim); /* checks options, allocates state */
+  void (*sample)(bl_observer *o, bl_sim *sim);    /* at each sampling time */
   void (*event)(bl_observer *o, bl_sim *sim, const bl_event *ev); /* after the step */
   void (*result)(bl_observer *o, bl_sim *sim, bl_result *r);
   void (*free)(bl_observer *o);
@@ -56,7 +57,7 @@ struct bl_observer {
   const bl_observer_type *type;
   bl_observer_opts opts;
   int species, partner; /* the "species" and "partner" options (-1: not given) */
-  double next;   /* time of the next sample */
+  double next;          /* time of the next sample */
   void *state;
   bl_observer_fn fn; /* the function observer */
   void *user;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* particles.c: the particle arrays (structure of arrays) and per-particle access. */
 #include "sim_internal.h"
 
@@ -6,10 +7,13 @@
 #include <string.h>
 
 /* The double arrays, listed once so that growing and freeing cannot miss one. */
-#define BL_DOUBLE_FIELDS(X)                                                                    \
-  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz)      \
-  X(ex) X(ey) X(ez) X(radius) X(inv_mass) X(inv_inertia) X(glue_dz)    \
-  X(x0) X(y0) X(z0) X(px) X(py) X(mass)
+/* a list of names: clang-format 14 would wrap it anew on every run */
+// clang-format off
+#define BL_DOUBLE_FIELDS(X) \
+  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz) X(ex) \
+  X(ey) X(ez) X(radius) X(inv_mass) X(inv_inertia) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py) \
+  X(mass)
+// clang-format on
 
 static int grow(void **ptr, size_t cap, size_t size, size_t old) {
   void *q = realloc(*ptr, cap * size);
@@ -47,9 +51,7 @@ void bl_particles_free(bl_particles *p) {
 
 size_t bl_particle_count(const bl_sim *sim) { return sim->p.n; }
 
-static int finite3(const double a[3]) {
-  return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]);
-}
+static int finite3(const double a[3]) { return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]); }
 
 bl_status bl_particle_check_free(bl_sim *sim, const double r[3], double radius) {
   const bl_particles *p = &sim->p;
@@ -61,8 +63,8 @@ bl_status bl_particle_check_free(bl_sim *sim, const double r[3], double radius) 
     double s = radius + p->radius[j];
     if (dx * dx + dy * dy + dz * dz < s * s * (1 - 1e-9))
       return bl_fail(sim, BL_EOVERLAP,
-                     "a particle at (%g, %g, %g) would overlap particle %zu at (%g, %g, %g)",
-                     r[0], r[1], r[2], j + 1, p->x[j], p->y[j], p->z[j]);
+                     "a particle at (%g, %g, %g) would overlap particle %zu at (%g, %g, %g)", r[0],
+                     r[1], r[2], j + 1, p->x[j], p->y[j], p->z[j]);
   }
   return BL_OK;
 }
@@ -103,7 +105,8 @@ bl_status bl_particle_add(bl_sim *sim, int species, const double r[3], const dou
   if (r[2] < bl_plate_height(sim) + 0.8 * s->radius)
     return bl_fail(sim, BL_EINVAL,
                    "add: a '%s' particle at z = %g m would overlap the plate by more than 20%% "
-                   "of its radius", s->name, r[2]);
+                   "of its radius",
+                   s->name, r[2]);
   bl_status st = bl_particle_check_free(sim, r, s->radius);
   if (st != BL_OK) return st;
   return bl_particle_append(sim, species, r, v, index);
@@ -116,8 +119,8 @@ void bl_particle_get(const bl_sim *sim, size_t i, double r[3], double v[3], doub
   if (w) w[0] = p->wx[i], w[1] = p->wy[i], w[2] = p->wz[i];
 }
 
-static bl_status set3(bl_sim *sim, size_t i, const double a[3], double *x, double *y,
-                      double *z, const char *what) {
+static bl_status set3(bl_sim *sim, size_t i, const double a[3], double *x, double *y, double *z,
+                      const char *what) {
   if (i >= sim->p.n) return bl_fail(sim, BL_EINVAL, "no particle %zu", i + 1);
   if (!finite3(a)) return bl_fail(sim, BL_EINVAL, "%s must be finite numbers", what);
   x[i] = a[0], y[i] = a[1], z[i] = a[2];

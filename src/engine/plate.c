@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* plate.c: the plate's prescribed vertical motion. The sinusoid accumulates its phase and moves
  * amplitude and frequency linearly toward their targets, so a ramp never makes the plate jump. */
 #include "sim_internal.h"
@@ -14,8 +15,7 @@ static void sine_state(bl_plate *pl) {
 /* Moves value toward target at |rate| per second for dt; returns the new value. */
 static double approach(double value, double target, double rate, double dt) {
   double step = rate * dt;
-  if ((step >= 0 && value + step >= target) || (step < 0 && value + step <= target))
-    return target;
+  if ((step >= 0 && value + step >= target) || (step < 0 && value + step <= target)) return target;
   return value + step;
 }
 

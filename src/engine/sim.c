@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* sim.c: the simulation object, its error buffer and the time step as a table of contents. */
 #include "observer_type.h"
 
@@ -32,7 +33,8 @@ bl_status bl_sim_set_error(bl_sim *sim, bl_status st, const char *message) {
 bl_status bl_sim_add_hook(bl_sim *sim, bl_hook hook) {
   if (!hook.after_step) return bl_fail(sim, BL_EINVAL, "a hook needs after_step");
   if (sim->nhooks == BL_HOOKS_MAX)
-    return bl_fail(sim, BL_EINVAL, "at most %d hooks (outputs, views) per simulation", BL_HOOKS_MAX);
+    return bl_fail(sim, BL_EINVAL, "at most %d hooks (outputs, views) per simulation",
+                   BL_HOOKS_MAX);
   sim->hooks[sim->nhooks++] = hook;
   return BL_OK;
 }
@@ -40,7 +42,8 @@ bl_status bl_sim_add_hook(bl_sim *sim, bl_hook hook) {
 int bl_sim_remove_hook(bl_sim *sim, bl_status (*after_step)(void *, bl_sim *), void *user) {
   for (int k = 0; k < sim->nhooks; k++)
     if (sim->hooks[k].after_step == after_step && sim->hooks[k].user == user) {
-      memmove(sim->hooks + k, sim->hooks + k + 1, (size_t)(sim->nhooks - k - 1) * sizeof *sim->hooks);
+      memmove(sim->hooks + k, sim->hooks + k + 1,
+              (size_t)(sim->nhooks - k - 1) * sizeof *sim->hooks);
       sim->nhooks--;
       return 1;
     }
@@ -64,7 +67,8 @@ static bl_status config_check(const bl_config *c, char *err, size_t len) {
     return snprintf(err, len, "box lengths must be positive"), BL_EINVAL;
   if (c->lx > BL_BOX_MAX || c->ly > BL_BOX_MAX)
     return snprintf(err, len, "box lengths must be at most %g m (got %g, %g)", BL_BOX_MAX, c->lx,
-                    c->ly), BL_EINVAL;
+                    c->ly),
+           BL_EINVAL;
   if (!(c->skin >= 0) || !isfinite(c->skin))
     return snprintf(err, len, "skin must be >= 0 (got %g)", c->skin), BL_EINVAL;
   return BL_OK;
@@ -143,8 +147,8 @@ bl_status bl_sim_set_box(bl_sim *sim, double lx, double ly) {
   if (!(lx > 0 && ly > 0) || !isfinite(lx) || !isfinite(ly))
     return bl_fail(sim, BL_EINVAL, "box lengths must be positive (got %g, %g)", lx, ly);
   if (lx > BL_BOX_MAX || ly > BL_BOX_MAX)
-    return bl_fail(sim, BL_EINVAL, "box lengths must be at most %g m (got %g, %g)", BL_BOX_MAX,
-                   lx, ly);
+    return bl_fail(sim, BL_EINVAL, "box lengths must be at most %g m (got %g, %g)", BL_BOX_MAX, lx,
+                   ly);
   sim->cfg.lx = lx;
   sim->cfg.ly = ly;
   sim->nl.valid = 0;

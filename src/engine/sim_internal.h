@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* sim_internal.h: the engine's private types, shared by its modules and nothing else. */
 #ifndef BL_SIM_INTERNAL_H
 #define BL_SIM_INTERNAL_H
@@ -15,19 +16,18 @@ typedef struct {
   double mass, radius, inertia;
 } bl_species;
 
-
 /* Particles as structure of arrays; index i is stable. */
 typedef struct {
   size_t n, cap;
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   double *fx, *fy, *fz, *tx, *ty, *tz; /* force and torque at the last evaluation */
-  double *ex, *ey, *ez;            /* second-order estimate of v(t + dt) for the dashpot */
+  double *ex, *ey, *ez;                /* second-order estimate of v(t + dt) for the dashpot */
   double *radius, *inv_mass, *inv_inertia;
   int *species;
   unsigned char *glued;
-  double *glue_dz;                 /* height above the plate while glued */
-  double *x0, *y0, *z0;            /* positions at the last list build */
-  double *px, *py;                 /* plate-contact tangential spring (plate normal is z) */
+  double *glue_dz;      /* height above the plate while glued */
+  double *x0, *y0, *z0; /* positions at the last list build */
+  double *px, *py;      /* plate-contact tangential spring (plate normal is z) */
   double *mass;
   unsigned char *plate_touch;
   /* contiguous index ranges [run[2k], run[2k+1]) of mobile and of glued particles, so that the
@@ -39,10 +39,10 @@ typedef struct {
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the
  * mobile partner of lower index; zeta is the Cundall-Strack spring of that pair. */
 typedef struct {
-  size_t *first;   /* n + 1 */
+  size_t *first; /* n + 1 */
   size_t *nbr;
   double *zx, *zy, *zz;
-  double *ox, *oy;   /* the periodic image of nbr[k] seen from i, fixed between rebuilds */
+  double *ox, *oy; /* the periodic image of nbr[k] seen from i, fixed between rebuilds */
   unsigned char *touch;
   size_t npairs, cap, first_cap, shift_cap;
   /* cell grid over xy */
@@ -62,9 +62,9 @@ typedef struct {
 typedef struct {
   /* sinusoid: z = amp sin(phase); amp and freq move linearly to their targets */
   double amp, freq, amp_target, freq_target;
-  double amp_rate, freq_rate;  /* per second, toward the targets */
+  double amp_rate, freq_rate; /* per second, toward the targets */
   double phase;
-  double z, vz;                /* at the current time */
+  double z, vz; /* at the current time */
   bl_motion_fn custom;
   void *custom_user;
 } bl_plate;
@@ -80,26 +80,26 @@ struct bl_sim {
   uint64_t step;
   bl_species *species;
   int nspecies, species_cap;
-  bl_law *laws;                /* (nspecies + 1)^2, index nspecies is the plate */
+  bl_law *laws; /* (nspecies + 1)^2, index nspecies is the plate */
   int laws_dim;
   bl_particles p;
   bl_nlist nl;
   bl_plate plate;
   gsl_rng *rng;
-  int forces_valid;            /* forces match the current state */
-  int rotation;                /* some law has friction: spins are integrated */
-  int laws_linear;             /* every law is linear: the pair kernel without calls */
-  int threads;                 /* OpenMP threads of the force loop and the integrator */
-  double *tbuf;                /* per-thread force and torque buffers, 6 n per thread */
+  int forces_valid; /* forces match the current state */
+  int rotation;     /* some law has friction: spins are integrated */
+  int laws_linear;  /* every law is linear: the pair kernel without calls */
+  int threads;      /* OpenMP threads of the force loop and the integrator */
+  double *tbuf;     /* per-thread force and torque buffers, 6 n per thread */
   size_t tbuf_n;
   bl_stats stats;
   struct bl_observer **observers;
   int nobservers, observers_cap;
-  int want_events;             /* observers that need contact events */
-  int observer_failed;         /* set by a function observer */
-  struct bl_event_s *events;   /* contact starts and ends of the current step */
+  int want_events;           /* observers that need contact events */
+  int observer_failed;       /* set by a function observer */
+  struct bl_event_s *events; /* contact starts and ends of the current step */
   size_t nevents, events_cap;
-  bl_hook hooks[BL_HOOKS_MAX];  /* installed by the caller: output frames, live views */
+  bl_hook hooks[BL_HOOKS_MAX]; /* installed by the caller: output frames, live views */
   int nhooks;
   bl_guards guards;
   char *meta_key[BL_META_MAX], *meta_value[BL_META_MAX]; /* saved in checkpoints (resume) */
@@ -128,8 +128,8 @@ void bl_particles_free(bl_particles *p);
 /* Recomputes the mobile and glued runs if a particle was added or glued since. */
 bl_status bl_particles_runs(bl_particles *p);
 /* Loops over the mobile (or glued) particles: for each i in the runs. */
-#define BL_FOR_RUNS(runs, nruns, i)                                                           \
-  for (size_t run_ = 0; run_ < (nruns); run_++)                                               \
+#define BL_FOR_RUNS(runs, nruns, i)                                                                \
+  for (size_t run_ = 0; run_ < (nruns); run_++)                                                    \
     for (size_t i = (runs)[2 * run_], end_##i = (runs)[2 * run_ + 1]; i < end_##i; i++)
 /* Appends without the overlap check, for generators that guarantee it. */
 bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* species.c: the species table (their contact laws are in law.c). */
 #include "sim_internal.h"
 
@@ -14,8 +15,7 @@ bl_status bl_species_add(bl_sim *sim, const char *name, double mass, double radi
   if (!(mass > 0) || !isfinite(mass))
     return bl_fail(sim, BL_EINVAL, "species '%s': mass must be positive (got %g)", name, mass);
   if (!(radius > 0) || !isfinite(radius))
-    return bl_fail(sim, BL_EINVAL, "species '%s': radius must be positive (got %g)", name,
-                   radius);
+    return bl_fail(sim, BL_EINVAL, "species '%s': radius must be positive (got %g)", name, radius);
   if (sim->nspecies == sim->species_cap) {
     int cap = sim->species_cap ? 2 * sim->species_cap : 4;
     bl_species *s = realloc(sim->species, (size_t)cap * sizeof *s);

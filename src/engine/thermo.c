@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* thermo.c: the one-line state summary of a run (sim:run{thermo=}), as LAMMPS's thermo output:
  * energies, and per species the granular temperature and mean height, contacts, rebuilds. */
 #include "sim_internal.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* threads.c: the threads of a run: their count, the share of particles each owns
  * (bl_thread_range) and the buffers of the threaded force loop. omp.h and the OpenMP runtime
  * calls are here only; the parallel region is the run loop (sim.c, one region per bl_sim_run),
@@ -70,7 +71,8 @@ void bl_thread_range(const bl_sim *sim, int t, int nt, size_t *lo, size_t *hi) {
     return;
   }
   size_t mobile = 0; /* equal shares of the mobile particles: glued ones cost nothing */
-  for (size_t r = 0; r < p->nmobile_runs; r++) mobile += p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r];
+  for (size_t r = 0; r < p->nmobile_runs; r++)
+    mobile += p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r];
   *lo = t == 0 ? 0 : mobile_boundary(p, mobile * (size_t)t / (size_t)nt);
   *hi = t == nt - 1 ? p->n : mobile_boundary(p, mobile * (size_t)(t + 1) / (size_t)nt);
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bilayer_io.h: the I/O ring's public interface: HDF5 checkpoints (the engine's full state and
  * the observers' accumulators) and the H5MD output. The only ring that includes hdf5.h; it
  * reaches the engine through its public API and a step hook (bl_sim_add_hook). */

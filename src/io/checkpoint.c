@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* checkpoint.c: the engine's full state to an HDF5 file and back, so that a run continues
  * bit-identically: particles (with the forces of the last step, which velocity Verlet's next
  * half kick uses), the Verlet list with its spring histories and its order (the order of the
@@ -62,9 +63,12 @@ static int write_run(hid_t f, bl_sim *sim) {
 }
 
 /* The particle arrays saved, by name; radius, masses and inertia follow from the species. */
-#define CK_DOUBLES(X)                                                                         \
-  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz)      \
+/* a list of names: clang-format 14 would wrap it anew on every run */
+// clang-format off
+#define CK_DOUBLES(X) \
+  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz) \
   X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py)
+// clang-format on
 
 static int write_particles(hid_t f, const bl_particles *p) {
   hid_t g = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -135,7 +139,8 @@ static int read_law(bl_sim *sim, size_t k, char *model, char *names, const doubl
       name[BL_NAME_MAX - 1] = 0;
       if (strcmp(name, t->fields[f]) == 0) field[f] = values[s], found = 1;
     }
-    if (!found) return bl_fail(sim, BL_EIO, "model '%s' without field '%s'", model, t->fields[f]), 0;
+    if (!found)
+      return bl_fail(sim, BL_EIO, "model '%s' without field '%s'", model, t->fields[f]), 0;
   }
   int a, b;
   bl_law_pair(sim, k, &a, &b);
@@ -160,18 +165,17 @@ static int read_laws(hid_t g, bl_sim *sim) {
 static int write_setup(hid_t f, const bl_sim *sim) {
   hid_t g = H5Gcreate2(f, "simulation", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const bl_plate *pl = &sim->plate;
-  double cfg[8] = {sim->cfg.lx, sim->cfg.ly, sim->cfg.dt, sim->cfg.gravity, sim->cfg.skin,
-                   sim->time, (double)sim->threads, (double)sim->cfg.seed};
-  double plate[9] = {pl->amp, pl->freq, pl->amp_target, pl->freq_target, pl->amp_rate,
-                     pl->freq_rate, pl->phase, pl->z, pl->vz};
+  double cfg[8] = {sim->cfg.lx,   sim->cfg.ly, sim->cfg.dt,          sim->cfg.gravity,
+                   sim->cfg.skin, sim->time,   (double)sim->threads, (double)sim->cfg.seed};
+  double plate[9] = {pl->amp,       pl->freq,  pl->amp_target, pl->freq_target, pl->amp_rate,
+                     pl->freq_rate, pl->phase, pl->z,          pl->vz};
   unsigned long long step = sim->step;
   int format = CHECKPOINT_FORMAT, custom = pl->custom != NULL, ns = sim->nspecies;
-  int ok = put(g, "format", H5T_NATIVE_INT, &format, 1) &&
-           put(g, "config", H5T_NATIVE_DOUBLE, cfg, 8) &&
-           put(g, "step", H5T_NATIVE_ULLONG, &step, 1) &&
-           put(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) &&
-           put(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) &&
-           put(g, "nspecies", H5T_NATIVE_INT, &ns, 1);
+  int ok =
+      put(g, "format", H5T_NATIVE_INT, &format, 1) && put(g, "config", H5T_NATIVE_DOUBLE, cfg, 8) &&
+      put(g, "step", H5T_NATIVE_ULLONG, &step, 1) && put(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) &&
+      put(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) &&
+      put(g, "nspecies", H5T_NATIVE_INT, &ns, 1);
   double *sp = malloc((size_t)(ns ? ns : 1) * 2 * sizeof *sp);
   char *names = calloc((size_t)(ns ? ns : 1), BL_NAME_MAX);
   for (int s = 0; sp && names && s < ns; s++) {
@@ -190,8 +194,9 @@ static int write_setup(hid_t f, const bl_sim *sim) {
 
 bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
   if (!sim->forces_valid)
-    return bl_fail(sim, BL_EINVAL, "checkpoint: nothing has run since the scene changed; "
-                                   "run at least one step first");
+    return bl_fail(sim, BL_EINVAL,
+                   "checkpoint: nothing has run since the scene changed; "
+                   "run at least one step first");
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   /* the output first: every frame before the checkpoint is then on disk, so a run resumed from
    * it after a crash has no gap in its frames */
@@ -229,10 +234,13 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
     return snprintf(err, errlen,
                     "checkpoint format %d is not readable by this bilayer (it reads format %d, "
                     "which stores contact laws by model and field name): rerun the scenario "
-                    "to write a new checkpoint", format, CHECKPOINT_FORMAT), BL_EIO;
+                    "to write a new checkpoint",
+                    format, CHECKPOINT_FORMAT),
+           BL_EIO;
   }
   if (g < 0 || !get(g, "format", H5T_NATIVE_INT, &format, 1) ||
-      !get(g, "config", H5T_NATIVE_DOUBLE, cfg, 8) || !get(g, "step", H5T_NATIVE_ULLONG, &step, 1) ||
+      !get(g, "config", H5T_NATIVE_DOUBLE, cfg, 8) ||
+      !get(g, "step", H5T_NATIVE_ULLONG, &step, 1) ||
       !get(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) ||
       !get(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) ||
       !get(g, "nspecies", H5T_NATIVE_INT, &ns, 1) || ns < 0 || ns > 1000) {
@@ -248,7 +256,8 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   bl_sim *sim = *out;
   double *sp = malloc((size_t)(ns ? ns : 1) * 2 * sizeof *sp);
   char *names = malloc((size_t)(ns ? ns : 1) * BL_NAME_MAX);
-  int ok = st == BL_OK && sp && names && get(g, "species", H5T_NATIVE_DOUBLE, sp, 2 * (hsize_t)ns) &&
+  int ok = st == BL_OK && sp && names &&
+           get(g, "species", H5T_NATIVE_DOUBLE, sp, 2 * (hsize_t)ns) &&
            get(g, "species_names", H5T_NATIVE_CHAR, names, (hsize_t)ns * BL_NAME_MAX);
   for (int s = 0; ok && s < ns; s++) {
     names[s * BL_NAME_MAX + BL_NAME_MAX - 1] = 0;
@@ -294,7 +303,8 @@ static int read_particles(hid_t f, bl_sim *sim) {
        get(g, "plate_touch", H5T_NATIVE_UCHAR, p->plate_touch, p->n);
   for (size_t i = 0; ok && i < p->n; i++) {
     int s = p->species[i];
-    if (s < 0 || s >= sim->nspecies) ok = 0;
+    if (s < 0 || s >= sim->nspecies)
+      ok = 0;
     else {
       const bl_species *sp = &sim->species[s];
       p->radius[i] = sp->radius, p->mass[i] = sp->mass;
@@ -324,9 +334,10 @@ static int read_list(hid_t f, bl_sim *sim) {
        (nl->zy = malloc(cap * sizeof *nl->zy)) && (nl->zz = malloc(cap * sizeof *nl->zz)) &&
        (nl->touch = malloc(cap));
   ok = ok && get(g, "first", H5T_NATIVE_ULLONG, nl->first, n + 1) &&
-       get(g, "nbr", H5T_NATIVE_ULLONG, nl->nbr, np) && get(g, "ox", H5T_NATIVE_DOUBLE, nl->ox, np) &&
-       get(g, "oy", H5T_NATIVE_DOUBLE, nl->oy, np) && get(g, "zx", H5T_NATIVE_DOUBLE, nl->zx, np) &&
-       get(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, np) && get(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, np) &&
+       get(g, "nbr", H5T_NATIVE_ULLONG, nl->nbr, np) &&
+       get(g, "ox", H5T_NATIVE_DOUBLE, nl->ox, np) && get(g, "oy", H5T_NATIVE_DOUBLE, nl->oy, np) &&
+       get(g, "zx", H5T_NATIVE_DOUBLE, nl->zx, np) && get(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, np) &&
+       get(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, np) &&
        get(g, "touch", H5T_NATIVE_UCHAR, nl->touch, np);
   for (size_t k = 0; ok && k < np; k++) ok = nl->nbr[k] < n;
   ok = ok && nl->first[0] == 0 && nl->first[n] == np; /* each particle's slice of nbr */
@@ -375,10 +386,14 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   if (bl_sim_restore(path, &saved, err, sizeof err) != BL_OK)
     return bl_fail(sim, BL_EIO, "resume: %s", err);
   const char *why = NULL;
-  if (saved->nspecies != sim->nspecies) why = "a different number of species";
-  else if (saved->p.n != sim->p.n) why = "a different number of particles";
-  else if (saved->cfg.dt != sim->cfg.dt) why = "a different time step";
-  else if (saved->cfg.lx != sim->cfg.lx || saved->cfg.ly != sim->cfg.ly) why = "a different box";
+  if (saved->nspecies != sim->nspecies)
+    why = "a different number of species";
+  else if (saved->p.n != sim->p.n)
+    why = "a different number of particles";
+  else if (saved->cfg.dt != sim->cfg.dt)
+    why = "a different time step";
+  else if (saved->cfg.lx != sim->cfg.lx || saved->cfg.ly != sim->cfg.ly)
+    why = "a different box";
   for (int s = 0; !why && s < sim->nspecies; s++)
     if (strcmp(saved->species[s].name, sim->species[s].name) ||
         saved->species[s].mass != sim->species[s].mass ||
@@ -386,8 +401,10 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
       why = "different species";
   if (why) {
     bl_sim_free(saved);
-    return bl_fail(sim, BL_EINVAL, "resume: the scenario built %s than the checkpoint '%s' holds "
-                                   "(other parameters?)", why, path);
+    return bl_fail(sim, BL_EINVAL,
+                   "resume: the scenario built %s than the checkpoint '%s' holds "
+                   "(other parameters?)",
+                   why, path);
   }
   bl_particles tp = sim->p;
   sim->p = saved->p, saved->p = tp;
@@ -406,13 +423,14 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   hid_t r = f >= 0 ? H5Gopen2(f, "resume", H5P_DEFAULT) : -1;
   int ok = g >= 0 && bl_observers_state(sim, g, 1, err, sizeof err);
   double next = -1;
-  if (ok && r >= 0 && get(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1) && bl_sim_output(sim) &&
-      next >= 0)
+  if (ok && r >= 0 && get(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1) &&
+      bl_sim_output(sim) && next >= 0)
     bl_output_set_next_frame(bl_sim_output(sim), next);
   if (r >= 0) H5Gclose(r);
   if (g >= 0) H5Gclose(g);
   if (f >= 0) H5Fclose(f);
-  if (!ok) return bl_fail(sim, BL_EINVAL, "resume: %s", g < 0 ? "no observers in the checkpoint" : err);
+  if (!ok)
+    return bl_fail(sim, BL_EINVAL, "resume: %s", g < 0 ? "no observers in the checkpoint" : err);
   if (bl_laws_check(sim) != BL_OK || bl_particles_runs(&sim->p) != BL_OK ||
       bl_threads_prepare(sim) != BL_OK)
     return BL_EINVAL;

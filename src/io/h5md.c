@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* h5md.c: HDF5 output laid out after H5MD 1.1 (the I/O ring, src/io/, is the only one that
  * includes hdf5.h). Particle frames of every species go to /particles/<species>/{position,velocity}/{step,time,value}
  * in chunked, extendable datasets; observers' results to /observables/<name>/; provenance
@@ -15,7 +16,7 @@
 
 typedef struct {
   hid_t group;
-  size_t count;   /* particles of the species when the file was opened */
+  size_t count; /* particles of the species when the file was opened */
   hsize_t frames;
 } species_out;
 
@@ -81,8 +82,8 @@ static hid_t extendable(hid_t parent, const char *name, int rank, const hsize_t 
 }
 
 /* Appends one row (of inner size) to an extendable dataset. */
-static herr_t append(hid_t parent, const char *name, int rank, const hsize_t *inner,
-                     hsize_t row, hid_t type, const void *data) {
+static herr_t append(hid_t parent, const char *name, int rank, const hsize_t *inner, hsize_t row,
+                     hid_t type, const void *data) {
   hid_t d = H5Dopen2(parent, name, H5P_DEFAULT);
   hsize_t dims[3] = {row + 1, 0, 0}, start[3] = {row, 0, 0}, count[3] = {1, 0, 0};
   for (int k = 1; k < rank; k++) dims[k] = count[k] = inner[k - 1];
@@ -139,8 +140,8 @@ static bl_status open_species(bl_output *o) {
     H5Aclose(at), H5Sclose(space), H5Tclose(type);
     double edges[3] = {sim->cfg.lx, sim->cfg.ly, 0}; /* z is open: its edge is not used */
     hid_t es = H5Screate_simple(1, &three, NULL);
-    hid_t ed = H5Dcreate2(box, "edges", H5T_NATIVE_DOUBLE, es, H5P_DEFAULT, H5P_DEFAULT,
-                          H5P_DEFAULT);
+    hid_t ed =
+        H5Dcreate2(box, "edges", H5T_NATIVE_DOUBLE, es, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Dwrite(ed, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, edges);
     H5Dclose(ed), H5Sclose(es), H5Gclose(box);
     time_series_group(g, "position", n);
@@ -184,8 +185,10 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   if (probe) {
     fclose(probe);
     if (!overwrite)
-      return bl_fail(sim, BL_EIO, "output: '%s' exists; remove it, choose another file, or pass "
-                     "overwrite = true", path);
+      return bl_fail(sim, BL_EIO,
+                     "output: '%s' exists; remove it, choose another file, or pass "
+                     "overwrite = true",
+                     path);
   }
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors come back as status codes */
   bl_output *o = calloc(1, sizeof *o);
@@ -271,12 +274,18 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
     size_t n = 0;
     for (size_t i = 0; i < sim->p.n; i++) n += sim->p.species[i] == s;
     hid_t g = H5Gopen2(parts, sim->species[s].name, H5P_DEFAULT);
-    if (g < 0) { ok = 0; break; }
+    if (g < 0) {
+      ok = 0;
+      break;
+    }
     hsize_t frames = 0;
     static const char *const groups[3] = {"position", "velocity", "spin"};
     for (int q = 0; q < 3; q++) {
       hid_t tg = H5Gopen2(g, groups[q], H5P_DEFAULT);
-      if (tg < 0) { ok = 0; continue; }
+      if (tg < 0) {
+        ok = 0;
+        continue;
+      }
       frames = cut_frames(tg, step);
       H5Gclose(tg);
     }
@@ -284,7 +293,8 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
   }
   if (parts >= 0) H5Gclose(parts);
   if (!ok) {
-    for (int s = 0; o->sp && s < o->nsp; s++) if (o->sp[s].group > 0) H5Gclose(o->sp[s].group);
+    for (int s = 0; o->sp && s < o->nsp; s++)
+      if (o->sp[s].group > 0) H5Gclose(o->sp[s].group);
     if (o->file >= 0) H5Fclose(o->file);
     free(o->buf), free(o->sp), free(o);
     return bl_fail(sim, BL_EIO, "output: cannot continue '%s' (not this run's output?)", path);
@@ -338,8 +348,7 @@ static void write_array(hid_t g, const bl_array *a) {
   if (H5Lexists(g, a->name, H5P_DEFAULT) > 0) H5Ldelete(g, a->name, H5P_DEFAULT);
   hsize_t n = a->len;
   hid_t space = H5Screate_simple(1, &n, NULL);
-  hid_t d = H5Dcreate2(g, a->name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT,
-                       H5P_DEFAULT);
+  hid_t d = H5Dcreate2(g, a->name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (n) H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a->data);
   H5Dclose(d), H5Sclose(space);
 }
@@ -349,7 +358,8 @@ static void group_name(const bl_sim *sim, int k, char *out, size_t len) {
   int s = o->species, same = 0;
   for (int q = 0; q < k; q++)
     same += sim->observers[q]->type == o->type && sim->observers[q]->species == s;
-  snprintf(out, len, "%s%s%s", o->type->name, s >= 0 ? "_" : "", s >= 0 ? sim->species[s].name : "");
+  snprintf(out, len, "%s%s%s", o->type->name, s >= 0 ? "_" : "",
+           s >= 0 ? sim->species[s].name : "");
   if (same) snprintf(out + strlen(out), len - strlen(out), "_%d", same + 1);
 }
 
@@ -386,7 +396,11 @@ static void write_observers(bl_output *o) {
 /* The XDMF 2 side file: one temporal collection of point clouds per species. */
 static void write_xdmf(const bl_output *o) {
   char path[1100];
-  snprintf(path, sizeof path, "%.*s.xmf", (int)(strlen(o->path) > 3 && !strcmp(o->path + strlen(o->path) - 3, ".h5") ? strlen(o->path) - 3 : strlen(o->path)), o->path);
+  snprintf(path, sizeof path, "%.*s.xmf",
+           (int)(strlen(o->path) > 3 && !strcmp(o->path + strlen(o->path) - 3, ".h5")
+                     ? strlen(o->path) - 3
+                     : strlen(o->path)),
+           o->path);
   FILE *f = fopen(path, "w");
   if (!f) return;
   const char *base = strrchr(o->path, '/') ? strrchr(o->path, '/') + 1 : o->path;
@@ -398,13 +412,19 @@ static void write_xdmf(const bl_output *o) {
     for (hsize_t t = 0; t < so->frames; t++) {
       fprintf(f, "   <Grid Name=\"%s_%llu\" GridType=\"Uniform\">\n    <Time Value=\"%llu\"/>\n",
               name, (unsigned long long)t, (unsigned long long)t);
-      fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n", so->count);
-      fprintf(f, "    <Geometry GeometryType=\"XYZ\">\n     <DataItem ItemType=\"HyperSlab\" "
-                 "Dimensions=\"%zu 3\" Type=\"HyperSlab\">\n", so->count);
-      fprintf(f, "      <DataItem Dimensions=\"3 3\" Format=\"XML\">%llu 0 0 1 1 1 1 %zu 3</DataItem>\n",
-              (unsigned long long)t, so->count);
-      fprintf(f, "      <DataItem Dimensions=\"%llu %zu 3\" NumberType=\"Float\" Precision=\"8\" "
-                 "Format=\"HDF\">%s:/particles/%s/position/value</DataItem>\n",
+      fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n",
+              so->count);
+      fprintf(f,
+              "    <Geometry GeometryType=\"XYZ\">\n     <DataItem ItemType=\"HyperSlab\" "
+              "Dimensions=\"%zu 3\" Type=\"HyperSlab\">\n",
+              so->count);
+      fprintf(
+          f,
+          "      <DataItem Dimensions=\"3 3\" Format=\"XML\">%llu 0 0 1 1 1 1 %zu 3</DataItem>\n",
+          (unsigned long long)t, so->count);
+      fprintf(f,
+              "      <DataItem Dimensions=\"%llu %zu 3\" NumberType=\"Float\" Precision=\"8\" "
+              "Format=\"HDF\">%s:/particles/%s/position/value</DataItem>\n",
               (unsigned long long)so->frames, so->count, base, name);
       fprintf(f, "     </DataItem>\n    </Geometry>\n   </Grid>\n");
     }
@@ -441,8 +461,10 @@ static bl_status output_tick(void *user, bl_sim *sim) {
     st = write_frame(o);
     double now = sim->time + 1e-6 * sim->cfg.dt;
     /* shorter than a step: every step (adding interval = 1e-308 would never get past now) */
-    if (o->interval < sim->cfg.dt) o->next_frame = now;
-    else while (o->next_frame <= now) o->next_frame += o->interval;
+    if (o->interval < sim->cfg.dt)
+      o->next_frame = now;
+    else
+      while (o->next_frame <= now) o->next_frame += o->interval;
   }
   if (st == BL_OK && wall() - o->last_flush_wall > o->flush) st = bl_output_flush(o);
   return st;
@@ -535,13 +557,17 @@ bl_status bl_output_check(const char *h5path, char *err, size_t errlen) {
   export_species found[64];
   bl_status st = BL_EIO;
   if (H5Lexists(f, "simulation", H5P_DEFAULT) > 0 && H5Lexists(f, "neighbours", H5P_DEFAULT) > 0)
-    snprintf(err, errlen, "'%s' is a bilayer checkpoint, not an output file: `bilayer resume %s` "
-             "continues its run, whose output file holds the frames", h5path, h5path);
+    snprintf(err, errlen,
+             "'%s' is a bilayer checkpoint, not an output file: `bilayer resume %s` "
+             "continues its run, whose output file holds the frames",
+             h5path, h5path);
   else if (H5Lexists(f, "particles", H5P_DEFAULT) <= 0)
     snprintf(err, errlen, "'%s' has no /particles group: not a bilayer output file", h5path);
   else if (output_species(f, found, 64) == 0)
-    snprintf(err, errlen, "'%s' has no /particles/*/position/value frames: not a bilayer output "
-             "file", h5path);
+    snprintf(err, errlen,
+             "'%s' has no /particles/*/position/value frames: not a bilayer output "
+             "file",
+             h5path);
   else
     st = BL_OK;
   H5Fclose(f);
@@ -611,8 +637,8 @@ bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, int 
   if (bl_output_check(h5path, err, errlen) != BL_OK) return BL_EIO;
   FILE *probe = overwrite ? NULL : fopen(dumppath, "r");
   if (probe)
-    return fclose(probe), snprintf(err, errlen, "'%s' exists; remove it or pass --overwrite",
-                                   dumppath), BL_EIO;
+    return fclose(probe),
+           snprintf(err, errlen, "'%s' exists; remove it or pass --overwrite", dumppath), BL_EIO;
   hid_t f = H5Fopen(h5path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) return snprintf(err, errlen, "cannot open '%s' as HDF5", h5path), BL_EIO;
   export_species sp[64];

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* io_internal.h: what the files of the I/O ring share: observers' accumulators in a checkpoint's
  * HDF5 group, the output's next frame. */
 #ifndef BL_IO_INTERNAL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* state_io.c: the observers' accumulators to a checkpoint's HDF5 group and back: the checkpoint
  * visitor's primitive (one dataset per field; src/observers/state.c builds every field kind on
  * it) and the walk over the attached observers, whose types must match when loading. */
@@ -24,8 +25,8 @@ static hsize_t most_bytes(hid_t d, hid_t sp, size_t size) {
   hsize_t dims[H5S_MAX_RANK], chunk[H5S_MAX_RANK], bytes = size;
   int rank = H5Sget_simple_extent_dims(sp, dims, NULL);
   hid_t pl = H5Dget_create_plist(d);
-  int chunked = pl >= 0 && H5Pget_layout(pl) == H5D_CHUNKED &&
-                H5Pget_chunk(pl, rank, chunk) == rank;
+  int chunked =
+      pl >= 0 && H5Pget_layout(pl) == H5D_CHUNKED && H5Pget_chunk(pl, rank, chunk) == rank;
   if (pl >= 0) H5Pclose(pl);
   for (int k = 0; k < rank; k++) {
     hsize_t c = chunked && chunk[k] ? chunk[k] : 1, m = (dims[k] + c - 1) / c * c;
@@ -72,7 +73,10 @@ static void raw(bl_state_io *io, const char *name, bl_io_kind kind, void *p, siz
   hid_t group = *(hid_t *)io->impl;
   hsize_t dims = n ? n : 1;
   if (io->loading) {
-    if (length(group, name) != (hssize_t)dims) { io->ok = 0; return; }
+    if (length(group, name) != (hssize_t)dims) {
+      io->ok = 0;
+      return;
+    }
     if (!n) return;
     hid_t d = H5Dopen2(group, name, H5P_DEFAULT);
     io->ok = d >= 0 && H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p) >= 0;
@@ -97,7 +101,8 @@ int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errl
   if (!top.ok) return snprintf(err, errlen, "no observer state in the checkpoint"), 0;
   if (saved != n)
     return snprintf(err, errlen, "the checkpointed run had %d observer(s), this one attached %d",
-                    saved, n), 0;
+                    saved, n),
+           0;
   for (int k = 0; k < n; k++) {
     bl_observer *o = sim->observers[k];
     char gname[32], type[64] = {0};
@@ -114,14 +119,18 @@ int bl_observers_state(bl_sim *sim, hid_t g, int loading, char *err, size_t errl
     if (io.ok && strcmp(type, want)) {
       H5Gclose(og);
       return snprintf(err, errlen, "observer %d is '%s' here but '%s' in the checkpoint", k + 1,
-                      want, type), 0;
+                      want, type),
+             0;
     }
     raw(&io, "next", BL_IO_DOUBLE, &o->next, 1);
     if (o->type->state) o->type->state(o, &io);
     H5Gclose(og);
     if (!io.ok)
-      return snprintf(err, errlen, "observer %d ('%s'): its state does not match the checkpoint "
-                                   "(other options?)", k + 1, want), 0;
+      return snprintf(err, errlen,
+                      "observer %d ('%s'): its state does not match the checkpoint "
+                      "(other options?)",
+                      k + 1, want),
+             0;
   }
   return 1;
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* embedded_lua.h: the Lua library of lua/bilayer/, compiled into the binding as text
  * (cmake/embed_lua.cmake writes the table). */
 #ifndef BL_EMBEDDED_LUA_H

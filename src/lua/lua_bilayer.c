@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_bilayer.c: luaopen_bilayer, the module that the command preloads and that stock lua5.4
  * can require: the C core plus the Lua library of lua/bilayer/ compiled into the binary. */
 #include "lua_util.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_observer.c: sim:observe(name or function, options) and the observer handle, whose
  * obs:result() returns the observer's arrays, numbers and attributes as a table. */
 #include "lua_util.h"
@@ -67,9 +68,12 @@ static int lobserver_result(lua_State *L) {
 static int lobserver_index(lua_State *L) {
   luaL_checkudata(L, 1, BL_OBSERVER_MT);
   const char *key = luaL_checkstring(L, 2);
-  if (strcmp(key, "result") == 0) lua_pushcfunction(L, lobserver_result);
-  else if (strcmp(key, "name") == 0) lua_pushstring(L, bl_observer_name(check_observer(L, 1)));
-  else return luaL_error(L, "observer has no field '%s'", key);
+  if (strcmp(key, "result") == 0)
+    lua_pushcfunction(L, lobserver_result);
+  else if (strcmp(key, "name") == 0)
+    lua_pushstring(L, bl_observer_name(check_observer(L, 1)));
+  else
+    return luaL_error(L, "observer has no field '%s'", key);
   return 1;
 }
 
@@ -100,7 +104,8 @@ static void unknown_option(lua_State *L, const char *type, const bl_option_decl 
   luaL_Buffer b;
   luaL_buffinit(L, &b);
   luaL_addstring(&b, "interval, every, start");
-  for (const bl_option_decl *d = decl; d->name; d++) luaL_addstring(&b, ", "), luaL_addstring(&b, d->name);
+  for (const bl_option_decl *d = decl; d->name; d++)
+    luaL_addstring(&b, ", "), luaL_addstring(&b, d->name);
   luaL_pushresult(&b);
   luaL_error(L, "sim:observe: unknown option '%s' for observer '%s' (its options: %s)", key, type,
              lua_tostring(L, -1));
@@ -137,7 +142,8 @@ static void read_declared(lua_State *L, int v, bl_sim *sim, const bl_option_decl
   if (d->kind == BL_OPT_SPECIES) {
     x = lutil_check_species(L, v, sim, 0);
   } else if (!lua_isnumber(L, v)) {
-    luaL_error(L, "sim:observe: option '%s' must be a number (got %s)", d->name, luaL_typename(L, v));
+    luaL_error(L, "sim:observe: option '%s' must be a number (got %s)", d->name,
+               luaL_typename(L, v));
   } else {
     x = lua_tonumber(L, v);
     if (d->kind == BL_OPT_INTEGER && x != floor(x))

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_output.c: sim:output{file=, interval=, flush=, overwrite=}: the HDF5 output of a run,
  * with the provenance (program version, scenario text, parameters, seed) stored in it. */
 #include "lua_util.h"
@@ -72,10 +73,10 @@ int lsim_output(lua_State *L) {
   double interval = lopt_number(L, 2, "interval", 0.01), flush = lopt_number(L, 2, "flush", 10);
   bl_output *out;
   uint64_t resume_step;
-  bl_status st = lresume_pending(L, &resume_step)
-                     ? bl_output_reopen(sim, file, resume_step, interval, flush, &out)
-                     : bl_output_open(sim, file, lopt_boolean(L, 2, "overwrite", 0), interval,
-                                      flush, &out);
+  bl_status st =
+      lresume_pending(L, &resume_step)
+          ? bl_output_reopen(sim, file, resume_step, interval, flush, &out)
+          : bl_output_open(sim, file, lopt_boolean(L, 2, "overwrite", 0), interval, flush, &out);
   if (st != BL_OK) return lsim_fail(L, sim);
   snprintf(ls->output_path, sizeof ls->output_path, "%s", file);
   lprovenance_scenario(L);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_particle.c: one particle seen from Lua, by index: position, velocity, spin, species,
  * glued; all settable but species. */
 #include "lua_util.h"
@@ -27,15 +28,21 @@ static int lparticle_index(lua_State *L) {
       lua_pushnumber(L, k < 3 ? r[k] : k < 6 ? v[k - 3] : w[k - 6]);
       return 1;
     }
-  if (strcmp(key, "position") == 0) lutil_push_vec3(L, r);
-  else if (strcmp(key, "velocity") == 0) lutil_push_vec3(L, v);
-  else if (strcmp(key, "spin") == 0) lutil_push_vec3(L, w);
-  else if (strcmp(key, "glued") == 0) lua_pushboolean(L, bl_particle_glued(sim, h->index));
-  else if (strcmp(key, "index") == 0) lua_pushinteger(L, (lua_Integer)h->index + 1);
+  if (strcmp(key, "position") == 0)
+    lutil_push_vec3(L, r);
+  else if (strcmp(key, "velocity") == 0)
+    lutil_push_vec3(L, v);
+  else if (strcmp(key, "spin") == 0)
+    lutil_push_vec3(L, w);
+  else if (strcmp(key, "glued") == 0)
+    lua_pushboolean(L, bl_particle_glued(sim, h->index));
+  else if (strcmp(key, "index") == 0)
+    lua_pushinteger(L, (lua_Integer)h->index + 1);
   else if (strcmp(key, "species") == 0) {
     lua_getiuservalue(L, 1, 1);
     return lspecies_push(L, lua_gettop(L), bl_particle_species(sim, h->index));
-  } else return luaL_error(L, "particle has no field '%s'", key);
+  } else
+    return luaL_error(L, "particle has no field '%s'", key);
   return 1;
 }
 
@@ -58,17 +65,18 @@ static int lparticle_newindex(lua_State *L) {
     lutil_check_vec3(L, 3, a, "spin");
     st = bl_particle_set_spin(sim, h->index, a);
   } else {
-    return luaL_error(L, "particle field '%s' cannot be set (position, velocity, spin, glued "
-                         "can)", key);
+    return luaL_error(L,
+                      "particle field '%s' cannot be set (position, velocity, spin, glued "
+                      "can)",
+                      key);
   }
   if (st != BL_OK) return lsim_fail(L, sim);
   return 0;
 }
 
 void lparticle_register(lua_State *L) {
-  static const luaL_Reg meta[] = {{"__index", lparticle_index},
-                                  {"__newindex", lparticle_newindex},
-                                  {NULL, NULL}};
+  static const luaL_Reg meta[] = {
+      {"__index", lparticle_index}, {"__newindex", lparticle_newindex}, {NULL, NULL}};
   luaL_newmetatable(L, BL_PARTICLE_MT);
   luaL_setfuncs(L, meta, 0);
   lua_pop(L, 1);

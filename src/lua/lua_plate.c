@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_plate.c: the plate seen from Lua: sim:plate{...} and a plate object whose gamma,
  * frequency, amplitude and motion can be changed while running (changes ramp smoothly). */
 #include "lua_util.h"
@@ -128,20 +129,29 @@ static int lplate_index(lua_State *L) {
   lsim *s = plate_owner(L);
   bl_sim *sim = s->sim;
   const char *key = luaL_checkstring(L, 2);
-  if (strcmp(key, "gamma") == 0) lua_pushnumber(L, plate_gamma_now(s));
+  if (strcmp(key, "gamma") == 0)
+    lua_pushnumber(L, plate_gamma_now(s));
   else if (strcmp(key, "gamma_now") == 0 || strcmp(key, "frequency_now") == 0) {
     double a, f, g = bl_sim_gravity(sim), w;
     bl_plate_now(sim, &a, &f);
     w = 2 * M_PI * f;
     lua_pushnumber(L, key[0] == 'f' ? f : (g > 0 ? a * w * w / g : 0));
-  } else if (strcmp(key, "frequency") == 0) lua_pushnumber(L, bl_plate_frequency(sim));
-  else if (strcmp(key, "amplitude") == 0) lua_pushnumber(L, bl_plate_amplitude(sim));
-  else if (strcmp(key, "height") == 0) lua_pushnumber(L, bl_plate_height(sim));
-  else if (strcmp(key, "velocity") == 0) lua_pushnumber(L, bl_plate_velocity(sim));
-  else if (strcmp(key, "phase") == 0) lua_pushnumber(L, bl_plate_phase(sim));
-  else if (strcmp(key, "ramp_time") == 0) lua_pushnumber(L, ramp_of(s));
-  else if (strcmp(key, "ramp") == 0) lua_pushcfunction(L, lplate_ramp);
-  else return luaL_error(L, "plate has no field '%s'", key);
+  } else if (strcmp(key, "frequency") == 0)
+    lua_pushnumber(L, bl_plate_frequency(sim));
+  else if (strcmp(key, "amplitude") == 0)
+    lua_pushnumber(L, bl_plate_amplitude(sim));
+  else if (strcmp(key, "height") == 0)
+    lua_pushnumber(L, bl_plate_height(sim));
+  else if (strcmp(key, "velocity") == 0)
+    lua_pushnumber(L, bl_plate_velocity(sim));
+  else if (strcmp(key, "phase") == 0)
+    lua_pushnumber(L, bl_plate_phase(sim));
+  else if (strcmp(key, "ramp_time") == 0)
+    lua_pushnumber(L, ramp_of(s));
+  else if (strcmp(key, "ramp") == 0)
+    lua_pushcfunction(L, lplate_ramp);
+  else
+    return luaL_error(L, "plate has no field '%s'", key);
   return 1;
 }
 
@@ -157,8 +167,10 @@ static int lplate_newindex(lua_State *L) {
     return 0;
   }
   if (strcmp(key, "gamma") && strcmp(key, "frequency") && strcmp(key, "amplitude"))
-    return luaL_error(L, "plate field '%s' cannot be set (gamma, frequency, amplitude, motion, "
-                         "ramp_time can)", key);
+    return luaL_error(L,
+                      "plate field '%s' cannot be set (gamma, frequency, amplitude, motion, "
+                      "ramp_time can)",
+                      key);
   if (bl_plate_is_custom(s->sim))
     return luaL_error(L, "plate.%s: the plate follows a motion= function", key);
   luaL_checknumber(L, 3);
@@ -175,8 +187,8 @@ static int lplate_newindex(lua_State *L) {
 }
 
 void lplate_register(lua_State *L) {
-  static const luaL_Reg meta[] = {{"__index", lplate_index}, {"__newindex", lplate_newindex},
-                                  {NULL, NULL}};
+  static const luaL_Reg meta[] = {
+      {"__index", lplate_index}, {"__newindex", lplate_newindex}, {NULL, NULL}};
   luaL_newmetatable(L, BL_PLATE_MT);
   luaL_setfuncs(L, meta, 0);
   lua_pop(L, 1);

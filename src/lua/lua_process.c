@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_process.c: bilayer.lbilayer_spawn(args, {log=}) and bilayer.wait(): independent runs of the bilayer
  * command side by side, so that a sweep's points use every core (lua/bilayer/sweep.lua). A
  * separate process per point keeps each point's output file, parameters and failure its own. */
@@ -39,7 +40,8 @@ static int lbilayer_spawn(lua_State *L) {
   argv[0] = executable(exe, sizeof exe);
   for (lua_Integer k = 1; k <= n; k++) {
     lua_geti(L, 1, k);
-    if (!lua_isstring(L, -1)) return luaL_error(L, "bilayer.spawn: argument %d is not a string", (int)k);
+    if (!lua_isstring(L, -1))
+      return luaL_error(L, "bilayer.spawn: argument %d is not a string", (int)k);
     argv[k] = lua_tostring(L, -1); /* kept alive by the table */
     lua_pop(L, 1);
   }

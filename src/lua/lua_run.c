@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_run.c: sim:run{time= | steps=, every= | interval=, callback=, progress=, thermo=,
  * checkpoint=}: runs the engine in chunks between callbacks, checkpoints and thermo lines, draws
  * the progress line, and turns engine errors and interruptions into Lua errors at the script's
@@ -109,7 +110,8 @@ static void thermo_line(bl_sim *sim) {
   bl_thermo t;
   bl_sim_thermo(sim, &t);
   printf("%10.4f %12.5e %12.5e", t.time, t.kinetic, t.elastic);
-  for (int s = 0; s < t.nspecies; s++) printf(" %12.5e %10.4f", t.temperature[s], 1e3 * t.height[s]);
+  for (int s = 0; s < t.nspecies; s++)
+    printf(" %12.5e %10.4f", t.temperature[s], 1e3 * t.height[s]);
   printf(" %9zu %7zu %9llu\n", t.contacts, t.plate_contacts, (unsigned long long)t.rebuilds);
   fflush(stdout);
 }
@@ -123,8 +125,10 @@ static const char *default_checkpoint(lua_State *L, const lsim *s, char *buf, si
   if (!base || !*base) base = "bilayer";
   if (!s->output_path[0] && strrchr(base, '/')) base = strrchr(base, '/') + 1;
   size_t n = strlen(base);
-  if (n > 4 && !strcmp(base + n - 4, ".lua")) n -= 4;
-  else if (n > 3 && !strcmp(base + n - 3, ".h5")) n -= 3;
+  if (n > 4 && !strcmp(base + n - 4, ".lua"))
+    n -= 4;
+  else if (n > 3 && !strcmp(base + n - 3, ".h5"))
+    n -= 3;
   snprintf(buf, len, "%.*s.ck.h5", (int)n, base);
   return buf;
 }
@@ -166,8 +170,7 @@ static void parse_checkpoint(lua_State *L, lsim *s, run_opts *o, char *buf, size
   luaL_argexpected(L, type == LUA_TTABLE, 2, "checkpoint = {file=, interval=, wall=} or false");
   static const char *const keys[] = {"file", "interval", "wall", NULL};
   lopt_only(L, t, "sim:run checkpoint", keys);
-  if (lua_getfield(L, t, "file") != LUA_TSTRING)
-    luaL_error(L, "sim:run: checkpoint needs file=");
+  if (lua_getfield(L, t, "file") != LUA_TSTRING) luaL_error(L, "sim:run: checkpoint needs file=");
   o->ck_file = lua_tostring(L, -1); /* stays on the stack, so stays alive */
   o->ck_every = steps_of(L, s->sim, lopt_number(L, t, "interval", 60), "checkpoint interval");
   if (o->ck_every < 1) o->ck_every = 1;
@@ -178,7 +181,7 @@ static void parse_checkpoint(lua_State *L, lsim *s, run_opts *o, char *buf, size
 static void parse_options(lua_State *L, lsim *s, run_opts *o, char *ckbuf, size_t cklen) {
   bl_sim *sim = s->sim;
   luaL_checktype(L, 2, LUA_TTABLE);
-  static const char *const keys[] = {"time", "steps", "every", "interval", "callback",
+  static const char *const keys[] = {"time",     "steps",      "every",  "interval", "callback",
                                      "progress", "checkpoint", "thermo", NULL};
   lopt_only(L, 2, "sim:run", keys);
   if (lopt_has(L, 2, "time") == lopt_has(L, 2, "steps"))
@@ -186,7 +189,7 @@ static void parse_options(lua_State *L, lsim *s, run_opts *o, char *ckbuf, size_
   lua_Integer nst = lopt_integer(L, 2, "steps", 0);
   if (nst < 0) luaL_error(L, "sim:run: steps must be >= 0");
   o->total = lopt_has(L, 2, "steps") ? (uint64_t)nst
-                                    : steps_of(L, sim, lopt_number(L, 2, "time", 0), "time");
+                                     : steps_of(L, sim, lopt_number(L, 2, "time", 0), "time");
   parse_callback(L, sim, o);
   parse_checkpoint(L, s, o, ckbuf, cklen);
   if (lopt_has(L, 2, "thermo")) {
@@ -238,9 +241,11 @@ static int interrupted(lua_State *L, lsim *s, const run_opts *o, const char *msg
     if (bl_sim_checkpoint(sim, o->ck_file) != BL_OK)
       snprintf(saved, sizeof saved, "; saving %s failed: %s", o->ck_file, bl_sim_error(sim));
     else if (module_flag(L, "_interactive"))
-      snprintf(saved, sizeof saved, "; the simulation is intact (another sim:run continues it), "
+      snprintf(saved, sizeof saved,
+               "; the simulation is intact (another sim:run continues it), "
                "and saved to %s (sim:restore(\"%s\") loads it into a simulation built the same "
-               "way)", o->ck_file, o->ck_file);
+               "way)",
+               o->ck_file, o->ck_file);
     else
       snprintf(saved, sizeof saved, "; state saved to %s (continue with: bilayer resume %s)",
                o->ck_file, o->ck_file);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_sim.c: the simulation seen from Lua: bilayer.new and the sim:... methods that build a
  * scene (sim:run is in lua_run.c, the plate in lua_plate.c). */
 #include "lua_util.h"
@@ -122,8 +123,8 @@ static int lsim_species(lua_State *L) {
   if (lua_getfield(L, 2, "name") != LUA_TSTRING)
     return luaL_error(L, "sim:species: option 'name' must be a string");
   const char *name = lua_tostring(L, -1);
-  double m = lopt_required(L, 2, "mass", "sim:species"), r = lopt_required(L, 2, "radius",
-                                                                     "sim:species");
+  double m = lopt_required(L, 2, "mass", "sim:species"),
+         r = lopt_required(L, 2, "radius", "sim:species");
   int idx;
   if (bl_species_add(sim, name, m, r, &idx) != BL_OK) return lsim_fail(L, sim);
   return lspecies_push(L, 1, idx);
@@ -151,8 +152,10 @@ static int lsim_contact(lua_State *L) {
   int n = 0;
   for (int k = 0; k < nkeys; k++) {
     int type = lua_getfield(L, 4, keys[k]);
-    if (type == LUA_TBOOLEAN) opts[n++] = (bl_law_option){keys[k], lua_toboolean(L, -1)};
-    else if (type == LUA_TNUMBER) opts[n++] = (bl_law_option){keys[k], lua_tonumber(L, -1)};
+    if (type == LUA_TBOOLEAN)
+      opts[n++] = (bl_law_option){keys[k], lua_toboolean(L, -1)};
+    else if (type == LUA_TNUMBER)
+      opts[n++] = (bl_law_option){keys[k], lua_tonumber(L, -1)};
     else if (type != LUA_TNIL)
       return luaL_error(L, "sim:contact: option '%s' must be a number", keys[k]);
     lua_pop(L, 1);
@@ -216,8 +219,7 @@ static int lsim_add(lua_State *L) {
 static size_t check_index(lua_State *L, int idx, bl_sim *sim) {
   lua_Integer i = luaL_checkinteger(L, idx);
   if (i < 1 || (size_t)i > bl_particle_count(sim))
-    luaL_error(L, "no particle %d (the simulation has %d)", (int)i,
-               (int)bl_particle_count(sim));
+    luaL_error(L, "no particle %d (the simulation has %d)", (int)i, (int)bl_particle_count(sim));
   return (size_t)i - 1;
 }
 
@@ -287,8 +289,10 @@ static int lsim_law(lua_State *L) {
   lua_pushstring(L, model);
   lua_setfield(L, -2, "model");
   for (int k = 0; k < n && k < BL_LAW_OPTIONS_MAX; k++) {
-    if (strcmp(names[k], "clamp") == 0) lua_pushboolean(L, values[k] != 0); /* the one flag */
-    else lua_pushnumber(L, values[k]);
+    if (strcmp(names[k], "clamp") == 0)
+      lua_pushboolean(L, values[k] != 0); /* the one flag */
+    else
+      lua_pushnumber(L, values[k]);
     lua_setfield(L, -2, names[k]);
   }
   set_number(L, "tn", bl_contact_duration(sim, a, b, v));
@@ -361,17 +365,24 @@ static int lsim_index(lua_State *L) {
   const char *key = luaL_checkstring(L, 2);
   double lx, ly;
   bl_sim_box(sim, &lx, &ly);
-  if (strcmp(key, "time") == 0) lua_pushnumber(L, bl_sim_time(sim));
-  else if (strcmp(key, "step") == 0) lua_pushinteger(L, (lua_Integer)bl_sim_step(sim));
-  else if (strcmp(key, "dt") == 0) lua_pushnumber(L, bl_sim_dt(sim));
-  else if (strcmp(key, "n") == 0) lua_pushinteger(L, (lua_Integer)bl_particle_count(sim));
-  else if (strcmp(key, "skin") == 0) lua_pushnumber(L, bl_sim_skin(sim));
-  else if (strcmp(key, "threads") == 0) lua_pushinteger(L, bl_sim_threads(sim));
+  if (strcmp(key, "time") == 0)
+    lua_pushnumber(L, bl_sim_time(sim));
+  else if (strcmp(key, "step") == 0)
+    lua_pushinteger(L, (lua_Integer)bl_sim_step(sim));
+  else if (strcmp(key, "dt") == 0)
+    lua_pushnumber(L, bl_sim_dt(sim));
+  else if (strcmp(key, "n") == 0)
+    lua_pushinteger(L, (lua_Integer)bl_particle_count(sim));
+  else if (strcmp(key, "skin") == 0)
+    lua_pushnumber(L, bl_sim_skin(sim));
+  else if (strcmp(key, "threads") == 0)
+    lua_pushinteger(L, bl_sim_threads(sim));
   else if (strcmp(key, "box") == 0) {
     lua_createtable(L, 2, 0);
     lua_pushnumber(L, lx), lua_rawseti(L, -2, 1);
     lua_pushnumber(L, ly), lua_rawseti(L, -2, 2);
-  } else if (strcmp(key, "plate_object") == 0) return lplate_push(L, 1);
+  } else if (strcmp(key, "plate_object") == 0)
+    return lplate_push(L, 1);
   else {
     luaL_getmetatable(L, BL_SIM_MT);
     lua_getfield(L, -1, "methods");
@@ -388,19 +399,35 @@ static int lsim_tostring(lua_State *L) {
   return 1;
 }
 
-static const luaL_Reg methods[] = {
-    {"species", lsim_species}, {"contact", lsim_contact},   {"lattice", lsim_lattice},
-    {"scatter", lsim_scatter}, {"add", lsim_add},           {"particle", lsim_particle},
-    {"glue", lsim_glue},       {"unglue", lsim_unglue},     {"run", lsim_run},
-    {"energy", lsim_energy},   {"state", lsim_state},       {"observe", lsim_observe},
-    {"output", lsim_output},  {"close", lsim_close},         {"law", lsim_law},
-    {"checkpoint", lsim_checkpoint}, {"restore", lsim_restore}, {"guards", lsim_guards},
-    {"stats", lsim_stats},     {"get_species", lsim_get_species},
-    {"all_species", lsim_all_species}, {"plate", lsim_plate},
-    {NULL, NULL}};
+static const luaL_Reg methods[] = {{"species", lsim_species},
+                                   {"contact", lsim_contact},
+                                   {"lattice", lsim_lattice},
+                                   {"scatter", lsim_scatter},
+                                   {"add", lsim_add},
+                                   {"particle", lsim_particle},
+                                   {"glue", lsim_glue},
+                                   {"unglue", lsim_unglue},
+                                   {"run", lsim_run},
+                                   {"energy", lsim_energy},
+                                   {"state", lsim_state},
+                                   {"observe", lsim_observe},
+                                   {"output", lsim_output},
+                                   {"close", lsim_close},
+                                   {"law", lsim_law},
+                                   {"checkpoint", lsim_checkpoint},
+                                   {"restore", lsim_restore},
+                                   {"guards", lsim_guards},
+                                   {"stats", lsim_stats},
+                                   {"get_species", lsim_get_species},
+                                   {"all_species", lsim_all_species},
+                                   {"plate", lsim_plate},
+                                   {NULL, NULL}};
 
-static const luaL_Reg meta[] = {{"__index", lsim_index}, {"__gc", lsim_gc}, {"__close", lsim_close},
-                                {"__tostring", lsim_tostring}, {NULL, NULL}};
+static const luaL_Reg meta[] = {{"__index", lsim_index},
+                                {"__gc", lsim_gc},
+                                {"__close", lsim_close},
+                                {"__tostring", lsim_tostring},
+                                {NULL, NULL}};
 
 /* bilayer.clock(): wall-clock seconds (monotonic), for timing runs; os.clock() counts the CPU
  * time of every thread. */
@@ -411,9 +438,11 @@ static int lbilayer_clock(lua_State *L) {
   return 1;
 }
 
-static const luaL_Reg module[] = {{"new", lbilayer_new}, {"clock", lbilayer_clock}, {"restore", lbilayer_restore},
-                                   {"observer_types", lbilayer_observer_types},
-                                   {NULL, NULL}};
+static const luaL_Reg module[] = {{"new", lbilayer_new},
+                                  {"clock", lbilayer_clock},
+                                  {"restore", lbilayer_restore},
+                                  {"observer_types", lbilayer_observer_types},
+                                  {NULL, NULL}};
 
 int luaopen_bilayer_core(lua_State *L) {
   luaL_newmetatable(L, BL_SIM_MT);

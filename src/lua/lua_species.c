@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_species.c: a species seen from Lua: name, mass, radius, count, glue()/unglue(). */
 #include "lua_util.h"
 
@@ -27,7 +28,8 @@ static int lspecies_count(lua_State *L) {
   lhandle *h = species_check(L);
   bl_sim *sim = h->owner->sim;
   lua_Integer n = 0;
-  for (size_t i = 0; i < bl_particle_count(sim); i++) n += bl_particle_species(sim, i) == (int)h->index;
+  for (size_t i = 0; i < bl_particle_count(sim); i++)
+    n += bl_particle_species(sim, i) == (int)h->index;
   lua_pushinteger(L, n);
   return 1;
 }
@@ -37,14 +39,22 @@ static int lspecies_index(lua_State *L) {
   bl_sim *sim = h->owner->sim;
   int s = (int)h->index;
   const char *key = luaL_checkstring(L, 2);
-  if (strcmp(key, "name") == 0) lua_pushstring(L, bl_species_name(sim, s));
-  else if (strcmp(key, "mass") == 0) lua_pushnumber(L, bl_species_mass(sim, s));
-  else if (strcmp(key, "radius") == 0) lua_pushnumber(L, bl_species_radius(sim, s));
-  else if (strcmp(key, "index") == 0) lua_pushinteger(L, s + 1);
-  else if (strcmp(key, "glue") == 0) lua_pushcfunction(L, lspecies_glue);
-  else if (strcmp(key, "unglue") == 0) lua_pushcfunction(L, lspecies_unglue);
-  else if (strcmp(key, "count") == 0) lua_pushcfunction(L, lspecies_count);
-  else return luaL_error(L, "species has no field '%s'", key);
+  if (strcmp(key, "name") == 0)
+    lua_pushstring(L, bl_species_name(sim, s));
+  else if (strcmp(key, "mass") == 0)
+    lua_pushnumber(L, bl_species_mass(sim, s));
+  else if (strcmp(key, "radius") == 0)
+    lua_pushnumber(L, bl_species_radius(sim, s));
+  else if (strcmp(key, "index") == 0)
+    lua_pushinteger(L, s + 1);
+  else if (strcmp(key, "glue") == 0)
+    lua_pushcfunction(L, lspecies_glue);
+  else if (strcmp(key, "unglue") == 0)
+    lua_pushcfunction(L, lspecies_unglue);
+  else if (strcmp(key, "count") == 0)
+    lua_pushcfunction(L, lspecies_count);
+  else
+    return luaL_error(L, "species has no field '%s'", key);
   return 1;
 }
 

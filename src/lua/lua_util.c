@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_util.c: argument checking shared by the Lua bindings. */
 #include "lua_util.h"
 
@@ -132,8 +133,8 @@ int lutil_check_species(lua_State *L, int idx, bl_sim *sim, int allow_plate) {
     return (int)h->index;
   }
   if (lua_type(L, idx) != LUA_TSTRING)
-    return luaL_argerror(L, idx, lua_pushfstring(L, "species expected, got %s",
-                                                 luaL_typename(L, idx)));
+    return luaL_argerror(L, idx,
+                         lua_pushfstring(L, "species expected, got %s", luaL_typename(L, idx)));
   const char *name = lua_tostring(L, idx);
   if (allow_plate && strcmp(name, "plate") == 0) return BL_PLATE;
   int s = bl_species_find(sim, name);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_util.h: helpers shared by the Lua bindings (argument checking, the sim handle). */
 #ifndef BL_LUA_UTIL_H
 #define BL_LUA_UTIL_H
@@ -17,13 +18,13 @@
 /* The simulation as Lua holds it. The motion function lives in the registry. */
 typedef struct {
   bl_sim *sim;
-  lua_State *L;       /* the state running sim:run, for the plate-motion trampoline */
-  int motion_ref;     /* LUA_NOREF when the plate is not scripted */
+  lua_State *L;   /* the state running sim:run, for the plate-motion trampoline */
+  int motion_ref; /* LUA_NOREF when the plate is not scripted */
   char motion_err[256];
-  double ramp_time;   /* seconds over which plate changes act; < 0: one plate period */
+  double ramp_time;            /* seconds over which plate changes act; < 0: one plate period */
   unsigned long warnings_seen; /* guard warnings already reported */
   char output_path[1024];      /* sim:output's file ("" without one): names the checkpoint */
-  int running;        /* sim:run calls under way (a callback may not close the simulation) */
+  int running; /* sim:run calls under way (a callback may not close the simulation) */
 } lsim;
 
 /* A handle to something inside a simulation: the sim userdata is its user value. */
@@ -61,7 +62,8 @@ void lprovenance_scenario(lua_State *L);
 void lprovenance_params(lua_State *L);
 /* bilayer resume: 1 (and the checkpoint's step) while the script is replayed up to it. */
 int lresume_pending(lua_State *L, uint64_t *step);
-void lprocess_register(lua_State *L); /* bilayer.lbilayer_spawn, bilayer.wait into the table on top */
+void lprocess_register(
+    lua_State *L); /* bilayer.lbilayer_spawn, bilayer.wait into the table on top */
 int lplate_push(lua_State *L, int sim_idx);
 int lsim_plate(lua_State *L);
 int lspecies_push(lua_State *L, int sim_idx, int s);

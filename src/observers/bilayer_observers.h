@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bilayer_observers.h: the observers ring's public interface: attach an observer by the name of
  * its type, or a function; list the types. Each type is one file (obs_<name>.c) and one line of
  * registry.c. */

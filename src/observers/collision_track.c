@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* collision_track.c: pairs contact starts with their ends for the tagged particles. At a start
  * the velocity kept is the dashpot's estimate, v(t) + a(t) dt: the velocity before this step's
  * new contact acts. At an end it is v(t + dt) + a dt/2: the force of the step of separation
@@ -35,10 +36,14 @@ static void end(bl_tracker *t, bl_sim *sim, size_t a, size_t b, bl_collision_fn 
     if (slots[k].partner == b) {
       const bl_particles *p = &sim->p;
       const double h = 0.5 * sim->cfg.dt * p->inv_mass[a];
-      bl_collision c = {a, b, b == BL_NONE ? sim->nspecies : p->species[b], slots[k].t0,
-                        sim->time, {slots[k].v[0], slots[k].v[1], slots[k].v[2]},
-                        {p->vx[a] + h * p->fx[a], p->vy[a] + h * p->fy[a],
-                         p->vz[a] + h * p->fz[a]}};
+      bl_collision c = {
+          a,
+          b,
+          b == BL_NONE ? sim->nspecies : p->species[b],
+          slots[k].t0,
+          sim->time,
+          {slots[k].v[0], slots[k].v[1], slots[k].v[2]},
+          {p->vx[a] + h * p->fx[a], p->vy[a] + h * p->fy[a], p->vz[a] + h * p->fz[a]}};
       slots[k].partner = FREE_SLOT;
       fn(ctx, sim, &c);
       return;
@@ -52,8 +57,10 @@ void bl_tracker_event(bl_tracker *t, bl_sim *sim, const bl_event *ev, bl_collisi
   for (int side = 0; side < 2; side++) {
     size_t a = ends[side][0], b = ends[side][1];
     if (a == BL_NONE || a >= t->n || sim->p.glued[a] || sp[a] != t->species) continue;
-    if (ev->start) begin(t, sim, a, b);
-    else end(t, sim, a, b, fn, ctx);
+    if (ev->start)
+      begin(t, sim, a, b);
+    else
+      end(t, sim, a, b, fn, ctx);
   }
 }
 

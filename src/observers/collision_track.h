@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* collision_track.h: turns contact starts and ends into collisions of tagged particles
  * (first overlap to separation), with the tagged particle's velocity before (v) and after (v*). */
 #ifndef BL_COLLISION_TRACK_H
@@ -8,7 +9,7 @@
 #define BL_TRACK_SLOTS 16 /* simultaneous contacts kept per particle */
 
 typedef struct {
-  size_t partner;   /* BL_NONE: the plate; BL_NONE - 1: a free slot */
+  size_t partner; /* BL_NONE: the plate; BL_NONE - 1: a free slot */
   double t0, v[3];
 } bl_open_contact;
 
@@ -21,10 +22,10 @@ typedef struct {
 typedef void (*bl_collision_fn)(void *ctx, bl_sim *sim, const bl_collision *c);
 
 typedef struct {
-  int species;            /* tagged species */
-  size_t n;               /* particles when allocated */
-  bl_open_contact *open;  /* n x BL_TRACK_SLOTS */
-  double dropped;         /* contacts beyond the slots */
+  int species;           /* tagged species */
+  size_t n;              /* particles when allocated */
+  bl_open_contact *open; /* n x BL_TRACK_SLOTS */
+  double dropped;        /* contacts beyond the slots */
 } bl_tracker;
 
 bl_status bl_tracker_init(bl_tracker *t, bl_sim *sim, int species);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_collisions.c: collisions of one species' particles, from first overlap to separation, by
  * partner (each species, and the plate): counts, rates, the distribution of the number of
  * collisions with other species between two successive same-species collisions of a particle,
@@ -10,17 +11,17 @@
 #define MAX_RUN 64 /* "other-species collisions between two same-species ones", 0 .. 63 */
 
 enum { L_PART, L_CAT, L_T0, L_T1, L_VX, L_VY, L_VZ, L_SX, L_SY, L_SZ, L_N };
-static const char *const log_names[L_N] = {"particle", "partner", "t_start", "t_end", "vx",
-                                           "vy",       "vz",      "vx_after", "vy_after",
-                                           "vz_after"};
+static const char *const log_names[L_N] = {"particle", "partner", "t_start", "t_end",
+                                           "vx",       "vy",      "vz",      "vx_after",
+                                           "vy_after", "vz_after"};
 
 typedef struct {
   bl_tracker track;
   bl_series log[L_N];
   double counts[64 + 1]; /* per partner category (species..., plate) */
   double between[MAX_RUN], t_first;
-  unsigned *run;         /* per particle: other-species collisions since its last same one */
-  unsigned char *seen;   /* per particle: had a same-species collision */
+  unsigned *run;       /* per particle: other-species collisions since its last same one */
+  unsigned char *seen; /* per particle: had a same-species collision */
   double catv[65], ratev[65], betweenx[MAX_RUN];
   size_t max_events;
 } collisions;
@@ -53,8 +54,16 @@ static void on_collision(void *ctx, bl_sim *sim, const bl_collision *k) {
     c->run[k->a]++;
   }
   if (c->log[0].n >= c->max_events) return;
-  double row[L_N] = {(double)k->a + 1, (double)k->category + 1, k->t0, k->t1, k->v[0],
-                     k->v[1], k->v[2], k->vs[0], k->vs[1], k->vs[2]};
+  double row[L_N] = {(double)k->a + 1,
+                     (double)k->category + 1,
+                     k->t0,
+                     k->t1,
+                     k->v[0],
+                     k->v[1],
+                     k->v[2],
+                     k->vs[0],
+                     k->vs[1],
+                     k->vs[2]};
   for (int f = 0; f < L_N; f++) bl_series_push(&c->log[f], row[f]);
 }
 
@@ -65,7 +74,8 @@ static void event(bl_observer *o, bl_sim *sim, const bl_event *ev) {
 
 static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   collisions *c = o->state;
-  double tagged = 0, span = sim->time - (c->t_first >= 0 ? fmax(c->t_first, o->opts.start) : sim->time);
+  double tagged = 0,
+         span = sim->time - (c->t_first >= 0 ? fmax(c->t_first, o->opts.start) : sim->time);
   for (size_t i = 0; i < sim->p.n; i++) tagged += bl_observed(sim, i, o->species);
   int ncat = sim->nspecies + 1;
   for (int k = 0; k < ncat; k++) {
@@ -87,8 +97,9 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "observed_time", span);
   bl_result_attr(r, "partner", "1-based species index of the partner; nspecies + 1 is the plate");
   bl_result_attr(r, "rate", "collisions per tagged particle per second, by partner");
-  bl_result_attr(r, "between", "number of collisions with other species between two "
-                               "successive same-species collisions of a particle");
+  bl_result_attr(r, "between",
+                 "number of collisions with other species between two "
+                 "successive same-species collisions of a particle");
 }
 
 static void release(bl_observer *o) {
@@ -121,5 +132,9 @@ const bl_observer_type bl_obs_collisions = {
     .doc = "collisions of species= by partner: counts, rates, other-species collisions between "
            "same-species ones, event log with v and v*",
     .needs_events = 1,
-    .init = init, .event = event, .result = result, .free = release, .state = state,
+    .init = init,
+    .event = event,
+    .result = result,
+    .free = release,
+    .state = state,
 };

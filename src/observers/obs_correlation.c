@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_correlation.c: spatial velocity correlations of one species in the xy plane:
  * C_par(r) and C_perp(r) = sum_{i != j} v_i v_j / N_r with the components along and across
  * the pair separation, in units of <vx^2>, with the standard error of each bin's mean. */
@@ -7,16 +8,16 @@
 
 typedef struct {
   size_t nb;
-  double rmax; /* m */
+  double rmax;                             /* m */
   double *n, *spar, *sperp, *qpar, *qperp; /* per bin: pairs, sums, sums of squares */
   double v2, nv;                           /* for the unit <vx^2> */
   double *out;
 } correlation;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
-  if (o->species < 0)
-    return bl_fail(sim, BL_EINVAL, "observer 'correlation' needs species=");
-  double rmax = bl_option(o, "rmax") > 0 ? bl_option(o, "rmax") : 20 * sim->species[o->species].radius;
+  if (o->species < 0) return bl_fail(sim, BL_EINVAL, "observer 'correlation' needs species=");
+  double rmax =
+      bl_option(o, "rmax") > 0 ? bl_option(o, "rmax") : 20 * sim->species[o->species].radius;
   double lmin = fmin(sim->cfg.lx, sim->cfg.ly);
   if (rmax > 0.5 * lmin)
     return bl_fail(sim, BL_EINVAL, "correlation: rmax must be in (0, half the box = %g m]",
@@ -82,8 +83,9 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_array(r, "C_par_err", ep, nb), bl_result_array(r, "C_perp_err", eq, nb);
   bl_result_array(r, "pairs", np, nb);
   bl_result_scalar(r, "v2", unit);
-  bl_result_attr(r, "C", "sum v_i v_j / N_r over pairs at distance r in the xy plane, along "
-                         "(par) and across (perp) the separation, in units of <vx^2>");
+  bl_result_attr(r, "C",
+                 "sum v_i v_j / N_r over pairs at distance r in the xy plane, along "
+                 "(par) and across (perp) the separation, in units of <vx^2>");
 }
 
 static void release(bl_observer *o) {
@@ -115,5 +117,9 @@ const bl_observer_type bl_obs_correlation = {
     .name = "correlation",
     .doc = "C_par(r), C_perp(r) of species= in the xy plane, in units of <vx^2>",
     .default_interval = 0.01,
-    .init = init, .sample = sample, .result = result, .free = release, .state = state,
+    .init = init,
+    .sample = sample,
+    .result = result,
+    .free = release,
+    .state = state,
 };

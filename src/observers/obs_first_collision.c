@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_first_collision.c: P(z) = <delta(z - v . v*)>, v and v* a tagged particle's velocity at
  * the start and end of a collision, for collisions with its own species and with the partner
  * species, horizontal (x, y) and 3D; z in units of s1^2 = <v1x^2>. With it the exponential
@@ -15,15 +16,16 @@ static const char *const kind_names[NK] = {"same_h", "same_3d", "other_h", "othe
 typedef struct {
   bl_tracker track;
   bl_series z[NK];
-  double t2[2], nt;   /* sums of <vx^2> (per component) of the tagged and partner species */
+  double t2[2], nt; /* sums of <vx^2> (per component) of the tagged and partner species */
   double *out;
   double beta[2], fit[2][2];
 } first_collision;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
   if (o->species < 0 || o->partner < 0 || o->partner == o->species)
-    return bl_fail(sim, BL_EINVAL, "observer 'first_collision' needs species= (tagged) and "
-                                   "partner= (the other species)");
+    return bl_fail(sim, BL_EINVAL,
+                   "observer 'first_collision' needs species= (tagged) and "
+                   "partner= (the other species)");
   first_collision *f = calloc(1, sizeof *f);
   if (!f) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->state = f;
@@ -135,8 +137,8 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   static const char *const ps[NK] = {"p_same_h", "p_same_3d", "p_other_h", "p_other_3d"};
   static const char *const fs[NK] = {"slope_same_h", "slope_same_3d", "slope_other_h",
                                      "slope_other_3d"};
-  static const char *const es[NK] = {"slope_same_h_err", "slope_same_3d_err",
-                                     "slope_other_h_err", "slope_other_3d_err"};
+  static const char *const es[NK] = {"slope_same_h_err", "slope_same_3d_err", "slope_other_h_err",
+                                     "slope_other_3d_err"};
   for (int k = 0; k < NK; k++) {
     double fit[2];
     histogram(&f->z[k], s1sq, nb, f->out + 2 * k * nb, f->out + (2 * k + 1) * nb, fit);
@@ -151,9 +153,10 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "beta_other", f->beta[1]);
   bl_result_scalar(r, "s1sq", s1sq), bl_result_scalar(r, "s2sq", s2sq);
   bl_result_attr(r, "z", "z = v . v* in units of s1^2 = <v1x^2> of the tagged species");
-  bl_result_attr(r, "beta", "predicted tail P ~ exp(beta z) for z < 0, same units; slope_* "
-                            "are weighted least-squares fits of ln P = c + slope z + k ln|z| "
-                            "over z < -0.5");
+  bl_result_attr(r, "beta",
+                 "predicted tail P ~ exp(beta z) for z < 0, same units; slope_* "
+                 "are weighted least-squares fits of ln P = c + slope z + k ln|z| "
+                 "over z < -0.5");
 }
 
 static void release(bl_observer *o) {
@@ -185,5 +188,10 @@ const bl_observer_type bl_obs_first_collision = {
            "horizontal and 3D, with the predicted exponential tail",
     .needs_events = 1,
     .default_interval = 1.3e-3,
-    .init = init, .sample = sample, .event = event, .result = result, .free = release, .state = state,
+    .init = init,
+    .sample = sample,
+    .event = event,
+    .result = result,
+    .free = release,
+    .state = state,
 };

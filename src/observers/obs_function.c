@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_function.c: the function observer: calls a callback (a Lua function from a script). */
 #include "observer.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_height_profile.c: the height-profile observer: number density and granular temperature
  * of each species against the height above the plate, averaged over the samples (the mixing
  * and Gamma-ramp studies look at where each layer sits and how hot it is there). */
@@ -68,7 +69,8 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "samples", p->samples);
   bl_result_attr(r, "z", "height of the centres above the plate, m (bin centres)");
   bl_result_attr(r, "density", "particles per m^3 in the bin, averaged over the samples");
-  bl_result_attr(r, "temperature", "<m (vx^2 + vy^2) / 2> of the particles in the bin, J (NaN: none)");
+  bl_result_attr(r, "temperature",
+                 "<m (vx^2 + vy^2) / 2> of the particles in the bin, J (NaN: none)");
 }
 
 static void release(bl_observer *o) {
@@ -96,5 +98,9 @@ const bl_observer_type bl_obs_height_profile = {
     .doc = "number density and granular temperature <m (vx^2 + vy^2) / 2> of each species "
            "against the height above the plate",
     .default_interval = 0.01,
-    .init = init, .sample = sample, .result = result, .free = release, .state = state,
+    .init = init,
+    .sample = sample,
+    .result = result,
+    .free = release,
+    .state = state,
 };

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_mixing.c: the mixing observer: the order parameter of two species and their mean heights. */
 #include "observer.h"
 
@@ -50,7 +51,9 @@ const bl_observer_type bl_obs_mixing = {
     .doc = "mixing order parameter (top-layer fraction below the bottom layer's mean height + "
            "R) and both mean heights (species= bottom, partner= top)",
     .default_interval = 0.01,
-    .init = mixing_init, .sample = mixing_sample, .result = mixing_result, .free = mixing_free,
+    .init = mixing_init,
+    .sample = mixing_sample,
+    .result = mixing_result,
+    .free = mixing_free,
     .state = mixing_state,
 };
-

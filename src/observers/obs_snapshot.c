@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_snapshot.c: the snapshot observer: the latest full state of the observed particles. */
 #include "observer.h"
 
@@ -22,8 +23,12 @@ static void snapshot_sample(bl_observer *o, bl_sim *sim) {
   for (int c = 0; c < P_N; c++) s->col[c].n = 0;
   for (size_t i = 0; i < p->n; i++) {
     if (o->species >= 0 && p->species[i] != o->species) continue;
-    double row[P_N] = {(double)i + 1, (double)p->species[i] + 1, p->x[i], p->y[i], p->z[i],
-                       p->vx[i], p->vy[i], p->vz[i], p->wx[i], p->wy[i], p->wz[i]};
+    double row[P_N] = {(double)i + 1, (double)p->species[i] + 1,
+                       p->x[i],       p->y[i],
+                       p->z[i],       p->vx[i],
+                       p->vy[i],      p->vz[i],
+                       p->wx[i],      p->wy[i],
+                       p->wz[i]};
     for (int c = 0; c < P_N; c++) bl_series_push(&s->col[c], row[c]);
   }
   s->time = sim->time, s->frames++;
@@ -51,15 +56,16 @@ static void snapshot_state(bl_observer *o, bl_state_io *io) {
 }
 
 static const bl_option_decl options[] = {
-    {"species", BL_OPT_SPECIES, -1, 0, 0, "the species (default: all)"},
-    {NULL, 0, 0, 0, 0, NULL}};
+    {"species", BL_OPT_SPECIES, -1, 0, 0, "the species (default: all)"}, {NULL, 0, 0, 0, 0, NULL}};
 
 const bl_observer_type bl_obs_snapshot = {
     .options = options,
     .name = "snapshot",
     .doc = "the full state (positions, velocities, spins) of every particle at the last sample",
     .default_interval = 0.01,
-    .init = snapshot_init, .sample = snapshot_sample, .result = snapshot_result,
-    .free = snapshot_free, .state = snapshot_state,
+    .init = snapshot_init,
+    .sample = snapshot_sample,
+    .result = snapshot_result,
+    .free = snapshot_free,
+    .state = snapshot_state,
 };
-

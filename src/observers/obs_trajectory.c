@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_trajectory.c: positions of chosen particles at an interval (every step by default), and
  * the points where they start a collision, marked by the partner's species (or the plate). */
 #include "observer.h"
@@ -7,8 +8,8 @@
 enum { T_PART, T_T, T_X, T_Y, T_Z, NT };
 enum { C_PART, C_T, C_X, C_Y, C_Z, C_CAT, NC };
 static const char *const path_names[NT] = {"particle", "time", "x", "y", "z"};
-static const char *const mark_names[NC] = {"mark_particle", "mark_time", "mark_x", "mark_y",
-                                           "mark_z",        "mark_partner"};
+static const char *const mark_names[NC] = {"mark_particle", "mark_time", "mark_x",
+                                           "mark_y",        "mark_z",    "mark_partner"};
 
 typedef struct {
   bl_series path[NT], mark[NC];
@@ -90,5 +91,10 @@ const bl_observer_type bl_obs_trajectory = {
     .name = "trajectory",
     .doc = "positions of particles= at an interval, with their collision points by partner",
     .needs_events = 1,
-    .init = init, .sample = sample, .event = event, .result = result, .free = release, .state = state,
+    .init = init,
+    .sample = sample,
+    .event = event,
+    .result = result,
+    .free = release,
+    .state = state,
 };

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* obs_velocity.c: velocity statistics of one species: histograms of the horizontal components
  * (vx, vy pooled) and of vz in units of their rms v0 with the unit Gaussian, the flatness
  * F = <v^4>/<v^2>^2 per component with block-averaged errors, and the granular temperature
@@ -12,22 +13,21 @@
 
 enum { S_T, S_TEMP, S_M2H, S_M4H, S_M2X, S_M4X, S_M2Y, S_M4Y, S_M2Z, S_M4Z, NS };
 static const char *const series_names[NS] = {"time", "temperature", "m2_h", "m4_h", "m2_x",
-                                             "m4_x", "m2_y", "m4_y", "m2_z", "m4_z"};
+                                             "m4_x", "m2_y",        "m4_y", "m2_z", "m4_z"};
 
 typedef struct {
   bl_series s[NS];
-  gsl_histogram *hh, *hz;      /* raw velocities, m/s */
+  gsl_histogram *hh, *hz; /* raw velocities, m/s */
   double under_h, over_h, under_z, over_z, count_h, count_z;
-  gsl_rstat_workspace *rstat;  /* central moments of the pooled horizontal values */
-  double *prev;                /* frame mode: positions at the start of the frame */
+  gsl_rstat_workspace *rstat; /* central moments of the pooled horizontal values */
+  double *prev;               /* frame mode: positions at the start of the frame */
   int in_frame;
   double frame_start;
-  double *out;                 /* result arrays */
+  double *out; /* result arrays */
 } velocity;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
-  if (o->species < 0)
-    return bl_fail(sim, BL_EINVAL, "observer 'velocity' needs species=");
+  if (o->species < 0) return bl_fail(sim, BL_EINVAL, "observer 'velocity' needs species=");
   if (bl_option(o, "frame") >= o->opts.interval)
     return bl_fail(sim, BL_EINVAL, "observer 'velocity': frame must be in [0, interval)");
   velocity *v = calloc(1, sizeof *v);
@@ -37,9 +37,12 @@ static bl_status init(bl_observer *o, bl_sim *sim) {
 }
 
 static void hist_add(gsl_histogram *h, double x, double *under, double *over) {
-  if (x < h->range[0]) *under += 1;
-  else if (x >= h->range[h->n]) *over += 1; /* gsl drops these silently: count them */
-  else gsl_histogram_increment(h, x);
+  if (x < h->range[0])
+    *under += 1;
+  else if (x >= h->range[h->n])
+    *over += 1; /* gsl drops these silently: count them */
+  else
+    gsl_histogram_increment(h, x);
 }
 
 /* The histograms' range: given, or 8 times the largest component rms of the first sample. */
@@ -113,14 +116,22 @@ static void sample(bl_observer *o, bl_sim *sim) {
   }
   v->count_h += 2 * n, v->count_z += n;
   double mass = sim->species[o->species].mass;
-  double row[NS] = {sim->time, 0.5 * mass * (m2[0] + m2[1]), 0.5 * (m2[0] + m2[1]),
-                    0.5 * (m4[0] + m4[1]), m2[0], m4[0], m2[1], m4[1], m2[2], m4[2]};
+  double row[NS] = {sim->time,
+                    0.5 * mass * (m2[0] + m2[1]),
+                    0.5 * (m2[0] + m2[1]),
+                    0.5 * (m4[0] + m4[1]),
+                    m2[0],
+                    m4[0],
+                    m2[1],
+                    m4[1],
+                    m2[2],
+                    m4[2]};
   for (int c = 0; c < NS; c++) bl_series_push(&v->s[c], row[c]);
 }
 
 /* Bin centres in units of v0 and the density normalised over all values (in and out). */
-static void histogram_out(const gsl_histogram *h, double v0, double count, double *x,
-                          double *p, double *g) {
+static void histogram_out(const gsl_histogram *h, double v0, double count, double *x, double *p,
+                          double *g) {
   for (size_t b = 0; b < h->n; b++) {
     double lo = h->range[b], hi = h->range[b + 1], c = 0.5 * (lo + hi) / v0;
     x[b] = c;
@@ -159,10 +170,12 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "underflow_z", v->under_z), bl_result_scalar(r, "overflow_z", v->over_z);
   bl_result_scalar(r, "excess_kurtosis_h_gsl", gsl_rstat_kurtosis(v->rstat));
   bl_result_scalar(r, "frame", bl_option(o, "frame"));
-  bl_result_attr(r, "flatness", "F = <v^4>/<v^2>^2 about zero; Gaussian F = 3 (excess kurtosis "
-                                "F - 3, as gsl_rstat_kurtosis returns, about the mean)");
-  bl_result_attr(r, "histograms", "x in units of v0 = sqrt(<v^2>) of the component; density "
-                                  "normalised over every value, out-of-range ones included");
+  bl_result_attr(r, "flatness",
+                 "F = <v^4>/<v^2>^2 about zero; Gaussian F = 3 (excess kurtosis "
+                 "F - 3, as gsl_rstat_kurtosis returns, about the mean)");
+  bl_result_attr(r, "histograms",
+                 "x in units of v0 = sqrt(<v^2>) of the component; density "
+                 "normalised over every value, out-of-range ones included");
   if (!v->hh) return;
   size_t nb = v->hh->n;
   free(v->out);
@@ -209,8 +222,10 @@ static void state(bl_observer *o, bl_state_io *io) {
 static const bl_option_decl options[] = {
     {"species", BL_OPT_SPECIES, -1, 0, 0, "the species (required)"},
     {"bins", BL_OPT_INTEGER, 120, 2, 100000, "histogram bins"},
-    {"range", BL_OPT_NUMBER, 0, 0, 1e6, "histogram half-width, m/s (0: 8 x the first sample's rms)"},
-    {"frame", BL_OPT_NUMBER, 0, 0, 1e6, "camera frame, s: velocities as displacements over it (0: none)"},
+    {"range", BL_OPT_NUMBER, 0, 0, 1e6,
+     "histogram half-width, m/s (0: 8 x the first sample's rms)"},
+    {"frame", BL_OPT_NUMBER, 0, 0, 1e6,
+     "camera frame, s: velocities as displacements over it (0: none)"},
     {NULL, 0, 0, 0, 0, NULL}};
 
 const bl_observer_type bl_obs_velocity = {
@@ -219,5 +234,9 @@ const bl_observer_type bl_obs_velocity = {
     .doc = "velocity histograms in units of v0 with the Gaussian, flatness F per component "
            "with block errors, granular temperature series (species=, frame= for a camera)",
     .default_interval = 1.3e-3,
-    .init = init, .sample = sample, .result = result, .free = release, .state = state,
+    .init = init,
+    .sample = sample,
+    .result = result,
+    .free = release,
+    .state = state,
 };

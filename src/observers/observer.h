@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* observer.h: what the observers share: the engine's observer interface (observer_type.h),
  * the helpers of their state and statistics, the field kinds of their checkpoints (state.c),
  * and the list of types (registry.c: one line per observer). */
@@ -39,9 +40,12 @@ void bl_block_mean(const bl_series *s, double *mean, double *err);
 
 /* The observer types by name, in the order they are listed: adding an observer is its file
  * (obs_<name>.c, defining bl_obs_<name>) and one entry here. */
-#define BL_OBSERVER_TYPES(X)                                                                     \
+/* a list of names: clang-format 14 would wrap it anew on every run */
+// clang-format off
+#define BL_OBSERVER_TYPES(X) \
   X(energy) X(velocity) X(collisions) X(first_collision) X(trajectory) X(correlation) X(mixing) \
   X(snapshot) X(height_profile)
+// clang-format on
 
 #define BL_DECLARE_OBSERVER(name) extern const bl_observer_type bl_obs_##name;
 BL_OBSERVER_TYPES(BL_DECLARE_OBSERVER)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* registry.c: the observer types (the list BL_OBSERVER_TYPES of observer.h) and attaching one
  * by name. */
 #include "observer.h"
@@ -25,7 +26,8 @@ const bl_option_decl *bl_observer_options(const char *name) {
   static const bl_option_decl none[] = {{NULL, 0, 0, 0, 0, NULL}};
   if (strcmp(name, bl_obs_function.name) == 0) return none;
   for (size_t k = 0; k < NTYPES; k++)
-    if (strcmp(registry[k]->name, name) == 0) return registry[k]->options ? registry[k]->options : none;
+    if (strcmp(registry[k]->name, name) == 0)
+      return registry[k]->options ? registry[k]->options : none;
   return NULL;
 }
 
@@ -45,4 +47,3 @@ bl_observer *bl_observe_fn(bl_sim *sim, bl_observer_fn fn, void *user,
   if (o) o->fn = fn, o->user = user;
   return o;
 }
-

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* state.c: every kind of field an observer checkpoints (series, lazily made buffers, GSL
  * histograms and running statistics, the collision tracker), built on the visitor's one
  * primitive, raw() (the I/O ring implements it in HDF5). Each observer type lists its fields once
@@ -27,9 +28,15 @@ void bl_io_series(bl_state_io *io, const char *name, bl_series *s) {
   if (!io->ok) return;
   if (io->loading) {
     size_t cap = n ? (size_t)n : 1;
-    if (io->length(io, name) != (long long)cap) { io->ok = 0; return; } /* before allocating */
+    if (io->length(io, name) != (long long)cap) {
+      io->ok = 0;
+      return;
+    } /* before allocating */
     double *v = realloc(s->v, cap * sizeof *v);
-    if (!v) { io->ok = 0; return; }
+    if (!v) {
+      io->ok = 0;
+      return;
+    }
     s->v = v, s->cap = cap, s->n = (size_t)n;
   }
   io->raw(io, name, BL_IO_DOUBLE, s->v, s->n);
@@ -56,7 +63,10 @@ static int present(bl_state_io *io, const char *name, int made) {
 /* A buffer allocated on first use (NULL until then): a flag, then its bytes. */
 void bl_io_buffer(bl_state_io *io, const char *name, void **p, size_t bytes) {
   if (!present(io, name, *p != NULL)) return;
-  if (io->loading && !*p && !(*p = malloc(bytes ? bytes : 1))) { io->ok = 0; return; }
+  if (io->loading && !*p && !(*p = malloc(bytes ? bytes : 1))) {
+    io->ok = 0;
+    return;
+  }
   io->raw(io, name, BL_IO_UCHAR, *p, bytes);
 }
 
@@ -64,8 +74,14 @@ void bl_io_buffer(bl_state_io *io, const char *name, void **p, size_t bytes) {
 void bl_io_histogram(bl_state_io *io, const char *name, gsl_histogram **h, size_t nbins) {
   if (!present(io, name, *h != NULL)) return;
   char key[96];
-  if (io->loading && !*h && !(*h = gsl_histogram_alloc(nbins))) { io->ok = 0; return; }
-  if ((*h)->n != nbins) { io->ok = 0; return; }
+  if (io->loading && !*h && !(*h = gsl_histogram_alloc(nbins))) {
+    io->ok = 0;
+    return;
+  }
+  if ((*h)->n != nbins) {
+    io->ok = 0;
+    return;
+  }
   snprintf(key, sizeof key, "%s.range", name);
   io->raw(io, key, BL_IO_DOUBLE, (*h)->range, nbins + 1);
   snprintf(key, sizeof key, "%s.bin", name);
@@ -118,4 +134,3 @@ void bl_io_tracker(bl_state_io *io, const char *name, bl_tracker *t) {
 void bl_columns_state(bl_observer *o, bl_state_io *io, int n) {
   bl_io_series_n(io, "column", o->state, n);
 }
-

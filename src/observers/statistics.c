@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* statistics.c: what observers compute from their series: the flatness with a block-averaged
  * error, a block-averaged mean, and the table-of-columns storage of time-series observers. */
 #include "observer.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* crafted.c: hand-made damage to the file-reader harness's seeds, each case one edit through the
  * HDF5 API (a count the file does not hold, a string attribute of many elements, a neighbour
  * list that points outside itself, ...), so that the cases stay readable and the repository

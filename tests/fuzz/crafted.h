@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* crafted.h: hand-made damage to the file-reader harness's seeds (crafted.c). */
 #ifndef BL_CRAFTED_H
 #define BL_CRAFTED_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* files_gen.c: the file-reader fuzzer's input and its readers. An input is an HDF5 file (a
  * real checkpoint or output file, truncated, bit-flipped or spliced by libFuzzer): it is
  * written to fz_in.h5 in the current folder (a tmpfs one when fuzzing) and handed in-process to
@@ -113,13 +114,18 @@ static void plot(const char *path) {
     char g[128];
     snprintf(g, sizeof g, "/observables/%s", groups[k]);
     const char *name = groups[k];
-    if (!strncmp(name, "velocity", 8)) velocity(&p, g, name);
+    if (!strncmp(name, "velocity", 8))
+      velocity(&p, g, name);
     else if (!strncmp(name, "mixing", 6))
       series(&p, g, name, "time", "mixing", "mixing", "t", "m");
-    else if (!strncmp(name, "energy", 6)) series(&p, g, name, "time", "total", "E", "t", "E");
-    else if (!strncmp(name, "first_collision", 15)) first_collision(&p, g, name);
-    else if (!strncmp(name, "correlation", 11)) correlation(&p, g, name);
-    else if (!strncmp(name, "trajectory", 10)) trajectory(&p, g, name);
+    else if (!strncmp(name, "energy", 6))
+      series(&p, g, name, "time", "total", "E", "t", "E");
+    else if (!strncmp(name, "first_collision", 15))
+      first_collision(&p, g, name);
+    else if (!strncmp(name, "correlation", 11))
+      correlation(&p, g, name);
+    else if (!strncmp(name, "trajectory", 10))
+      trajectory(&p, g, name);
   }
   top_view(&p);
   char *two[2] = {(char *)path, (char *)path}, param[80];

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* files_gen.h: the file-reader fuzzer: an HDF5 file's bytes through every reader of bilayer's
  * checkpoint and output files, in-process. */
 #ifndef BL_FILES_GEN_H

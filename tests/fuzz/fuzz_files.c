@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fuzz_files.c: the libFuzzer target over the file readers (built with -DBILAYER_FUZZ=ON, run by
  * tests/fuzz/run.sh files): each input is an HDF5 file read in-process (files_gen.c). */
 #include "files_gen.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fuzz_lua_api.c: the libFuzzer target (clang -fsanitize=fuzzer,address,undefined; built by
  * tests/fuzz/run.sh): each input becomes a script of bilayer API calls (script_gen.c). */
 #include "script_gen.h"

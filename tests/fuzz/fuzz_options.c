@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fuzz_options.c: the libFuzzer target over the option and argument layer (built with
  * -DBILAYER_FUZZ=ON, run by tests/fuzz/run.sh options): each input becomes a small scene and
  * API calls with hostile options (options_gen.c). */

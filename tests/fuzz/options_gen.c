@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* options_gen.c: the option-layer fuzzer's input language. Each input builds a small scene (a
  * few particles) and calls the Lua API with option tables whose keys and values the bytes pick:
  * a known key with a sensible value, a known key with a hostile value (wrong type, NaN, inf,
@@ -31,15 +32,56 @@ static unsigned next(bytes *b) { return b->at < b->n ? b->d[b->at++] : 0; }
 #define PICK(table) table[next(b) % COUNT(table)]
 
 /* Values that no option should take without a clear error. */
-static const char *const hostile[] = {
-    "0", "-1", "0/0", "-(0/0)", "math.huge", "-math.huge", "1e308", "-1e308", "1e-308", "5e-324",
-    "math.maxinteger", "math.mininteger", "2^63", "-2^63", "2^53 + 1", "-0.0", "0.5", "1e9",
-    "'1e-3'", "'2'", "'abc'", "''", "'0x10'", "' 3 '", "string.rep('a', 300)", "true",
-    "false",
-    "{}", "{1, 2, 3}", "{{}}", "{0/0, 0, 0}", "{x = 1, y = 2, z = 3}", "{1, 2}", "{math.huge, 1, 1}",
-    "{'a', 'b', 'c'}", "function() end", "function() return 0/0 end", "function() error('fn') end",
-    "print", "sim", "sp[1]", "sp[2]", "plate", "obs[1]", "io.stdout", "coroutine.create(print)",
-    "raising", "flipping", "proxy", "nil"};
+static const char *const hostile[] = {"0",
+                                      "-1",
+                                      "0/0",
+                                      "-(0/0)",
+                                      "math.huge",
+                                      "-math.huge",
+                                      "1e308",
+                                      "-1e308",
+                                      "1e-308",
+                                      "5e-324",
+                                      "math.maxinteger",
+                                      "math.mininteger",
+                                      "2^63",
+                                      "-2^63",
+                                      "2^53 + 1",
+                                      "-0.0",
+                                      "0.5",
+                                      "1e9",
+                                      "'1e-3'",
+                                      "'2'",
+                                      "'abc'",
+                                      "''",
+                                      "'0x10'",
+                                      "' 3 '",
+                                      "string.rep('a', 300)",
+                                      "true",
+                                      "false",
+                                      "{}",
+                                      "{1, 2, 3}",
+                                      "{{}}",
+                                      "{0/0, 0, 0}",
+                                      "{x = 1, y = 2, z = 3}",
+                                      "{1, 2}",
+                                      "{math.huge, 1, 1}",
+                                      "{'a', 'b', 'c'}",
+                                      "function() end",
+                                      "function() return 0/0 end",
+                                      "function() error('fn') end",
+                                      "print",
+                                      "sim",
+                                      "sp[1]",
+                                      "sp[2]",
+                                      "plate",
+                                      "obs[1]",
+                                      "io.stdout",
+                                      "coroutine.create(print)",
+                                      "raising",
+                                      "flipping",
+                                      "proxy",
+                                      "nil"};
 
 typedef struct {
   const char *key;
@@ -53,12 +95,12 @@ KEYS(k_new, {"dt", {"1e-5", "2e-5"}}, {"box", {"{0.01, 0.01}", "{0.006, 0.008}"}
 KEYS(k_species, {"name", {"'a'", "'b'", "'c'"}}, {"mass", {"1e-4", "2e-5"}},
      {"radius", {"1e-3", "5e-4"}});
 KEYS(k_contact, {"e", {"0.7", "0.5", "1"}}, {"tn", {"1e-3", "1e-4"}}, {"mu", {"0.5", "0"}},
-     {"kt_kn", {"2/7", "0"}}, {"kn", {"1e3", "10"}}, {"gamma", {"0.1", "0"}},
-     {"kt", {"100", "0"}}, {"clamp", {"true", "false"}});
+     {"kt_kn", {"2/7", "0"}}, {"kn", {"1e3", "10"}}, {"gamma", {"0.1", "0"}}, {"kt", {"100", "0"}},
+     {"clamp", {"true", "false"}});
 KEYS(k_lattice, {"nx", {"2", "3", "1"}}, {"ny", {"2", "4"}}, {"packing", {"0.9", "0.5"}});
 KEYS(k_scatter, {"count", {"2", "3", "0"}}, {"coverage", {"0.01", "0.05"}});
-KEYS(k_run, {"steps", {"1", "2", "5", "0"}}, {"time", {"1e-5", "3e-5", "0"}},
-     {"every", {"1", "2"}}, {"interval", {"1e-5", "2e-5"}},
+KEYS(k_run, {"steps", {"1", "2", "5", "0"}}, {"time", {"1e-5", "3e-5", "0"}}, {"every", {"1", "2"}},
+     {"interval", {"1e-5", "2e-5"}},
      {"callback",
       {"function(s) end", "function(s) return false end", "function(s) s:particle(1).vz = 1 end",
        "function(s) s:close() end"}},
@@ -67,8 +109,7 @@ KEYS(k_run, {"steps", {"1", "2", "5", "0"}}, {"time", {"1e-5", "3e-5", "0"}},
 KEYS(k_observe, {"interval", {"1e-5", "0"}}, {"every", {"1", "2"}}, {"start", {"0", "1e-5"}},
      {"species", {"sp[1]", "sp[2]", "'a'"}}, {"partner", {"sp[2]", "sp[1]", "'plate'"}},
      {"bins", {"4", "1", "10"}}, {"range", {"5", "1e-3"}}, {"rmax", {"3e-3", "1e-3"}},
-     {"frame", {"0", "1e-5"}}, {"particles", {"{1, 2}", "{1}", "{}"}},
-     {"max_events", {"10", "1"}});
+     {"frame", {"0", "1e-5"}}, {"particles", {"{1, 2}", "{1}", "{}"}}, {"max_events", {"10", "1"}});
 KEYS(k_output, {"file", {"'fz_o.h5'", "'fz_o2.h5'"}}, {"interval", {"1e-5", "1"}},
      {"flush", {"1e-9", "10"}}, {"overwrite", {"true", "true", "false"}});
 KEYS(k_plate, {"gamma", {"2", "0"}}, {"frequency", {"50", "10"}}, {"amplitude", {"1e-4", "0"}},
@@ -78,35 +119,56 @@ KEYS(k_ramp, {"gamma", {"3", "0"}}, {"frequency", {"60", "20"}}, {"amplitude", {
      {"time", {"1e-4", "0"}});
 KEYS(k_guards, {"overlap", {"0.1", "0.5"}}, {"speed", {"10", "100"}}, {"height", {"1", "0.1"}},
      {"action", {"'stop'", "'warn'"}}, {"checkpoint", {"'fz_g.ck.h5'"}});
-KEYS(k_baseline, {"nx", {"2", "3"}}, {"ny", {"2", "3"}}, {"c", {"0.05", "0.2"}},
-     {"gamma", {"2"}}, {"frequency", {"50"}}, {"mu", {"0.5"}}, {"e", {"0.7"}},
-     {"e_hh", {"0.5"}}, {"mass_ratio", {"0.25"}}, {"dt", {"1e-5"}}, {"tn", {"1e-3"}},
-     {"seed", {"3"}}, {"clamp", {"true"}}, {"threads", {"1"}}, {"skin", {"1e-4"}});
+KEYS(k_baseline, {"nx", {"2", "3"}}, {"ny", {"2", "3"}}, {"c", {"0.05", "0.2"}}, {"gamma", {"2"}},
+     {"frequency", {"50"}}, {"mu", {"0.5"}}, {"e", {"0.7"}}, {"e_hh", {"0.5"}},
+     {"mass_ratio", {"0.25"}}, {"dt", {"1e-5"}}, {"tn", {"1e-3"}}, {"seed", {"3"}},
+     {"clamp", {"true"}}, {"threads", {"1"}}, {"skin", {"1e-4"}});
 
 typedef struct {
   const key_values *keys;
   size_t n;
 } key_set;
 
-#define SET(k) {k, COUNT(k)}
-static const key_set sets[] = {SET(k_new),     SET(k_species), SET(k_contact),
-                               SET(k_lattice), SET(k_scatter), SET(k_run),
-                               SET(k_observe), SET(k_output),  SET(k_plate),
-                               SET(k_ramp),    SET(k_guards),  SET(k_baseline)};
-enum { O_NEW, O_SPECIES, O_CONTACT, O_LATTICE, O_SCATTER, O_RUN, O_OBSERVE, O_OUTPUT, O_PLATE,
-       O_RAMP, O_GUARDS, O_BASELINE };
+#define SET(k)                                                                                     \
+  { k, COUNT(k) }
+static const key_set sets[] = {SET(k_new),     SET(k_species), SET(k_contact), SET(k_lattice),
+                               SET(k_scatter), SET(k_run),     SET(k_observe), SET(k_output),
+                               SET(k_plate),   SET(k_ramp),    SET(k_guards),  SET(k_baseline)};
+enum {
+  O_NEW,
+  O_SPECIES,
+  O_CONTACT,
+  O_LATTICE,
+  O_SCATTER,
+  O_RUN,
+  O_OBSERVE,
+  O_OUTPUT,
+  O_PLATE,
+  O_RAMP,
+  O_GUARDS,
+  O_BASELINE
+};
 
 static const char *const unknown_keys[] = {"nope", "[1]", "[true]", "DT", "['']", "[2.5]"};
-static const char *const species_args[] = {"sp[1]", "sp[2]", "'a'", "'plate'", "'nope'", "7",
-                                           "nil", "sp[3]", "other_sp", "plate", "{}"};
-static const char *const observers[] = {"'energy'", "'velocity'", "'collisions'",
-                                        "'first_collision'", "'trajectory'", "'correlation'",
-                                        "'mixing'", "'height'", "'nope'", "function(s) end",
-                                        "function() error('boom') end", "7", "nil"};
-static const char *const indices[] = {"1", "2", "3", "0", "-1", "sim.n", "sim.n + 1", "0/0",
-                                      "math.maxinteger", "1.5", "'1'", "nil"};
-static const char *const fields[] = {"position", "velocity", "spin", "glued", "x", "vz",
-                                     "species", "index", "nope"};
+static const char *const species_args[] = {"sp[1]", "sp[2]", "'a'",      "'plate'", "'nope'", "7",
+                                           "nil",   "sp[3]", "other_sp", "plate",   "{}"};
+static const char *const observers[] = {"'energy'",
+                                        "'velocity'",
+                                        "'collisions'",
+                                        "'first_collision'",
+                                        "'trajectory'",
+                                        "'correlation'",
+                                        "'mixing'",
+                                        "'height'",
+                                        "'nope'",
+                                        "function(s) end",
+                                        "function() error('boom') end",
+                                        "7",
+                                        "nil"};
+static const char *const indices[] = {
+    "1", "2", "3", "0", "-1", "sim.n", "sim.n + 1", "0/0", "math.maxinteger", "1.5", "'1'", "nil"};
+static const char *const fields[] = {"position", "velocity", "spin",  "glued", "x",
+                                     "vz",       "species",  "index", "nope"};
 
 static void put(char *out, size_t cap, size_t *len, const char *s) {
   size_t k = strlen(s);
@@ -236,13 +298,13 @@ size_t bl_options_from_bytes(const uint8_t *data, size_t size, char *out, size_t
         continue;
       }
       switch (*++t) {
-        case 'O': options(b, *++t - 'a', out, cap, &len); break;
-        case 'p': put(out, cap, &len, PICK(species_args)); break;
-        case 'o': put(out, cap, &len, PICK(observers)); break;
-        case 'i': put(out, cap, &len, PICK(indices)); break;
-        case 'h': put(out, cap, &len, PICK(hostile)); break;
-        case 'f': put(out, cap, &len, PICK(fields)); break;
-        default: break;
+      case 'O': options(b, *++t - 'a', out, cap, &len); break;
+      case 'p': put(out, cap, &len, PICK(species_args)); break;
+      case 'o': put(out, cap, &len, PICK(observers)); break;
+      case 'i': put(out, cap, &len, PICK(indices)); break;
+      case 'h': put(out, cap, &len, PICK(hostile)); break;
+      case 'f': put(out, cap, &len, PICK(fields)); break;
+      default: break;
       }
     }
     put(out, cap, &len, " end)\n");

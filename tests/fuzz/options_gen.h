@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* options_gen.h: bytes to a Lua script that calls the bilayer API with hostile option tables
  * (the option-layer fuzzer's input language), and its in-process runner. */
 #ifndef BL_OPTIONS_GEN_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* replay.c: runs saved fuzzer inputs (the crashes they found, kept as regressions) through the
  * same harnesses in the normal and sanitizer builds, so that each finding stays a test.
  *   fuzz_replay [--print] FILE...     the Lua API harness (script_gen.c; --print: the Lua)
@@ -32,8 +33,10 @@ int main(int argc, char **argv) {
     return argc == 4 && bl_files_seeds(argv[2], argv[3]) ? 0 : 1;
   if (k < argc && !strcmp(argv[k], "--crafted"))
     return argc == 3 || argc == 4 ? bl_crafted_run(argv[2], argc == 4 ? argv[3] : NULL) : 2;
-  if (k < argc && !strcmp(argv[k], "--options")) options = 1, k++;
-  else if (k < argc && !strcmp(argv[k], "--files")) files = 1, k++;
+  if (k < argc && !strcmp(argv[k], "--options"))
+    options = 1, k++;
+  else if (k < argc && !strcmp(argv[k], "--files"))
+    files = 1, k++;
   if (k < argc && !strcmp(argv[k], "--print")) print = 1, k++;
   for (; k < argc; k++) {
     size_t n = slurp(argv[k]);
@@ -47,10 +50,14 @@ int main(int argc, char **argv) {
     size_t len = strlen(argv[k]);
     if (options && len > 4 && !strcmp(argv[k] + len - 4, ".lua"))
       snprintf(script, sizeof script, "%.*s", (int)n, (const char *)data);
-    else if (options) bl_options_from_bytes(data, n, script, sizeof script);
-    else bl_script_from_bytes(data, n, script, sizeof script);
-    if (print) printf("-- %s\n%s", argv[k], script);
-    else (options ? bl_options_run : bl_script_run)(script), printf("ok %s\n", argv[k]);
+    else if (options)
+      bl_options_from_bytes(data, n, script, sizeof script);
+    else
+      bl_script_from_bytes(data, n, script, sizeof script);
+    if (print)
+      printf("-- %s\n%s", argv[k], script);
+    else
+      (options ? bl_options_run : bl_script_run)(script), printf("ok %s\n", argv[k]);
   }
   return status;
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* script_gen.c: the fuzzer's input language. Each input byte picks an API call of the Lua
  * interface, or an argument for one, from tables of valid, edge and hostile values (0, negative,
  * NaN, infinities, huge counts, wrong types, unknown species). A crash, a sanitizer report or a
@@ -24,20 +25,55 @@ typedef struct {
 
 static unsigned next(bytes *b) { return b->at < b->n ? b->d[b->at++] : 0; }
 
-static const char *const numbers[] = {
-    "0", "1", "-1", "0.5", "1e-3", "1e-5", "1.5e-3", "92.5e-6", "2", "50", "0.2", "0.7",
-    "1e300", "-1e300", "0/0", "math.huge", "-math.huge", "1e-300", "math.maxinteger",
-    "math.mininteger", "3", "1e9", "'str'", "nil", "{}", "true", "2.5e-4", "0.9", "-0.5", "10"};
-static const char *const integers[] = {"0", "1", "2", "3", "5", "10", "-1", "1e9", "100", "7",
-                                       "0/0", "2^53", "'x'", "nil", "4", "20"};
-static const char *const strings[] = {"'a'", "'heavy'", "''", "'plate'", "string.rep('x', 300)",
-                                      "'light'", "1", "nil", "'stop'", "'warn'"};
-static const char *const species[] = {"sp[1]", "sp[2]", "'plate'", "'nope'", "7", "nil",
-                                      "sp[3]", "sp[1]"};
-static const char *const observers[] = {"'energy'", "'velocity'", "'collisions'",
-                                        "'first_collision'", "'trajectory'", "'correlation'",
-                                        "'mixing'", "'snapshot'", "'nope'", "function() end",
-                                        "function() error('boom') end", "7"};
+static const char *const numbers[] = {"0",
+                                      "1",
+                                      "-1",
+                                      "0.5",
+                                      "1e-3",
+                                      "1e-5",
+                                      "1.5e-3",
+                                      "92.5e-6",
+                                      "2",
+                                      "50",
+                                      "0.2",
+                                      "0.7",
+                                      "1e300",
+                                      "-1e300",
+                                      "0/0",
+                                      "math.huge",
+                                      "-math.huge",
+                                      "1e-300",
+                                      "math.maxinteger",
+                                      "math.mininteger",
+                                      "3",
+                                      "1e9",
+                                      "'str'",
+                                      "nil",
+                                      "{}",
+                                      "true",
+                                      "2.5e-4",
+                                      "0.9",
+                                      "-0.5",
+                                      "10"};
+static const char *const integers[] = {"0",   "1", "2",   "3",    "5",   "10",  "-1", "1e9",
+                                       "100", "7", "0/0", "2^53", "'x'", "nil", "4",  "20"};
+static const char *const strings[] = {
+    "'a'",     "'heavy'", "''",  "'plate'", "string.rep('x', 300)",
+    "'light'", "1",       "nil", "'stop'",  "'warn'"};
+static const char *const species[] = {"sp[1]", "sp[2]", "'plate'", "'nope'",
+                                      "7",     "nil",   "sp[3]",   "sp[1]"};
+static const char *const observers[] = {"'energy'",
+                                        "'velocity'",
+                                        "'collisions'",
+                                        "'first_collision'",
+                                        "'trajectory'",
+                                        "'correlation'",
+                                        "'mixing'",
+                                        "'snapshot'",
+                                        "'nope'",
+                                        "function() end",
+                                        "function() error('boom') end",
+                                        "7"};
 
 #define PICK(table) table[next(b) % (sizeof table / sizeof *table)]
 
@@ -60,7 +96,8 @@ static const char *const calls[] = {
     "sim:run{steps = %i}",
     "sim:run{time = %n}",
     "sim:run{steps = %i, every = %i, callback = function(s) return %n end}",
-    "sim:run{steps = 50, interval = %n, callback = function(s) s:particle(1).velocity = {%n, 0, 0} end}",
+    "sim:run{steps = 50, interval = %n, callback = function(s) s:particle(1).velocity = {%n, 0, 0} "
+    "end}",
     "obs[#obs + 1] = sim:observe(%o, {species = %p, partner = %p, interval = %n, start = %n})",
     "obs[#obs + 1] = sim:observe(%o, {species = %p, bins = %i, range = %n, frame = %n})",
     "obs[#obs + 1] = sim:observe('trajectory', {particles = {%i, %i}})",
@@ -70,19 +107,29 @@ static const char *const calls[] = {
     "local p = sim:particle(%i); p.position = {%n, %n, %n}",
     "local p = sim:particle(%i); p.glued = %n",
     "local p = sim:particle(%i); p.spin = {%n, %n, %n}",
-    "sim:glue(%i)", "sim:unglue(%i)", "(%p):glue()", "(%p):unglue()",
-    "sim:state(%p)", "sim:energy(%p)", "sim:stats()", "sim:law(%p, %p)",
+    "sim:glue(%i)",
+    "sim:unglue(%i)",
+    "(%p):glue()",
+    "(%p):unglue()",
+    "sim:state(%p)",
+    "sim:energy(%p)",
+    "sim:stats()",
+    "sim:law(%p, %p)",
     "sim:guards{overlap = %n, speed = %n, height = %n, action = %s}",
     "sim:checkpoint('fz.ck.h5')",
     "sim = bilayer.restore('fz.ck.h5'); sp = {sim:get_species('h0'), sim:get_species('h1')}",
     "sim:output{file = 'fz.h5', interval = %n, flush = %n, overwrite = true}",
-    "plate.gamma = %n", "plate.frequency = %n", "plate:ramp{gamma = %n, frequency = %n, time = %n}",
-    "plate.ramp_time = %n", "sim:plate{motion = function(t) return %n, %n end}",
+    "plate.gamma = %n",
+    "plate.frequency = %n",
+    "plate:ramp{gamma = %n, frequency = %n, time = %n}",
+    "plate.ramp_time = %n",
+    "sim:plate{motion = function(t) return %n, %n end}",
     "sim:close()",
     "sim, sp[1], sp[2], plate = bilayer.baseline{nx = %i, ny = %i, c = %n, mu = %n, e = %n}",
     "sim, sp[1], sp[2], plate = bilayer.baseline{nx = 6, ny = 6, c = 0.2}",
     "tostring(sim); tostring(%p); local _ = sim.time + sim.step + sim.n",
-    "sim.dt = %n", "collectgarbage()",
+    "sim.dt = %n",
+    "collectgarbage()",
 };
 
 size_t bl_script_from_bytes(const uint8_t *data, size_t size, char *out, size_t cap) {
@@ -92,15 +139,18 @@ size_t bl_script_from_bytes(const uint8_t *data, size_t size, char *out, size_t 
     const char *t = PICK(calls);
     len += (size_t)snprintf(out + len, cap - len, "pcall(function() ");
     for (; *t && len + 256 < cap; t++) {
-      if (*t != '%') { out[len++] = *t; continue; }
+      if (*t != '%') {
+        out[len++] = *t;
+        continue;
+      }
       const char *v = "nil";
       switch (*++t) {
-        case 'n': v = PICK(numbers); break;
-        case 'i': v = PICK(integers); break;
-        case 's': v = PICK(strings); break;
-        case 'p': v = PICK(species); break;
-        case 'o': v = PICK(observers); break;
-        default: break;
+      case 'n': v = PICK(numbers); break;
+      case 'i': v = PICK(integers); break;
+      case 's': v = PICK(strings); break;
+      case 'p': v = PICK(species); break;
+      case 'o': v = PICK(observers); break;
+      default: break;
       }
       len += (size_t)snprintf(out + len, cap - len, "%s", v);
     }
@@ -142,8 +192,7 @@ int bl_script_run(const char *script) {
   sa.sa_flags = SA_RESTART;
   sigaction(SIGVTALRM, &sa, NULL);
   set_timer(0.5, 0.25);
-  if (luaL_loadbufferx(L, script, strlen(script), "=fuzz", "t") == LUA_OK)
-    lua_pcall(L, 0, 0, 0);
+  if (luaL_loadbufferx(L, script, strlen(script), "=fuzz", "t") == LUA_OK) lua_pcall(L, 0, 0, 0);
   set_timer(0, 0);
   lua_close(L);
   return 0;

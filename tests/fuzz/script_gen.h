@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* script_gen.h: bytes to a Lua script of bilayer API calls (the fuzzer's input language). */
 #ifndef BL_SCRIPT_GEN_H
 #define BL_SCRIPT_GEN_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_first_collision.c: the exponential tail of P(z), z = v . v*, checked by Monte Carlo
  * against beta = 1 / (sqrt(A^2 + B^2) - A) (docs/first_collision.md). Pre-collision velocities
  * are Gaussian (GSL), the collision kernel is the hard-sphere one, (g . n) Theta(g . n), and
@@ -24,7 +25,8 @@ static double measured(gsl_rng *rng, double m1, double m2, double t1, double t2,
   gsl_histogram_set_ranges_uniform(h, zmin, 0);
   for (long k = 0; k < 20000000; k++) {
     double v1[3], v2[3], n[3];
-    for (int c = 0; c < 3; c++) v1[c] = s1 * gsl_ran_ugaussian(rng), v2[c] = s2 * gsl_ran_ugaussian(rng);
+    for (int c = 0; c < 3; c++)
+      v1[c] = s1 * gsl_ran_ugaussian(rng), v2[c] = s2 * gsl_ran_ugaussian(rng);
     gsl_ran_dir_3d(rng, &n[0], &n[1], &n[2]);
     double gn = (v1[0] - v2[0]) * n[0] + (v1[1] - v2[1]) * n[1] + (v1[2] - v2[2]) * n[2];
     if (gn <= 0) continue;
@@ -64,7 +66,10 @@ int main(void) {
   int fails = 0;
   /* equal masses and temperatures at e = 0.7 and 0.5 (docs/model.md: 1.402 and 1.850), and a
    * light particle hitting a heavy, colder one (the lh case of the baseline) */
-  struct { double m1, m2, t1, t2, e, zmin; const char *what; } cases[] = {
+  struct {
+    double m1, m2, t1, t2, e, zmin;
+    const char *what;
+  } cases[] = {
       {1, 1, 1, 1, 0.7, -8, "equal masses, e = 0.7"},
       {1, 1, 1, 1, 0.5, -6, "equal masses, e = 0.5"},
       {0.2476, 1, 1, 0.13, 0.7, -8, "light on heavy (M/m = 0.2476, T_h/T_l = 0.13), e = 0.7"},
@@ -74,8 +79,8 @@ int main(void) {
     double got = measured(rng, cases[k].m1, cases[k].m2, cases[k].t1, cases[k].t2, cases[k].e,
                           cases[k].zmin, &err);
     int ok = fabs(got - want) < 3 * err + 0.01 * want; /* its fit error, and 1 % of bias */
-    printf("%s: fitted beta %.4f +- %.4f, predicted %.4f (%.1f %%): %s\n", cases[k].what, got,
-           err, want, 100 * (got - want) / want, ok ? "ok" : "FAIL");
+    printf("%s: fitted beta %.4f +- %.4f, predicted %.4f (%.1f %%): %s\n", cases[k].what, got, err,
+           want, 100 * (got - want) / want, ok ? "ok" : "FAIL");
     fails += !ok;
   }
   gsl_rng_free(rng);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_neighbours.c: the Verlet list equals a brute-force O(N^2) search on random periodic
  * configurations, including contacts across the corners of the box. */
 #include "bilayer.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_velocity.c: the velocity observer on velocities drawn by GSL: Gaussian components give
  * F = 3 within its own block error (about sqrt(24/N)), uniform ones F = 1.8, and the histogram
  * integrates to 1. Particles are far apart, without gravity: velocities pass a step unchanged. */
@@ -61,8 +62,8 @@ static void run(int uniform, double want) {
   double fz = scalar(&r, "F_z"), ez = scalar(&r, "F_z_err");
   const char *what = uniform ? "uniform" : "Gaussian";
   int ok = fabs(f - want) < 3 * e && fabs(fz - want) < 3 * ez;
-  printf("%s: F_h = %.4f +- %.4f, F_z = %.4f +- %.4f (expected %.1f) from %.0f values: %s\n",
-         what, f, e, fz, ez, want, n, ok ? "ok" : "FAIL");
+  printf("%s: F_h = %.4f +- %.4f, F_z = %.4f +- %.4f (expected %.1f) from %.0f values: %s\n", what,
+         f, e, fz, ez, want, n, ok ? "ok" : "FAIL");
   fails += !ok;
   if (!uniform) {
     double expect = sqrt(24.0 / n); /* independent Gaussian samples */
