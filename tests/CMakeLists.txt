@@ -86,3 +86,5 @@ add_test(NAME examples.engine_only_baseline COMMAND ${CMAKE_BINARY_DIR}/examples
 add_test(NAME scenarios.lua_submodules COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/modules_test.lua root=${CMAKE_SOURCE_DIR})
 # the C code as .clang-format says (clang-format --dry-run --Werror)
 add_test(NAME format.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check.sh ${CMAKE_SOURCE_DIR})
+# sim:run's checkpoint options (wall=, false, the default next to the output) and its return values
+add_test(NAME scenarios.run_checkpoint COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_checkpoint_test.lua)

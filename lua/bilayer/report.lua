@@ -13,14 +13,14 @@ function bilayer.default_output(sim, name, interval)
   local overwrite = bilayer.param("overwrite", false)
   bilayer.check_params()
   if file == "none" then return file end
-  local existing = io.open(file, "r")
-  if existing then existing:close() end
-  if existing and not overwrite and not bilayer._resume then -- a resume continues the file
-    bilayer.raise(string.format("output: '%s' exists; remove it, choose another output=, or " ..
-                                "rerun with overwrite=true", file))
+  local ok, err = pcall(sim.output, sim, {file = file, overwrite = overwrite,
+                                          interval = interval or 0.05})
+  if not ok then -- the engine's message, said in this scenario's parameters where it helps
+    local exists = type(err) == "string" and err:match("output: '(.-)' exists;")
+    bilayer.raise(exists and string.format("output: '%s' exists; remove it, choose another " ..
+                                           "output=, or rerun with overwrite=true", exists)
+                  or tostring(err))
   end
-  bilayer.protect(sim.output, sim, {file = file, overwrite = overwrite,
-                                    interval = interval or 0.05})
   return file
 end
 

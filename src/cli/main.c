@@ -257,12 +257,11 @@ static int run_file(lua_State *L, const char *path) {
   return ok;
 }
 
+/* A script stopped by a signal ends with 130 (its error line says where); one that caught the
+ * interruption (pcall) and went on to its end ends as it ended, as in lua.c. */
 static int exit_status(int ok) {
-  if (got_signal) { /* the error line already says where it stopped */
-    if (ok) fprintf(stderr, "bilayer: stopped by signal %d\n", (int)got_signal);
-    return EXIT_INTERRUPTED;
-  }
-  return ok ? EXIT_SUCCESS : EXIT_ERROR;
+  if (ok) return EXIT_SUCCESS;
+  return got_signal ? EXIT_INTERRUPTED : EXIT_ERROR;
 }
 
 /* bilayer export FILE.h5 [OUT] [--overwrite]: every frame of the file as a LAMMPS text dump;

@@ -321,6 +321,29 @@ static int is_h5(const char *s) {
   return n > 3 && !strcmp(s + n - 3, ".h5");
 }
 
+/* Every figure of one output file: each observer group of /observables by its type, then the
+ * top view (the fuzzer's file harness calls this too, with gnuplot's input discarded). */
+static void draw_all(plotter *p, char (*groups)[64], int ng) {
+  for (int k = 0; k < ng; k++) {
+    char g[128];
+    snprintf(g, sizeof g, "/observables/%s", groups[k]);
+    const char *name = groups[k];
+    if (!strncmp(name, "velocity", 8))
+      velocity(p, g, name);
+    else if (!strncmp(name, "mixing", 6))
+      series(p, g, name, "time", "mixing", "mixing order parameter", "t (s)", "fraction mixed");
+    else if (!strncmp(name, "energy", 6))
+      series(p, g, name, "time", "total", "total energy", "t (s)", "E (J)");
+    else if (!strncmp(name, "first_collision", 15))
+      first_collision(p, g, name);
+    else if (!strncmp(name, "correlation", 11))
+      correlation(p, g, name);
+    else if (!strncmp(name, "trajectory", 10))
+      trajectory(p, g, name);
+  }
+  top_view(p);
+}
+
 int bl_plot_command(int argc, char **argv) {
   int nfiles = 0;
   while (2 + nfiles < argc && is_h5(argv[2 + nfiles])) nfiles++;
@@ -344,24 +367,7 @@ int bl_plot_command(int argc, char **argv) {
     plotter p = {file, prefix, popen("gnuplot", "w"), 0};
     if (!p.gp) return fprintf(stderr, "bilayer: plot: cannot run gnuplot (gnuplot-nox)\n"), 1;
     fprintf(p.gp, "set terminal pngcairo size 900,650 noenhanced\nset grid\nset key top right\n");
-    for (int k = 0; k < ng; k++) {
-      char g[128];
-      snprintf(g, sizeof g, "/observables/%s", groups[k]);
-      const char *name = groups[k];
-      if (!strncmp(name, "velocity", 8))
-        velocity(&p, g, name);
-      else if (!strncmp(name, "mixing", 6))
-        series(&p, g, name, "time", "mixing", "mixing order parameter", "t (s)", "fraction mixed");
-      else if (!strncmp(name, "energy", 6))
-        series(&p, g, name, "time", "total", "total energy", "t (s)", "E (J)");
-      else if (!strncmp(name, "first_collision", 15))
-        first_collision(&p, g, name);
-      else if (!strncmp(name, "correlation", 11))
-        correlation(&p, g, name);
-      else if (!strncmp(name, "trajectory", 10))
-        trajectory(&p, g, name);
-    }
-    top_view(&p);
+    draw_all(&p, groups, ng);
     int st = pclose(p.gp);
     if (st != 0)
       fprintf(stderr, "bilayer: plot: gnuplot failed (status %d)\n", st), status = 1;

@@ -10,6 +10,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <ftw.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,7 +27,7 @@ typedef enum { PENDING, RUNNING, PASSED, FAILED, SKIPPED, TIMED_OUT, CRASHED } t
 typedef struct {
   char *path;    /* absolute */
   char *name;    /* as found or given, for the report */
-  char dir[256]; /* its temporary folder */
+  char dir[PATH_MAX]; /* its temporary folder */
   pid_t pid;
   test_state state;
   int code; /* exit status or signal */
@@ -149,7 +150,10 @@ static void lua_path_with_dir(const char *path) {
 
 static int start(test_run *r, test_case *t) {
   const char *tmp = getenv("TMPDIR");
-  snprintf(t->dir, sizeof t->dir, "%s/bilayer-test-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+  /* XXXXXX: mkdtemp's template, replaced by a unique name */
+  int len = snprintf(t->dir, sizeof t->dir, "%s/bilayer-test-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+  if (len < 0 || (size_t)len >= sizeof t->dir)
+    return fprintf(stderr, "bilayer test: TMPDIR is too long for a folder name\n"), 0;
   if (!mkdtemp(t->dir)) return fprintf(stderr, "bilayer test: mkdtemp: %s\n", strerror(errno)), 0;
   char exe[4096];
   const char *argv[MAX_PARAMS + 4];
@@ -188,7 +192,7 @@ static const char *state_word(const test_case *t) {
 
 /* The test's log, its last `max` lines, each indented (or the SKIP line alone). */
 static void show_log(const test_case *t, FILE *out, int max, int skip_line_only) {
-  char path[300], line[1024];
+  char path[PATH_MAX + 16], line[1024];
   snprintf(path, sizeof path, "%s/log.txt", t->dir);
   FILE *f = fopen(path, "r");
   if (!f) return;
@@ -283,7 +287,7 @@ static void xml_text(FILE *f, const char *s) {
 }
 
 static void xml_log(FILE *f, const test_case *t) {
-  char path[300], line[1024];
+  char path[PATH_MAX + 16], line[1024];
   snprintf(path, sizeof path, "%s/log.txt", t->dir);
   FILE *in = fopen(path, "r");
   if (!in) return;

@@ -23,7 +23,9 @@ typedef struct {
   double *prev;               /* frame mode: positions at the start of the frame */
   int in_frame;
   double frame_start;
-  double *out; /* result arrays */
+  double frame;  /* the camera frame (the "frame" option), s; 0: none */
+  size_t bins;   /* the "bins" option */
+  double *out;   /* result arrays */
 } velocity;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
@@ -33,6 +35,7 @@ static bl_status init(bl_observer *o, bl_sim *sim) {
   velocity *v = calloc(1, sizeof *v);
   if (!v || !(v->rstat = gsl_rstat_alloc())) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->state = v;
+  v->frame = bl_option(o, "frame"), v->bins = (size_t)bl_option(o, "bins");
   return BL_OK;
 }
 
@@ -51,8 +54,8 @@ static int make_histograms(bl_observer *o, velocity *v, double rms_h, double rms
   double wh = range > 0 ? range : 8 * rms_h;
   double wz = range > 0 ? range : 8 * rms_z;
   if (!(wh > 0) || !(wz > 0)) return 0;
-  v->hh = gsl_histogram_alloc((size_t)bl_option(o, "bins"));
-  v->hz = gsl_histogram_alloc((size_t)bl_option(o, "bins"));
+  v->hh = gsl_histogram_alloc(v->bins);
+  v->hz = gsl_histogram_alloc(v->bins);
   if (!v->hh || !v->hz) return 0;
   gsl_histogram_set_ranges_uniform(v->hh, -wh, wh);
   gsl_histogram_set_ranges_uniform(v->hz, -wz, wz);
@@ -74,7 +77,7 @@ static void velocity_of(const bl_sim *sim, const velocity *v, size_t k, size_t i
 
 /* Frame mode: the first call of a pair stores positions and asks to be called back. */
 static int frame_begin(bl_observer *o, bl_sim *sim, velocity *v) {
-  if (bl_option(o, "frame") == 0 || v->in_frame) return 0;
+  if (v->frame == 0 || v->in_frame) return 0;
   if (!v->prev) v->prev = calloc(3 * sim->p.n, sizeof *v->prev); /* defined: checkpointed */
   if (!v->prev) return 1;
   size_t k = 0;
@@ -83,7 +86,7 @@ static int frame_begin(bl_observer *o, bl_sim *sim, velocity *v) {
       v->prev[k++] = sim->p.x[i], v->prev[k++] = sim->p.y[i], v->prev[k++] = sim->p.z[i];
   v->in_frame = 1;
   v->frame_start = sim->time;
-  o->next = sim->time + bl_option(o, "frame");
+  o->next = sim->time + v->frame;
   return 1;
 }
 
@@ -169,7 +172,7 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "underflow_h", v->under_h), bl_result_scalar(r, "overflow_h", v->over_h);
   bl_result_scalar(r, "underflow_z", v->under_z), bl_result_scalar(r, "overflow_z", v->over_z);
   bl_result_scalar(r, "excess_kurtosis_h_gsl", gsl_rstat_kurtosis(v->rstat));
-  bl_result_scalar(r, "frame", bl_option(o, "frame"));
+  bl_result_scalar(r, "frame", v->frame);
   bl_result_attr(r, "flatness",
                  "F = <v^4>/<v^2>^2 about zero; Gaussian F = 3 (excess kurtosis "
                  "F - 3, as gsl_rstat_kurtosis returns, about the mean)");
@@ -204,8 +207,8 @@ static void release(bl_observer *o) {
 static void state(bl_observer *o, bl_state_io *io) {
   velocity *v = o->state;
   bl_io_series_n(io, "series", v->s, NS);
-  bl_io_histogram(io, "hh", &v->hh, (size_t)bl_option(o, "bins"));
-  bl_io_histogram(io, "hz", &v->hz, (size_t)bl_option(o, "bins"));
+  bl_io_histogram(io, "hh", &v->hh, v->bins);
+  bl_io_histogram(io, "hz", &v->hz, v->bins);
   double counts[6] = {v->under_h, v->over_h, v->under_z, v->over_z, v->count_h, v->count_z};
   bl_io_doubles(io, "counts", counts, 6);
   if (bl_io_loading(io)) {

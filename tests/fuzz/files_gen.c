@@ -110,24 +110,7 @@ static void plot(const char *path) {
   if (ng < 0) return;
   plotter p = {path, "fz_plot", fopen("/dev/null", "w"), 0};
   if (!p.gp) return;
-  for (int k = 0; k < ng; k++) {
-    char g[128];
-    snprintf(g, sizeof g, "/observables/%s", groups[k]);
-    const char *name = groups[k];
-    if (!strncmp(name, "velocity", 8))
-      velocity(&p, g, name);
-    else if (!strncmp(name, "mixing", 6))
-      series(&p, g, name, "time", "mixing", "mixing", "t", "m");
-    else if (!strncmp(name, "energy", 6))
-      series(&p, g, name, "time", "total", "E", "t", "E");
-    else if (!strncmp(name, "first_collision", 15))
-      first_collision(&p, g, name);
-    else if (!strncmp(name, "correlation", 11))
-      correlation(&p, g, name);
-    else if (!strncmp(name, "trajectory", 10))
-      trajectory(&p, g, name);
-  }
-  top_view(&p);
+  draw_all(&p, groups, ng);
   char *two[2] = {(char *)path, (char *)path}, param[80];
   swept_parameter(two, 2, param, sizeof param);
   fclose(p.gp);

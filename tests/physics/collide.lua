@@ -30,6 +30,22 @@ end
 
 local function crossing(t0, o0, t1, o1) return t0 + (t1 - t0) * (0 - o0) / (o1 - o0) end
 
+--- Steps sim one step at a time through one contact (overlap() > 0 while it lasts, at most
+--- max steps), then two more; returns the times the overlap crossed zero going in and out,
+--- interpolated within their steps.
+function M.through(sim, overlap, max)
+  local t_in, t_out, o_prev, t_prev = nil, nil, overlap(), sim.time
+  for _ = 1, max or 100000 do
+    sim:run{steps = 1}
+    local o = overlap()
+    if not t_in and o > 0 then t_in = crossing(t_prev, o_prev, sim.time, o) end
+    if t_in and o <= 0 then t_out = crossing(t_prev, o_prev, sim.time, o) break end
+    o_prev, t_prev = o, sim.time
+  end
+  sim:run{steps = 2}
+  return t_in, t_out
+end
+
 --- Runs a head-on collision of a with b at closing speed v; returns e, t_c.
 function M.head_on(a, b, law, dt, v, masses)
   local sim = M.scene(a, b, law, dt, 0, masses)
@@ -48,15 +64,7 @@ function M.head_on(a, b, law, dt, v, masses)
     vrel = function() return p.vx - q.vx end
   end
   local before = vrel()
-  local t_in, t_out, o_prev, t_prev = nil, nil, overlap(), sim.time
-  for _ = 1, 100000 do
-    sim:run{steps = 1}
-    local o = overlap()
-    if not t_in and o > 0 then t_in = crossing(t_prev, o_prev, sim.time, o) end
-    if t_in and o <= 0 then t_out = crossing(t_prev, o_prev, sim.time, o) break end
-    o_prev, t_prev = o, sim.time
-  end
-  sim:run{steps = 2}
+  local t_in, t_out = M.through(sim, overlap)
   return -vrel() / before, t_out - t_in
 end
 

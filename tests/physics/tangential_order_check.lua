@@ -7,7 +7,6 @@ local C = require "bilayer.test"
 local collide = require "collide"
 local tn, R, v, deg = 1e-3, bilayer.paper.radius, 0.5, 45
 
-local function crossing(t0, o0, t1, o1) return t0 + (t1 - t0) * (0 - o0) / (o1 - o0) end
 
 -- One impact of a on b at dt whose crossing falls at fraction `phase` of a step; returns
 -- e_n, t_c / t_n, the tangential velocity ratio and the spin after (times R / v).
@@ -41,15 +40,7 @@ local function impact(a, b, mu, dt, phase)
   end
   local function along(u, d) return u[1] * d[1] + u[2] * d[2] + u[3] * d[3] end
   local u0 = rel()
-  local t_in, t_out, o_prev, t_prev = nil, nil, overlap(), sim.time
-  for _ = 1, 1000000 do
-    sim:run{steps = 1}
-    local o = overlap()
-    if not t_in and o > 0 then t_in = crossing(t_prev, o_prev, sim.time, o) end
-    if t_in and o <= 0 then t_out = crossing(t_prev, o_prev, sim.time, o) break end
-    o_prev, t_prev = o, sim.time
-  end
-  sim:run{steps = 2}
+  local t_in, t_out = collide.through(sim, overlap, 1000000)
   local u1 = rel()
   return {-along(u1, nrm) / along(u0, nrm), (t_out - t_in) / tn, along(u1, tng) / along(u0, tng),
           spin() * R / v}

@@ -14,3 +14,7 @@ drive postmortem.txt "$here/prompt/postmortem.lua"
 drive history_write.txt
 drive history_read.txt
 grep -q 'print("mark" .. 6 \* 7)' history || fail "history file: $(cat history)"
+# BILAYER_HISTORY= (empty): no history file at all
+mkdir nohist && (cd nohist && HOME="$PWD" BILAYER_HISTORY= timeout 60 /usr/bin/python3 "$here/prompt/drive.py" "$bilayer" "$here/prompt/history_write.txt" > ../nohist.log 2>&1) || { cat nohist.log; fail "prompt without history"; }
+[ -z "$(ls -A nohist)" ] || fail "BILAYER_HISTORY= still wrote: $(ls -A nohist)"
+echo "ok: no history file with BILAYER_HISTORY="
