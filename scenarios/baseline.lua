@@ -11,8 +11,8 @@ local transient = param("transient", 2)  -- seconds not measured (docs/model.md)
 local seed = param("seed", 1)
 
 local sim, heavy, light = bilayer.baseline{coverage = c, gamma = gamma, frequency = f, mu = mu, seed = seed}
+bilayer.default_output(sim, "baseline")
 print(string.format("baseline: %d heavy + %d light (c = %.2f), Gamma = %.2f, f = %g Hz, mu = %.2f, " ..
                     "dt = %g s, seed %d, %g s simulated", heavy:count(), light:count(), c, gamma,
                     f, mu, sim.dt, seed, time))
-bilayer.default_output(sim, "baseline")
 bilayer.measure_layers(sim, {light, heavy}, {time = time, transient = transient})

@@ -11,8 +11,8 @@ local seed = param("seed", 1)
 
 local sim, heavy, light = bilayer.baseline{coverage = c, gamma = gamma, frequency = f, seed = seed}
 heavy:glue()
+bilayer.default_output(sim, "glued")
 print(string.format("glued: %d heavy spheres glued to the plate, %d light (c = %.2f), " ..
                     "Gamma = %.2f, f = %g Hz, %g s simulated", heavy:count(), light:count(), c,
                     gamma, f, time))
-bilayer.default_output(sim, "glued")
 bilayer.measure_layers(sim, {light}, {time = time, transient = transient})

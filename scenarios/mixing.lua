@@ -12,10 +12,10 @@ local every = param("every", 0.5)    -- seconds between printed lines
 local seed = param("seed", 1)
 
 local sim, heavy, light, plate = bilayer.baseline{coverage = c, gamma = g0, frequency = f, seed = seed}
+bilayer.default_output(sim, "mixing")
 print(string.format("mixing: %d heavy + %d light, Gamma %.2f -> %.2f over %g s at f = %g Hz",
                     heavy:count(), light:count(), g0, g1, time, f))
 settle = math.min(settle, time / 2)
-bilayer.default_output(sim, "mixing")
 local mixing = sim:observe("mixing", {species = heavy, partner = light, interval = 0.01})
 sim:run{time = settle}
 plate:ramp{gamma = g1, time = time - settle}

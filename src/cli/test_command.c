@@ -25,8 +25,8 @@ enum { SKIP_STATUS = 77, MAX_TESTS = 4096, MAX_PARAMS = 200 };
 typedef enum { PENDING, RUNNING, PASSED, FAILED, SKIPPED, TIMED_OUT, CRASHED } test_state;
 
 typedef struct {
-  char *path;    /* absolute */
-  char *name;    /* as found or given, for the report */
+  char *path;         /* absolute */
+  char *name;         /* as found or given, for the report */
   char dir[PATH_MAX]; /* its temporary folder */
   pid_t pid;
   test_state state;

@@ -23,9 +23,9 @@ typedef struct {
   double *prev;               /* frame mode: positions at the start of the frame */
   int in_frame;
   double frame_start;
-  double frame;  /* the camera frame (the "frame" option), s; 0: none */
-  size_t bins;   /* the "bins" option */
-  double *out;   /* result arrays */
+  double frame; /* the camera frame (the "frame" option), s; 0: none */
+  size_t bins;  /* the "bins" option */
+  double *out;  /* result arrays */
 } velocity;
 
 static bl_status init(bl_observer *o, bl_sim *sim) {
