@@ -89,8 +89,9 @@ function M.law(kind, p, o)
     local K = 4 / 3 * Es * math.sqrt(p.Rs)
     local eta = M.tsuji(e) * math.sqrt(p.m * K)
     return {model = "hertz", E = E, nu = nu, e = e, mu = mu}, {
-      fn = function(xi, xd) return K * xi ^ 1.5 + eta * xi ^ 0.25 * xd end,
-      kt = function(xi) return 8 * Gs * math.sqrt(p.Rs * xi) end,
+      -- a midpoint stage may step just past the end: no overlap there is no force
+      fn = function(xi, xd) xi = math.max(xi, 0) return K * xi ^ 1.5 + eta * xi ^ 0.25 * xd end,
+      kt = function(xi) return 8 * Gs * math.sqrt(p.Rs * math.max(xi, 0)) end,
       mu = mu, elastic = function(xi) return K * xi ^ 1.5 end,
     }
   end
