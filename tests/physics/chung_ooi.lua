@@ -107,12 +107,16 @@ function M.law(kind, p, o)
   }
 end
 
+local reference_pair -- two spheres, below
+
 -- The stated law through one contact, as the ODE it is (no time step of the engine's):
 -- overlap xi, its rate, the tangential spring zeta (zeta' = slip velocity u, truncated to
 -- mu |F_n| / k_t), the impulses. Velocities as in M.impact: u = vt + a1 w1 + a2 w2, lever arms
 -- a_i = R_i (1 - xi / (R1 + R2)) (R - xi against the plate), as the kernel's.
--- Returns {vn=, vt1=, vt2=, w1=, w2=, tc=, xi_max=, trace={t, F}...}: after the contact.
+-- Returns {vn=, vt1=, vt2=, w1=, w2=, tc=, xi_max=, trace={t, F}..., slides=, pulled=}: after
+-- the contact; slides: Coulomb's cap held throughout; pulled: F_n < 0 at some step.
 function M.reference(p, f, o)
+  if p.m2 and not o.fixed_normal then return reference_pair(p, f, o) end
   local n = 20000
   local h = o.t_est * 1.5 / n
   local plate = p.m2 == nil
@@ -121,42 +125,104 @@ function M.reference(p, f, o)
   local vt0, w10, w20 = o.vt or 0, o.w1 or 0, o.w2 or 0
   local function deriv(xi, xd, zeta, jt, l1, l2)
     local fn = f.fn(xi, xd)
-    local ft = -f.kt(xi) * zeta
+    local ft, fmax = -f.kt(xi) * zeta, f.mu * math.abs(fn)
+    if math.abs(ft) > fmax then ft = (ft > 0 and 1 or -1) * fmax end -- within a step too
     local a1 = plate and p.R1 - xi or p.R1 * (1 - xi / s)
     local a2 = plate and 0 or p.R2 * (1 - xi / s)
     local u = vt0 + jt * inv_m + a1 * (w10 + l1 / p.I1) + (plate and 0 or a2 * (w20 + l2 / p.I2))
-    return xd, -fn * inv_m, u, ft, a1 * ft, a2 * ft, fn
+    return xd, -fn * inv_m, u, ft, a1 * ft, a2 * ft, fn, math.abs(fn)
   end
   local xi, xd, zeta, jt, l1, l2, jn, t, xi_max = 0, o.vn, 0, 0, 0, 0, 0, 0, 0
-  local trace = {}
+  local trace, pulled, jabs = {}, false, 0
   for k = 1, 4 * n do
-    local d1, d2, d3, d4, d5, d6, d7 = deriv(xi, xd, zeta, jt, l1, l2)
+    local d1, d2, d3, d4, d5, d6 = deriv(xi, xd, zeta, jt, l1, l2)
     local q = h / 2
-    local e1, e2, e3, e4, e5, e6, e7 =
+    local e1, e2, e3, e4, e5, e6, e7, e8 =
       deriv(xi + q * d1, xd + q * d2, zeta + q * d3, jt + q * d4, l1 + q * d5, l2 + q * d6)
     local nxi = xi + h * e1
     if nxi <= 0 then -- the contact ends within this step: its last fraction
       local frac = xi / (xi - nxi)
       xd, jt, l1, l2, jn = xd + frac * h * e2, jt + frac * h * e4, l1 + frac * h * e5,
                            l2 + frac * h * e6, jn + frac * h * e7
+      jabs = jabs + frac * h * e8
       t = t + frac * h
       break
     end
     xi, xd, zeta, jt, l1, l2, jn = nxi, xd + h * e2, zeta + h * e3, jt + h * e4, l1 + h * e5,
                                    l2 + h * e6, jn + h * e7
-    t = t + h
-    local fmax, kt = f.mu * math.abs(f.fn(xi, xd)), f.kt(xi)
+    jabs, t = jabs + h * e8, t + h
+    local fnow = f.fn(xi, xd)
+    local fmax, kt = f.mu * math.abs(fnow), f.kt(xi)
     if kt * math.abs(zeta) > fmax then zeta = (zeta > 0 and 1 or -1) * fmax / kt end
+    if fnow < 0 then pulled = true end
     xi_max = math.max(xi_max, xi)
     if k % 50 == 0 then trace[#trace + 1] = {t, f.elastic(xi)} end
     assert(k < 4 * n, "reference: the contact did not end")
   end
-  local r = {vn = -xd, tc = t, xi_max = xi_max, trace = trace, jn = jn, jt = jt}
+  local r = {vn = -xd, tc = t, xi_max = xi_max, trace = trace, jn = jn, jt = jt, pulled = pulled}
+  -- gross sliding throughout: the tangential impulse is mu int |F_n| dt (to 1e-3)
+  r.slides = math.abs(jt) >= (1 - 1e-3) * f.mu * jabs
   r.vt1 = vt0 + jt / p.m1
   r.vt2 = plate and 0 or -jt / p.m2
   r.w1 = w10 + l1 / p.I1
   r.w2 = plate and 0 or w20 + l2 / p.I2
   r.u = r.vt1 - r.vt2 + p.R1 * r.w1 + (plate and 0 or p.R2 * r.w2)
+  return r
+end
+
+-- Two spheres: the same law in the plane of the impact, where the line of centres turns as the
+-- spheres pass each other (by v_t t_c / (R1 + R2), 1e-2 rad in test 8: a first-order change of
+-- the tangential impulse that a fixed normal would miss). Positions and velocities in the lab
+-- frame (x the initial normal, y the tangent, spins about z), read as M.impact reads them.
+function reference_pair(p, f, o) -- the local declared above M.reference
+  local n = 20000
+  local h = o.t_est * 1.5 / n
+  local s = p.R1 + p.R2
+  local function deriv(y, d) -- d = the derivatives of y; returns the overlap and F_n
+    local dx, dy = y[1], y[2]
+    local r = math.sqrt(dx * dx + dy * dy)
+    local nx, ny = dx / r, dy / r
+    local tx, ty = -ny, nx
+    local xi = s - r
+    local rvx, rvy = y[3] - y[5], y[4] - y[6]
+    local xd = rvx * nx + rvy * ny
+    local a1, a2 = p.R1 * r / s, p.R2 * r / s
+    local u = rvx * tx + rvy * ty + a1 * y[7] + a2 * y[8]
+    local fn = f.fn(xi, xd)
+    local ft, fmax = -f.kt(xi) * y[9], f.mu * math.abs(fn)
+    if math.abs(ft) > fmax then ft = (ft > 0 and 1 or -1) * fmax end
+    local fx, fy = -fn * nx + ft * tx, -fn * ny + ft * ty -- on sphere 1
+    d[1], d[2], d[3], d[4], d[5], d[6] = -rvx, -rvy, fx / p.m1, fy / p.m1, -fx / p.m2, -fy / p.m2
+    d[7], d[8], d[9], d[10], d[11], d[12] = a1 * ft / p.I1, a2 * ft / p.I2, u, ft, fn, math.abs(fn)
+    return xi, fn
+  end
+  local y = {s, 0, o.vn - (o.v2n or 0), o.vt or 0, -(o.v2n or 0), 0, o.w1 or 0, o.w2 or 0, 0, 0, 0, 0}
+  local d1, d2, mid, nxt, scratch = {}, {}, {}, {}, {}
+  local t, xi_max, pulled, trace = 0, 0, false, {}
+  for k = 1, 4 * n do
+    local xi0 = deriv(y, d1)
+    for k = 1, 12 do mid[k] = y[k] + h / 2 * d1[k] end
+    deriv(mid, d2)
+    for k = 1, 12 do nxt[k] = y[k] + h * d2[k] end
+    local xi, fn = deriv(nxt, scratch)
+    if xi <= 0 and t > 0 then -- the contact ends within this step: its last fraction
+      local frac = xi0 / (xi0 - xi)
+      for k = 1, 12 do y[k] = y[k] + frac * h * d2[k] end
+      t = t + frac * h
+      break
+    end
+    y, nxt, t = nxt, y, t + h
+    local kt = f.kt(xi)
+    local fmax = f.mu * math.abs(fn)
+    if kt * math.abs(y[9]) > fmax then y[9] = (y[9] > 0 and 1 or -1) * fmax / kt end
+    if fn < 0 then pulled = true end
+    xi_max = math.max(xi_max, xi)
+    if k % 50 == 0 then trace[#trace + 1] = {t, f.elastic(xi)} end
+  end
+  local r = {vn = y[5] - y[3], vt1 = y[4], vt2 = y[6], w1 = y[7], w2 = y[8], tc = t, xi_max = xi_max,
+             trace = trace, jt = y[10], jn = y[11], pulled = pulled}
+  r.slides = math.abs(y[10]) >= (1 - 1e-3) * f.mu * y[12]
+  r.u = r.vt1 - r.vt2 + p.R1 * r.w1 + p.R2 * r.w2
   return r
 end
 
@@ -173,7 +239,7 @@ function M.walton(p, o, e)
   local jn = (1 + e) * o.vn / bn
   local sliding = math.abs(u0) >= o.mu * jn * bt
   local jt = sliding and -(u0 > 0 and 1 or -1) * o.mu * jn or -u0 / bt
-  local r = {sliding = sliding, jt = jt}
+  local r = {sliding = sliding, jt = jt, vn = e * o.vn}
   r.vt1 = vt0 + jt / p.m1
   r.vt2 = plate and 0 or -jt / p.m2
   r.w1 = w10 + p.R1 * jt / p.I1
