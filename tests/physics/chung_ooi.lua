@@ -3,7 +3,7 @@
 -- tests/physics/chung_ooi_*_test.lua: the materials, the two laws for a pair of materials, one
 -- impact run through the simulator, and the references it is compared with:
 --   reference(): the stated law itself (normal force, Cundall-Strack spring with its Coulomb cap)
---                integrated through the contact with 20000 midpoint steps, independently of the
+--                integrated through the contact with 10000 midpoint steps, independently of the
 --                engine's kernel: what the simulator converges to as dt -> 0;
 --   walton():    the rigid-body limit (Walton; Chung & Ooi's analytic curves) of an oblique
 --                impact: gross sliding, where it is exact for any law, or rolling at the end.
@@ -117,7 +117,7 @@ local reference_pair -- two spheres, below
 -- the contact; slides: Coulomb's cap held throughout; pulled: F_n < 0 at some step.
 function M.reference(p, f, o)
   if p.m2 and not o.fixed_normal then return reference_pair(p, f, o) end
-  local n = 20000
+  local n = o.n or 10000
   local h = o.t_est * 1.5 / n
   local plate = p.m2 == nil
   local inv_m = 1 / p.m1 + (plate and 0 or 1 / p.m2)
@@ -175,7 +175,7 @@ end
 -- the tangential impulse that a fixed normal would miss). Positions and velocities in the lab
 -- frame (x the initial normal, y the tangent, spins about z), read as M.impact reads them.
 function reference_pair(p, f, o) -- the local declared above M.reference
-  local n = 20000
+  local n = o.n or 10000
   local h = o.t_est * 1.5 / n
   local s = p.R1 + p.R2
   local function deriv(y, d) -- d = the derivatives of y; returns the overlap and F_n
