@@ -156,7 +156,7 @@ function M.reference(p, f, o)
     if kt * math.abs(zeta) > fmax then zeta = (zeta > 0 and 1 or -1) * fmax / kt end
     if fnow < 0 then pulled = true end
     xi_max = math.max(xi_max, xi)
-    if k % 50 == 0 then trace[#trace + 1] = {t, f.elastic(xi)} end
+    if k % 10 == 0 then trace[#trace + 1] = {t, f.elastic(xi)} end
     assert(k < 4 * n, "reference: the contact did not end")
   end
   local r = {vn = -xd, tc = t, xi_max = xi_max, trace = trace, jn = jn, jt = jt, pulled = pulled}
@@ -217,7 +217,7 @@ function reference_pair(p, f, o) -- the local declared above M.reference
     if kt * math.abs(y[9]) > fmax then y[9] = (y[9] > 0 and 1 or -1) * fmax / kt end
     if fn < 0 then pulled = true end
     xi_max = math.max(xi_max, xi)
-    if k % 50 == 0 then trace[#trace + 1] = {t, f.elastic(xi)} end
+    if k % 10 == 0 then trace[#trace + 1] = {t, f.elastic(xi)} end
   end
   local r = {vn = y[5] - y[3], vt1 = y[4], vt2 = y[6], w1 = y[7], w2 = y[8], tc = t, xi_max = xi_max,
              trace = trace, jt = y[10], jn = y[11], pulled = pulled}
