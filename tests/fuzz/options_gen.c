@@ -312,7 +312,7 @@ size_t bl_options_from_bytes(const uint8_t *data, size_t size, char *out, size_t
   return len;
 }
 
-/* A run that asks for millions of steps is stopped as Ctrl-C would stop it, after 5 ms of
+/* A run that asks for millions of steps is stopped as Ctrl-C would stop it, after 2 ms of
  * CPU (SIGVTALRM: libFuzzer keeps SIGALRM for its timeouts). */
 static void on_timer(int sig) {
   (void)sig;
@@ -350,8 +350,8 @@ int bl_options_run(const char *script) {
   static int uses;
   if (L && ++uses % 1000 == 0) lua_close(L), L = NULL;
   if (!L && !(L = state())) return 0;
-  lua_sethook(L, budget, LUA_MASKCOUNT, 1000000);
-  set_timer(0.005);
+  lua_sethook(L, budget, LUA_MASKCOUNT, 300000);
+  set_timer(0.002);
   if (luaL_loadbufferx(L, script, strlen(script), "=options", "t") == LUA_OK) {
     lua_newtable(L); /* the script's globals */
     lua_createtable(L, 0, 1);

@@ -13,11 +13,14 @@
 #   tests/fuzz/run.sh [TARGET=lua_api] [SECONDS=300] [JOBS=1] [RUNS=-1] [CORPUS=a temporary one]
 set -e
 case ${1:-} in [0-9]*) set -- lua_api "$@" ;; esac # the old form: run.sh SECONDS [JOBS]
-target=${1:-lua_api} budget=${2:-300} jobs=${3:-1} runs=${4:--1}
+target=${1:-lua_api} budget=${2:-300} jobs=${3:-1} runs=${4:--1} perinput_leaks=1
 root=$(cd "$(dirname "$0")/../.." && pwd)
 case $target in
   lua_api) seeds="$root/tests/fuzz/seeds $root/tests/fuzz/regressions"; len=512 ;;
-  options) seeds="$root/tests/fuzz/options/seeds $root/tests/fuzz/options/regressions"; len=256 ;;
+  options) seeds="$root/tests/fuzz/options/seeds $root/tests/fuzz/options/regressions"; len=256
+    # no leak check after every input (it reran a third of them): LeakSanitizer still runs when
+    # each job exits, and ctest's replays of the seeds and findings run it after every one
+    perinput_leaks=0 ;;
   files) seeds="$root/tests/fuzz/files/seeds $root/tests/fuzz/files/regressions"; len=262144 ;;
   *) echo "run.sh: unknown target '$target' (lua_api, options, files)" >&2; exit 2 ;;
 esac
@@ -32,7 +35,7 @@ echo "fuzzing $target for $budget s or $runs runs ($jobs job(s)), work in $work"
 status=0
 LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp \
   OMP_WAIT_POLICY=passive ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  "$root/build-fuzz/tests/fuzz_$target" -max_total_time="$budget" -runs="$runs" -timeout=60 \
+  "$root/build-fuzz/tests/fuzz_$target" -max_total_time="$budget" -runs="$runs" -timeout=60 -detect_leaks="$perinput_leaks" \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len="$len" -close_fd_mask=1 -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 \
   -ignore_ooms=1 -print_final_stats=1 \
   -artifact_prefix="$root/tests/fuzz/findings/$target-" corpus > fuzz.log 2>&1 || status=$?
