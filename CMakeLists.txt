@@ -37,6 +37,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd)
+find_package(Threads REQUIRED)
+# three.js as Debian's libjs-three installs it: the live view serves it from there (docs/view.md)
+find_path(BILAYER_THREE_DIR build/three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+if(NOT BILAYER_THREE_DIR)
+  message(FATAL_ERROR "three.js not found in /usr/share/javascript/three (apt-get install libjs-three)")
+endif()
 find_library(READLINE readline REQUIRED)
 
 # The rings, inner to outer; each is a folder and a target, and links only inward
@@ -60,6 +67,19 @@ add_library(bilayer_io STATIC ${IO_SOURCES})
 target_include_directories(bilayer_io PUBLIC src/io)
 target_link_libraries(bilayer_io PUBLIC bilayer_observers PkgConfig::HDF5)
 
+# The live view, beside I/O: an HTTP server on 127.0.0.1 fed by a step hook; the only ring with
+# microhttpd.h. It needs the engine alone.
+set(VIEW_PAGE ${CMAKE_BINARY_DIR}/view_page.c)
+add_custom_command(OUTPUT ${VIEW_PAGE}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_SOURCE_DIR}/src/view/page.html -DOUT=${VIEW_PAGE}
+          -DNAME=bl_view_page -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  VERBATIM DEPENDS ${CMAKE_SOURCE_DIR}/src/view/page.html ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake)
+file(GLOB VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/view/*.c)
+add_library(bilayer_view STATIC ${VIEW_SOURCES} ${VIEW_PAGE})
+target_include_directories(bilayer_view PUBLIC src/view)
+target_compile_definitions(bilayer_view PRIVATE BL_THREE_DIR="${BILAYER_THREE_DIR}")
+target_link_libraries(bilayer_view PUBLIC bilayer_engine PRIVATE PkgConfig::MHD Threads::Threads)
+
 # The Lua library of lua/bilayer/, compiled into the binding.
 file(GLOB LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lua/bilayer/*.lua)
 list(SORT LUA_LIBRARY)
@@ -75,7 +95,7 @@ file(GLOB LUA_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/lua/*.c)
 set(BINDING_SOURCES ${LUA_SOURCES} ${EMBEDDED})
 add_library(bilayer_lua STATIC ${BINDING_SOURCES})
 target_include_directories(bilayer_lua PUBLIC src/lua)
-target_link_libraries(bilayer_lua PUBLIC bilayer_io PkgConfig::LUA)
+target_link_libraries(bilayer_lua PUBLIC bilayer_io bilayer_view PkgConfig::LUA)
 
 # The command: scenario, prompt, resume, export, plot, test.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
@@ -86,7 +106,7 @@ target_link_libraries(bilayer PRIVATE bilayer_lua ${READLINE})
 # `require "bilayer"` from stock lua5.4: LUA_CPATH=build/?.so
 add_library(bilayer_module MODULE ${BINDING_SOURCES})
 target_include_directories(bilayer_module PRIVATE src/lua ${LUA_INCLUDE_DIRS})
-target_link_libraries(bilayer_module PRIVATE bilayer_io)
+target_link_libraries(bilayer_module PRIVATE bilayer_io bilayer_view)
 set_target_properties(bilayer_module PROPERTIES OUTPUT_NAME bilayer PREFIX "")
 target_compile_definitions(bilayer_module PRIVATE BL_BINARY="${CMAKE_BINARY_DIR}/bilayer")
 

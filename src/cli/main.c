@@ -51,7 +51,7 @@ static void on_signal(int sig) {
 static void usage(FILE *out) {
   fprintf(out,
           "usage: bilayer scenario FILE.lua [name=value ...]   run a scenario\n"
-          "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
+          "       bilayer -i [--view[=PORT]] [FILE.lua] [name=value ...]  interactive prompt\n"
           "       bilayer resume CHECKPOINT.h5 [name=value ...]   continue a checkpointed run\n"
           "       bilayer export FILE.h5 [OUT.dump] [--overwrite]  LAMMPS text dump (OVITO)\n"
           "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
@@ -61,7 +61,8 @@ static void usage(FILE *out) {
           "\n"
           "A relative scenario name that is not a file here is looked up in %s.\n"
           "name=value pairs set the scenario's parameters, declared in the script with\n"
-          "param(\"name\", default); an undeclared name is an error.\n"
+          "param(\"name\", default); an undeclared name is an error. view=PORT (and -i\n"
+          "--view, port 8080) serves a live view of the first simulation on 127.0.0.1.\n"
           "Exit status: 0 done, 1 error (one line on stderr), 2 usage, 130 interrupted.\n",
           BL_SCENARIO_DIR);
 }
@@ -161,6 +162,22 @@ int cli_pcall_keeping_locals(lua_State *L, const char *source) {
   return st;
 }
 
+/* view=PORT (and -i --view[=PORT]): bilayer._view, which the first simulation made reads
+ * (src/lua/lua_view.c); not a parameter of the scenario, nor of its provenance. */
+static int set_view(lua_State *L, const char *value) {
+  char *end;
+  long port = strtol(value, &end, 10);
+  if (!*value || *end || port < 0 || port > 65535) {
+    fprintf(stderr, "bilayer: view=%s: the view's port is 0 (any free one) to 65535\n", value);
+    return 0;
+  }
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_pushinteger(L, port);
+  lua_setfield(L, -2, "_view");
+  lua_pop(L, 1);
+  return 1;
+}
+
 /* Puts name=value arguments into bilayer._params and the script's arg table. */
 static int set_params(lua_State *L, int argc, char **argv, const char *script) {
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
@@ -170,6 +187,10 @@ static int set_params(lua_State *L, int argc, char **argv, const char *script) {
     if (!eq || eq == argv[k]) {
       fprintf(stderr, "bilayer: argument '%s' is not name=value\n", argv[k]);
       return 0;
+    }
+    if (!strncmp(argv[k], "view=", 5)) {
+      if (!set_view(L, argv[k] + 5)) return 0;
+      continue;
     }
     lua_pushlstring(L, argv[k], (size_t)(eq - argv[k]));
     lua_pushstring(L, eq + 1);
@@ -372,6 +393,14 @@ int main(int argc, char **argv) {
   }
   if (!interactive && strcmp(argv[1], "scenario"))
     return fprintf(stderr, "bilayer: unknown command '%s' (try --help)\n", argv[1]), EXIT_USAGE;
+  const char *view = NULL; /* -i --view[=PORT]: a live view of the first simulation */
+  for (int k = 2; interactive && k < argc; k++)
+    if (!strcmp(argv[k], "--view") || !strncmp(argv[k], "--view=", 7)) {
+      view = argv[k][6] ? argv[k] + 7 : "8080";
+      memmove(argv + k, argv + k + 1, (size_t)(argc - k) * sizeof *argv); /* argv[argc] too */
+      argc--;
+      break;
+    }
   const char *script = NULL;
   char buf[4096];
   int first_param = 2;
@@ -389,7 +418,8 @@ int main(int argc, char **argv) {
   running = L;
   interactive_run = interactive;
   if (!open_state(L)) return lua_close(L), EXIT_ERROR;
-  if (!set_params(L, argc - first_param, argv + first_param, script))
+  if (!set_params(L, argc - first_param, argv + first_param, script) ||
+      (view && !set_view(L, view)))
     return lua_close(L), EXIT_USAGE;
   int ok = 1;
   if (script) ok = run_file(L, script);

@@ -93,6 +93,7 @@ static int lbilayer_new(lua_State *L) {
   lua_getfield(L, -1, "_script");
   bl_sim_set_meta(s->sim, "scenario_file", lua_isstring(L, -1) ? lua_tostring(L, -1) : "");
   lua_pop(L, 4);
+  lview_auto(L, -1);
   return 1;
 }
 
@@ -412,6 +413,7 @@ static const luaL_Reg methods[] = {{"species", lsim_species},
                                    {"state", lsim_state},
                                    {"observe", lsim_observe},
                                    {"output", lsim_output},
+                                   {"view", lsim_view},
                                    {"close", lsim_close},
                                    {"law", lsim_law},
                                    {"checkpoint", lsim_checkpoint},

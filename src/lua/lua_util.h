@@ -5,6 +5,7 @@
 
 #include "bilayer_io.h"
 #include "bilayer_observers.h"
+#include "bilayer_view.h"
 #include <lauxlib.h>
 #include <lua.h>
 
@@ -73,6 +74,9 @@ int lsim_run(lua_State *L);
 int lsim_observe(lua_State *L);
 int lbilayer_observer_types(lua_State *L);
 int lsim_output(lua_State *L);
+int lsim_view(lua_State *L);
+/* Opens the view asked for on the command line (bilayer._view) on the simulation at sim_idx. */
+void lview_auto(lua_State *L, int sim_idx);
 void lresult_push(lua_State *L, const bl_result *r);
 
 /* Called by the command: the signal handler's flag is the engine's interrupt. */
