@@ -88,3 +88,10 @@ add_test(NAME scenarios.lua_submodules COMMAND bilayer test ${CMAKE_CURRENT_SOUR
 add_test(NAME format.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check.sh ${CMAKE_SOURCE_DIR})
 # sim:run's checkpoint options (wall=, false, the default next to the output) and its return values
 add_test(NAME scenarios.run_checkpoint COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_checkpoint_test.lua)
+# the live view from outside: frames, malformed/oversized/writing requests refused, watchers
+# that come and go, a taken port (tests/view/run.sh); then the page in headless Chromium, which
+# must draw every particle (its screenshot is the README's docs/view.png, made by the same script)
+add_test(NAME view.protocol COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/view protocol)
+if(NOT BILAYER_SANITIZE) # Chromium is the heavy part, and not ours to sanitize
+add_test(NAME view.browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/view browser ${CMAKE_CURRENT_BINARY_DIR}/view.png)
+endif()

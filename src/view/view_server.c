@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* view_server.c: the live view's HTTP server (libmicrohttpd, a thread per connection), bound to
  * 127.0.0.1 and view-only: GET of the page, of three.js from Debian's libjs-three, of the newest
- * frame, and of the event stream of frames; anything else is refused before it reaches a frame. */
+ * frame, of the event stream of frames and of /status; anything else is refused before it
+ * reaches a frame. */
 #include "view_internal.h"
 
 #include <arpa/inet.h>
@@ -155,6 +156,17 @@ static enum MHD_Result serve_frame(struct MHD_Connection *c, bl_view_mailbox *mb
   return ok;
 }
 
+/* The server's own state, for scripts and tests: event streams open now, frames made so far. */
+static enum MHD_Result serve_status(struct MHD_Connection *c, bl_view_mailbox *mb) {
+  pthread_mutex_lock(&mb->lock);
+  unsigned long seq = mb->seq;
+  pthread_mutex_unlock(&mb->lock);
+  char text[128];
+  snprintf(text, sizeof text, "{\"watchers\":%d,\"frames\":%lu,\"max_watchers\":%d}\n",
+           atomic_load(&mb->watchers), seq, MAX_WATCHERS);
+  return answer(c, MHD_HTTP_OK, "application/json", text);
+}
+
 /* three.js is served from where Debian's libjs-three installs it (docs/view.md says why). */
 static enum MHD_Result serve_file(struct MHD_Connection *c, const char *path) {
   int fd = open(path, O_RDONLY | O_CLOEXEC);
@@ -182,26 +194,33 @@ static int host_ok(const bl_view_server *s, struct MHD_Connection *c) {
   return host && (!strcmp(host, s->host_ip) || !strcmp(host, s->host_name));
 }
 
+static int has_body(struct MHD_Connection *c) {
+  const char *length = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Length");
+  return MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Transfer-Encoding") ||
+         (length && strcmp(length, "0"));
+}
+
 static enum MHD_Result route(void *cls, struct MHD_Connection *c, const char *url,
                              const char *method, const char *version, const char *upload,
                              size_t *upload_size, void **req) {
   (void)version, (void)upload;
   bl_view_server *s = cls;
   static int seen; /* the first call only announces the request; answer at the second */
-  if (!*req) {
+  if (!*req) { /* refused here, before a body is read */
     *req = &seen;
     if (strcmp(method, MHD_HTTP_METHOD_GET) && strcmp(method, MHD_HTTP_METHOD_HEAD))
       return refuse(c, MHD_HTTP_METHOD_NOT_ALLOWED, "the view is read-only: GET only\n");
+    if (has_body(c)) return refuse(c, MHD_HTTP_BAD_REQUEST, "a GET carries no body\n");
     return MHD_YES;
   }
-  if (*upload_size) /* a GET with a body */
-    return *upload_size = 0, refuse(c, MHD_HTTP_BAD_REQUEST, "a GET carries no body\n");
+  if (*upload_size) return MHD_NO; /* a body has_body did not announce: drop the connection */
   if (!host_ok(s, c)) return refuse(c, MHD_HTTP_FORBIDDEN, "wrong Host\n");
   if (strlen(url) > MAX_URL) return refuse(c, MHD_HTTP_URI_TOO_LONG, "path too long\n");
   if (!strcmp(url, "/") || !strcmp(url, "/index.html"))
     return answer(c, MHD_HTTP_OK, "text/html; charset=utf-8", bl_view_page);
   if (!strcmp(url, "/events")) return serve_events(c, s->mb);
   if (!strcmp(url, "/frame")) return serve_frame(c, s->mb);
+  if (!strcmp(url, "/status")) return serve_status(c, s->mb);
   if (!strcmp(url, "/three.min.js")) return serve_file(c, BL_THREE_DIR "/build/three.min.js");
   if (!strcmp(url, "/OrbitControls.js"))
     return serve_file(c, BL_THREE_DIR "/examples/js/controls/OrbitControls.js");

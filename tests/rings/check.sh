@@ -1,8 +1,10 @@
 #!/bin/sh
 # check.sh SRC_DIR [BUILD_DIR]: the rings of src/ as the build means them. Fails when
 #  - hdf5.h is included outside src/io/, or lua.h (lauxlib.h, lualib.h) outside src/lua/ and
-#    src/cli/; readline outside src/cli/; omp.h outside src/engine/;
-#  - a ring includes a header of a ring outside it (engine < observers < io < lua < cli);
+#    src/cli/; readline outside src/cli/; omp.h outside src/engine/; microhttpd.h outside
+#    src/view/;
+#  - a ring includes a header of a ring outside it (engine < observers < io < lua < cli; view
+#    beside observers and io: it sees the engine only, and only lua and cli see it);
 #  - a prototype of another file is written by hand in a .c file (it belongs in a header);
 #  - (with BUILD_DIR) a library exports a symbol without its ring's prefix (nm), or the engine's
 #    unit test or the engine-only example (examples/baseline.c) links HDF5 or Lua.
@@ -18,17 +20,19 @@ for f in $(find "$src" -name '*.[ch]'); do
   case $ring in lua|cli) ;; *) echo "$inc" | grep -Eq '<(lua|lauxlib|lualib)\.h>' && bad "$f includes Lua outside src/lua/ and src/cli/" ;; esac
   case $ring in cli) ;; *) echo "$inc" | grep -q '<readline/' && bad "$f includes readline outside src/cli/" ;; esac
   case $ring in engine) ;; *) echo "$inc" | grep -q '<omp\.h>' && bad "$f includes omp.h outside src/engine/" ;; esac
+  case $ring in view) ;; *) echo "$inc" | grep -q '<microhttpd\.h>' && bad "$f includes microhttpd.h outside src/view/" ;; esac
 done
 # 2. no ring includes the headers of an outer one
 outer() { # the headers of the rings outside $1
   case $1 in
-    engine) ls "$src"/observers/*.h "$src"/io/*.h "$src"/lua/*.h "$src"/cli/*.h ;;
-    observers) ls "$src"/io/*.h "$src"/lua/*.h "$src"/cli/*.h ;;
-    io) ls "$src"/lua/*.h "$src"/cli/*.h ;;
+    engine) ls "$src"/observers/*.h "$src"/io/*.h "$src"/view/*.h "$src"/lua/*.h "$src"/cli/*.h ;;
+    observers) ls "$src"/io/*.h "$src"/view/*.h "$src"/lua/*.h "$src"/cli/*.h ;;
+    io) ls "$src"/view/*.h "$src"/lua/*.h "$src"/cli/*.h ;;
+    view) ls "$src"/observers/*.h "$src"/io/*.h "$src"/lua/*.h "$src"/cli/*.h ;;
     lua) ls "$src"/cli/*.h ;;
   esac 2>/dev/null
 }
-for ring in engine observers io lua; do
+for ring in engine observers io view lua; do
   for h in $(outer $ring); do
     name=$(basename "$h")
     for f in "$src/$ring"/*.[ch]; do
@@ -57,7 +61,8 @@ if [ -n "$build" ]; then
   check_nm "$build/libbilayer.a" '^bl_'
   check_nm "$build/libbilayer_observers.a" '^bl_'
   check_nm "$build/libbilayer_io.a" '^bl_'
-  check_nm "$build/libbilayer_lua.a" '^(l(bilayer|sim|species|plate|particle|observer|output|opt|util|handle|result|resume|provenance|process)_|luaopen_bilayer|bl_embedded_lua$)'
+  check_nm "$build/libbilayer_view.a" '^bl_'
+  check_nm "$build/libbilayer_lua.a" '^(l(bilayer|sim|species|plate|particle|observer|output|opt|util|handle|result|resume|provenance|process|view)_|luaopen_bilayer|bl_embedded_lua$)'
   for t in "$build/tests/test_neighbours" "$build/examples/baseline"; do # engine-only programs
     if [ -f "$t" ]; then
       nm "$t" | grep -Eq ' [TU] (H5|lua_|luaL_)' && bad "$(basename "$t") links HDF5 or Lua"
