@@ -82,6 +82,8 @@ bilayer.api = {
      "Attaches an observer (energy, velocity, collisions, first_collision, trajectory, correlation, mixing, snapshot) and returns it."},
     {"output", "method", "sim:output{file=, interval=0.01, flush=10, overwrite=false}",
      "Writes the run to an HDF5 file (H5MD): frames every interval s, results and a flush every flush s of wall time."},
+    {"view", "method", "sim:view{port=8080, fps=10} -> url; sim:view(false); sim:view() -> url or nil",
+     "Serves a live view on 127.0.0.1 only (port 0: a free one): particles in 3D, T_g, heights, Gamma, updated while sim:run goes on (docs/view.md); view-only."},
     {"energy", "method", "sim:energy([species])", "Kinetic, rotational, potential and elastic energy now, J."},
     {"checkpoint", "method", "sim:checkpoint(path)", "Writes the full state, observers included, to an HDF5 checkpoint."},
     {"restore", "method", "sim:restore(path)", "Loads a checkpoint into a simulation built the same way."},
