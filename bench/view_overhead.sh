@@ -12,6 +12,7 @@ work=$(mktemp -d) && cd "$work" || exit 1
 run() { # run WATCHERS (-1: no view): prints "cpu_seconds wall_seconds frames"
   watchers=$1 view=""
   [ "$watchers" -ge 0 ] && view=view=0
+  rm -f err.txt out.txt status.txt # a stale URL would make the watchers miss
   start=$(date +%s.%N)
   perf stat -x, -e task-clock -o perf.txt \
     "$bilayer" scenario baseline.lua time="$time" transient="$(echo "$time / 2" | bc -l)" \

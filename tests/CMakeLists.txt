@@ -42,7 +42,7 @@ add_test(NAME files.commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/commands.
 
 # the fuzzers' input languages, replayed on their seeds and on every finding kept as a regression
 add_executable(fuzz_replay fuzz/replay.c fuzz/script_gen.c fuzz/options_gen.c fuzz/files_gen.c
-  fuzz/crafted.c)
+  fuzz/crafted.c fuzz/http_gen.c)
 target_link_libraries(fuzz_replay PRIVATE bilayer_lua)
 file(GLOB FUZZ_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/* ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/*)
 add_test(NAME fuzz.replay COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:fuzz_replay> ${FUZZ_INPUTS})
@@ -51,13 +51,15 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work)
 add_test(NAME fuzz.replay_options COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --options ${FUZZ_OPTIONS})
 file(GLOB FUZZ_FILES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/seeds/* ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/regressions/*)
 add_test(NAME fuzz.replay_files COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --files ${FUZZ_FILES})
+file(GLOB FUZZ_HTTP ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/http/seeds/* ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/http/regressions/*)
+add_test(NAME fuzz.replay_http COMMAND $<TARGET_FILE:fuzz_replay> --http ${FUZZ_HTTP})
 add_test(NAME fuzz.replay_crafted COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work $<TARGET_FILE:fuzz_replay> --crafted ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/files/seeds)
 # libhdf5 itself asks for a huge block on one damaged file and leaks on its error paths
 # (tests/fuzz/lsan.supp); under the sanitizers that allocation fails instead of aborting
 set_tests_properties(fuzz.replay_files fuzz.replay_crafted PROPERTIES ENVIRONMENT
   "ASAN_OPTIONS=allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
 if(BILAYER_FUZZ)
-  foreach(target fuzz_lua_api:script_gen fuzz_options:options_gen fuzz_files:files_gen)
+  foreach(target fuzz_lua_api:script_gen fuzz_options:options_gen fuzz_files:files_gen fuzz_http:http_gen)
     string(REPLACE ":" ";" pair ${target})
     list(GET pair 0 name)
     list(GET pair 1 gen)

@@ -206,7 +206,7 @@ static enum MHD_Result route(void *cls, struct MHD_Connection *c, const char *ur
   (void)version, (void)upload;
   bl_view_server *s = cls;
   static int seen; /* the first call only announces the request; answer at the second */
-  if (!*req) { /* refused here, before a body is read */
+  if (!*req) {     /* refused here, before a body is read */
     *req = &seen;
     if (strcmp(method, MHD_HTTP_METHOD_GET) && strcmp(method, MHD_HTTP_METHOD_HEAD))
       return refuse(c, MHD_HTTP_METHOD_NOT_ALLOWED, "the view is read-only: GET only\n");

@@ -5,10 +5,12 @@
  *   fuzz_replay --options [--print] FILE...   the option-layer harness (options_gen.c); a
  *                                    FILE.lua is run as it is (a finding, reduced by hand)
  *   fuzz_replay --files FILE...       the file-reader harness (files_gen.c)
+ *   fuzz_replay --http FILE...        the live view's HTTP harness (http_gen.c)
  *   fuzz_replay --seeds CK.h5 OUT.h5  writes the file-reader harness's seeds
  *   fuzz_replay --crafted SEEDS [NAME]   hand-made damage to the seeds in SEEDS (crafted.c) */
 #include "crafted.h"
 #include "files_gen.h"
+#include "http_gen.h"
 #include "options_gen.h"
 #include "script_gen.h"
 
@@ -28,7 +30,7 @@ static size_t slurp(const char *path) {
 
 int main(int argc, char **argv) {
   static char script[1 << 16];
-  int k = 1, options = 0, files = 0, print = 0, status = 0;
+  int k = 1, options = 0, files = 0, http = 0, print = 0, status = 0;
   if (k < argc && !strcmp(argv[k], "--seeds"))
     return argc == 4 && bl_files_seeds(argv[2], argv[3]) ? 0 : 1;
   if (k < argc && !strcmp(argv[k], "--crafted"))
@@ -37,10 +39,17 @@ int main(int argc, char **argv) {
     options = 1, k++;
   else if (k < argc && !strcmp(argv[k], "--files"))
     files = 1, k++;
+  else if (k < argc && !strcmp(argv[k], "--http"))
+    http = 1, k++;
   if (k < argc && !strcmp(argv[k], "--print")) print = 1, k++;
   for (; k < argc; k++) {
     size_t n = slurp(argv[k]);
     if (n == (size_t)-1) return fprintf(stderr, "fuzz_replay: cannot open %s\n", argv[k]), 1;
+    if (http) {
+      bl_http_run(data, n);
+      printf("ok %s\n", argv[k]);
+      continue;
+    }
     if (files) {
       int leak = bl_files_run(data, n);
       status |= leak;

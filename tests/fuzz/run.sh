@@ -6,10 +6,11 @@
 #            and fast (a million executions in well under an hour)
 #   files    real checkpoint and output files, mutated, through the resume, restore, export and
 #            plot readers (files_gen.c)
+#   http     raw requests to a live view's HTTP server (http_gen.c), one connection an input
 # The whole budget is spent (fork mode, crashes collected, not fatal); every crash, sanitizer
 # report, timeout or oversized allocation is written to tests/fuzz/findings/; copy it with the fix
 # to the target's regressions folder (tests/fuzz/regressions/, tests/fuzz/options/regressions/,
-# tests/fuzz/files/regressions/) and ctest's fuzz.replay* tests run it from then on.
+# tests/fuzz/files/regressions/, tests/fuzz/http/regressions/) and ctest's fuzz.replay* tests run it from then on.
 #   tests/fuzz/run.sh [TARGET=lua_api] [SECONDS=300] [JOBS=1] [RUNS=-1] [CORPUS=a temporary one]
 set -e
 case ${1:-} in [0-9]*) set -- lua_api "$@" ;; esac # the old form: run.sh SECONDS [JOBS]
@@ -19,7 +20,8 @@ case $target in
   lua_api) seeds="$root/tests/fuzz/seeds $root/tests/fuzz/regressions"; len=512 ;;
   options) seeds="$root/tests/fuzz/options/seeds $root/tests/fuzz/options/regressions"; len=256 ;;
   files) seeds="$root/tests/fuzz/files/seeds $root/tests/fuzz/files/regressions"; len=262144 ;;
-  *) echo "run.sh: unknown target '$target' (lua_api, options, files)" >&2; exit 2 ;;
+  http) seeds="$root/tests/fuzz/http/seeds $root/tests/fuzz/http/regressions"; len=40000 ;;
+  *) echo "run.sh: unknown target '$target' (lua_api, options, files, http)" >&2; exit 2 ;;
 esac
 CC=clang cmake -S "$root" -B "$root/build-fuzz" -DBILAYER_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$root/build-fuzz" -j2 --target "fuzz_$target" > /dev/null
