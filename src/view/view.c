@@ -34,6 +34,7 @@ static int publish(bl_view *v, double wall) {
   bl_view_buf t = v->mb.front;
   v->mb.front = v->back, v->back = t;
   v->mb.seq++;
+  v->mb.making += wall_now() - wall; /* what the view costs the run, for /status */
   pthread_cond_broadcast(&v->mb.fresh);
   pthread_mutex_unlock(&v->mb.lock);
   v->frames++;

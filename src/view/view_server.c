@@ -156,14 +156,17 @@ static enum MHD_Result serve_frame(struct MHD_Connection *c, bl_view_mailbox *mb
   return ok;
 }
 
-/* The server's own state, for scripts and tests: event streams open now, frames made so far. */
+/* The server's own state, for scripts and tests: event streams open now, frames made so far and
+ * the wall time the simulation thread spent making them. */
 static enum MHD_Result serve_status(struct MHD_Connection *c, bl_view_mailbox *mb) {
   pthread_mutex_lock(&mb->lock);
   unsigned long seq = mb->seq;
+  double making = mb->making;
   pthread_mutex_unlock(&mb->lock);
-  char text[128];
-  snprintf(text, sizeof text, "{\"watchers\":%d,\"frames\":%lu,\"max_watchers\":%d}\n",
-           atomic_load(&mb->watchers), seq, MAX_WATCHERS);
+  char text[160];
+  snprintf(text, sizeof text,
+           "{\"watchers\":%d,\"frames\":%lu,\"making_seconds\":%.6f,\"max_watchers\":%d}\n",
+           atomic_load(&mb->watchers), seq, making, MAX_WATCHERS);
   return answer(c, MHD_HTTP_OK, "application/json", text);
 }
 
