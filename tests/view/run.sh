@@ -29,6 +29,12 @@ case $mode in
     status=$?
     echo "view=80a -> $status: $err"
     [ "$status" = 2 ] && printf '%s' "$err" | grep -q "view=80a" || fail "a bad view= argument"
+    # -i --view=0: the first simulation made at the prompt gets the view, sim:view() its URL
+    out=$(printf 'sim = bilayer.new{dt = 1e-5}\nprint("URL " .. sim:view())\n' |
+      "$bilayer" -i --view=0 2>&1)
+    said=$(printf '%s' "$out" | sed -n 's|.*live view at \(http://127.0.0.1:[0-9]*/\).*|\1|p')
+    echo "-i --view=0: announced ${said:-nothing}, sim:view() = $(printf '%s' "$out" | sed -n 's/.*URL //p')"
+    [ -n "$said" ] && printf '%s' "$out" | grep -q "URL $said" || fail "-i --view: $out"
     ;;
   browser)
     report=$("$python" "$dir/browser.py" "$url" "$shot" 90) || fail "browser: $report"
