@@ -33,7 +33,7 @@ case $mode in
     out=$(printf 'sim = bilayer.new{dt = 1e-5}\nprint("URL " .. sim:view())\n' |
       "$bilayer" -i --view=0 2>&1)
     said=$(printf '%s' "$out" | sed -n 's|.*live view at \(http://127.0.0.1:[0-9]*/\).*|\1|p')
-    echo "-i --view=0: announced ${said:-nothing}, sim:view() = $(printf '%s' "$out" | sed -n 's/.*URL //p')"
+    echo "-i --view=0: announced ${said:-nothing}, sim:view() = $(printf "%s\n" "$out" | sed -n "s/^URL //p")"
     [ -n "$said" ] && printf '%s' "$out" | grep -q "URL $said" || fail "-i --view: $out"
     ;;
   browser)
