@@ -6,7 +6,7 @@
 # users of a shared machine disturb little, and the wall time, which they disturb a lot; the
 # ratios to the no-view run of the same round, then their medians. (Instruction counts would be
 # better still; this machine's perf has no hardware counters.) Two direct figures, which other
-# users disturb least: the wall time the simulation thread spent making frames (the view's
+# users disturb least: the CPU time the simulation thread spent making frames (the view's
 # /status, making_seconds) over the main thread's CPU time, and the CPU time of the server's
 # threads (every thread but the main one, from /proc) over the whole process's.
 bilayer=${1:-./build/bilayer} rounds=${ROUNDS:-${2:-3}} time=${TIME:-${3:-0.2}}

@@ -26,15 +26,23 @@ static double wall_now(void) {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* CPU time of this thread: what making frames costs, whatever else the machine runs. */
+static double thread_cpu(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 /* Makes a frame and publishes it if no stream holds the lock; a busy lock drops the frame (the
  * next step tries again): the simulation never waits for a browser. Returns 1 if published. */
 static int publish(bl_view *v, double wall) {
+  double cpu = thread_cpu();
   bl_view_frame(v->sim, v->mb.seq + 1, wall, &v->back);
   if (v->back.failed || pthread_mutex_trylock(&v->mb.lock)) return 0;
   bl_view_buf t = v->mb.front;
   v->mb.front = v->back, v->back = t;
   v->mb.seq++;
-  v->mb.making += wall_now() - wall; /* what the view costs the run, for /status */
+  v->mb.making += thread_cpu() - cpu; /* what the view costs the run, for /status */
   pthread_cond_broadcast(&v->mb.fresh);
   pthread_mutex_unlock(&v->mb.lock);
   v->frames++;

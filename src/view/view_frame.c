@@ -106,19 +106,34 @@ static void put_particles(bl_sim *sim, bl_view_buf *b) {
   put(b, "]");
 }
 
+/* Per species T_g = <m (vx^2 + vy^2) / 2> and the mean height of the centres, as the thermo
+ * line defines them, in one pass over the particles (bl_sim_thermo would also walk the
+ * neighbour list twice, for contacts and elastic energy, which the view does not show). */
 static void put_species(bl_sim *sim, bl_view_buf *b) {
-  bl_thermo th;
-  bl_sim_thermo(sim, &th);
+  enum { MAX = 64 }; /* species beyond it are listed without statistics */
+  int ns = bl_species_count(sim);
+  size_t count[MAX] = {0};
+  double kinetic[MAX] = {0}, height[MAX] = {0};
+  for (size_t i = 0, n = bl_particle_count(sim); i < n; i++) {
+    int s = bl_particle_species(sim, i);
+    if (s < 0 || s >= MAX) continue;
+    double r[3], v[3], w[3];
+    bl_particle_get(sim, i, r, v, w);
+    count[s]++;
+    kinetic[s] += 0.5 * bl_species_mass(sim, s) * (v[0] * v[0] + v[1] * v[1]);
+    height[s] += r[2];
+  }
   put(b, ",\"species\":[");
-  for (int s = 0; s < bl_species_count(sim); s++) {
+  for (int s = 0; s < ns; s++) {
     put(b, "%s{\"name\":", s ? "," : "");
     put_string(b, bl_species_name(sim, s));
     put(b, ",\"radius\":%.6g", bl_species_radius(sim, s));
-    if (s < th.nspecies) {
-      put(b, ",\"count\":%zu,", th.count[s]);
-      put_number(b, "T_g", th.temperature[s]);
+    if (s < MAX) {
+      double n = count[s] ? (double)count[s] : NAN;
+      put(b, ",\"count\":%zu,", count[s]);
+      put_number(b, "T_g", kinetic[s] / n);
       put(b, ",");
-      put_number(b, "height", th.height[s]);
+      put_number(b, "height", height[s] / n);
     }
     put(b, "}");
   }

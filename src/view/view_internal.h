@@ -30,7 +30,7 @@ typedef struct {
   pthread_cond_t fresh;
   bl_view_buf front;
   unsigned long seq; /* 0: no frame yet */
-  double making;     /* wall seconds the simulation thread spent making the frames published */
+  double making;     /* CPU seconds the simulation thread spent making the frames published */
   int closing;       /* the view ends: streams stop waiting */
   atomic_int watchers;
 } bl_view_mailbox;

@@ -157,7 +157,7 @@ static enum MHD_Result serve_frame(struct MHD_Connection *c, bl_view_mailbox *mb
 }
 
 /* The server's own state, for scripts and tests: event streams open now, frames made so far and
- * the wall time the simulation thread spent making them. */
+ * the CPU time the simulation thread spent making them. */
 static enum MHD_Result serve_status(struct MHD_Connection *c, bl_view_mailbox *mb) {
   pthread_mutex_lock(&mb->lock);
   unsigned long seq = mb->seq;

@@ -75,6 +75,8 @@ def events(count, timeout=20):
 # the page and its scripts
 head, page = body(b"/")
 check(b"200 OK" in head and b"EventSource" in page, "GET / serves the page")
+check(b"X-Content-Type-Options: nosniff" in head and b"Content-Security-Policy: default-src 'self'" in head,
+      "the page's headers: nosniff, a Content-Security-Policy of this origin only")
 check(get(b"/three.min.js") == 200 and get(b"/OrbitControls.js") == 200, "three.js and OrbitControls from libjs-three")
 
 # frames: parsed, the right count, in order, the run advancing

@@ -43,8 +43,10 @@ case $mode in
 import json, sys
 r = json.load(sys.stdin)
 ok = r['webgl'] and not r['error'] and r['frames'] >= 3 and r['drawn'] == r['particles'] == $n \
-     and r['spheres_by_species'] == {'heavy': $heavy, 'light': $light}
-print('drew %d of %d particles (%s) over %d frames' % (r['drawn'], $n, r['spheres_by_species'], r['frames']))
+     and r['spheres_by_species'] == {'heavy': $heavy, 'light': $light} \
+     and all(abs(r['radius_mm'][k] - 1.5) < 1e-6 for k in ('heavy', 'light'))
+print('drew %d of %d particles (%s) over %d frames, sphere radii %s mm (the run: 1.5 mm)'
+      % (r['drawn'], $n, r['spheres_by_species'], r['frames'], r['radius_mm']))
 sys.exit(0 if ok else 1)" || fail "the page did not draw what the run holds"
     [ -s "$shot" ] || fail "no screenshot"
     echo "screenshot: $shot"
