@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -259,11 +260,20 @@ bl_view_server *bl_view_server_start(bl_view_mailbox *mb, int *port, char *err, 
   s->mb = mb, s->port = *port;
   snprintf(s->host_ip, sizeof s->host_ip, "127.0.0.1:%d", *port);
   snprintf(s->host_name, sizeof s->host_name, "localhost:%d", *port);
+  /* The server's threads inherit a mask that blocks the signals meant for the program (Ctrl-C,
+   * SIGTERM, readline's SIGWINCH...), so that they reach the main thread: the prompt's select()
+   * and the run's interrupt. Faults (SIGSEGV...) stay with the thread that causes them. */
+  sigset_t async, before;
+  sigemptyset(&async);
+  int blocked[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGCHLD, SIGWINCH, SIGALRM, SIGUSR1, SIGUSR2};
+  for (size_t k = 0; k < sizeof blocked / sizeof *blocked; k++) sigaddset(&async, blocked[k]);
+  pthread_sigmask(SIG_BLOCK, &async, &before);
   s->daemon = MHD_start_daemon(
       MHD_USE_THREAD_PER_CONNECTION | MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_POLL, 0, NULL, NULL,
       route, s, MHD_OPTION_LISTEN_SOCKET, fd, MHD_OPTION_CONNECTION_LIMIT,
       (unsigned)MAX_CONNECTIONS, MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)REQUEST_MEMORY,
       MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)30, MHD_OPTION_END);
+  pthread_sigmask(SIG_SETMASK, &before, NULL);
   if (!s->daemon) {
     snprintf(err, errlen, "view: the HTTP server did not start on 127.0.0.1:%d", *port);
     close(fd);
