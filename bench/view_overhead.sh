@@ -15,6 +15,7 @@ work=$(mktemp -d) && cd "$work" || exit 1
 # CPU seconds of the main thread and of the others of process $1, from /proc (ticks of 1/100 s)
 threads_cpu() {
   for t in /proc/"$1"/task/*; do
+    [ -d "$t" ] || continue
     tid=${t##*/}
     sed 's/^.*) //' "$t/stat" 2>/dev/null | awk -v main=$((tid == $1)) '{ print main, ($12 + $13) / 100 }'
   done | awk '{ s[$1] += $2 } END { printf "%.2f %.2f\n", s[1], s[0] }'
@@ -37,7 +38,7 @@ run() { # run WATCHERS (-1: no view): prints "cpu_seconds wall_seconds frames ma
     bpid=$(pgrep -P $pid | head -1)
     (while kill -0 $pid 2>/dev/null; do curl -s "${url}status" > status.txt.new 2>/dev/null &&
        mv status.txt.new status.txt && threads_cpu "$bpid" > threads.txt.new &&
-       mv threads.txt.new threads.txt; sleep 0.5; done) &
+       ! grep -q '^0.00' threads.txt.new && mv threads.txt.new threads.txt; sleep 0.5; done) &
   fi
   wait $pid
   end=$(date +%s.%N)
