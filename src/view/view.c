@@ -17,6 +17,8 @@ struct bl_view {
   double period;    /* wall seconds between frames */
   double next;      /* wall time of the next frame */
   unsigned long frames;
+  double cost, cpu_done; /* the last frame's CPU time, and this thread's CPU clock after it */
+  double making;         /* CPU time spent making frames, published or dropped */
   int port;
 };
 
@@ -35,28 +37,34 @@ static double thread_cpu(void) {
 
 /* Makes a frame and publishes it if no stream holds the lock; a busy lock drops the frame (the
  * next step tries again): the simulation never waits for a browser. Returns 1 if published. */
-static int publish(bl_view *v, double wall) {
-  double cpu = thread_cpu();
+static int publish(bl_view *v, double wall, double cpu) {
   bl_view_frame(v->sim, v->mb.seq + 1, wall, &v->back);
+  double done = thread_cpu();
+  v->cost = done - cpu, v->cpu_done = done, v->making += v->cost;
   if (v->back.failed || pthread_mutex_trylock(&v->mb.lock)) return 0;
   bl_view_buf t = v->mb.front;
   v->mb.front = v->back, v->back = t;
   v->mb.seq++;
-  v->mb.making += thread_cpu() - cpu; /* what the view costs the run, for /status */
+  v->mb.making = v->making; /* what the view costs the run, for /status */
   pthread_cond_broadcast(&v->mb.fresh);
   pthread_mutex_unlock(&v->mb.lock);
   v->frames++;
   return 1;
 }
 
-/* Every step: one atomic load when nobody watches, a clock read when someone does. */
+/* Every step: one atomic load when nobody watches, a clock read when someone does. When a
+ * frame is due, the CPU budget: since the last frame the simulation thread must have run
+ * 1/BUDGET times what that frame cost (a big system, or a machine so busy that the run gets a
+ * fraction of a core: fewer frames, never a run slowed by more than BUDGET). */
+#define BUDGET 0.02
 static bl_status view_tick(void *user, bl_sim *sim) {
   (void)sim;
   bl_view *v = user;
   if (atomic_load_explicit(&v->mb.watchers, memory_order_relaxed) == 0) return BL_OK;
   double wall = wall_now();
   if (wall < v->next) return BL_OK;
-  if (publish(v, wall)) v->next = wall + v->period;
+  double cpu = thread_cpu();
+  if (cpu - v->cpu_done < v->cost / BUDGET || publish(v, wall, cpu)) v->next = wall + v->period;
   return BL_OK;
 }
 
@@ -121,6 +129,6 @@ unsigned long bl_view_frames(const bl_view *v) { return v->frames; }
 /* Between runs nothing contends for long: wait for the lock rather than drop this one. */
 void bl_view_snapshot(bl_view *v) {
   double wall = wall_now();
-  for (int k = 0; k < 1000 && !publish(v, wall); k++)
+  for (int k = 0; k < 1000 && !publish(v, wall, thread_cpu()); k++)
     nanosleep(&(struct timespec){0, 1000000}, NULL);
 }

@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-# protocol.py PORT PARTICLES: the live view's HTTP face against a running view: frames arrive in
+# protocol.py PORT PARTICLES PID: the live view's HTTP face against a running view: frames arrive in
 # order on the event stream and as /frame; every malformed, oversized, cross-site or writing
 # request is refused with its status; streams opened and dropped at once, and more watchers than
 # allowed, leave the stream working. Prints one line per check; exit 1 on the first failure.
 import json, socket, sys, time
 
-port, particles = int(sys.argv[1]), int(sys.argv[2])
+port, particles, pid = int(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
 host = "127.0.0.1:%d" % port
 fails = 0
 
@@ -152,5 +152,14 @@ check(seen == 0, "8 watchers gone: watchers back to %d" % seen)
 after = events(2)
 check(len(after) == 2 and json.loads(after[-1])["time"] > times[-1],
       "after %d streams dropped: the stream goes on (t = %s)" % (28, [json.loads(x)["time"] for x in after]))
+# the frames' CPU budget: at most 2 % of the simulation thread (the main thread of PID here),
+# within /proc's 10 ms resolution and the first frame (made when the view opened)
+with open("/proc/%d/task/%d/stat" % (pid, pid)) as f:
+    fields = f.read().rsplit(")", 1)[1].split()
+main_cpu = (int(fields[11]) + int(fields[12])) / 100
+status = json.loads(body(b"/status")[1])
+check(status["making_seconds"] <= 0.02 * main_cpu + 0.01,
+      "making %d frames took %.4f s of the simulation thread's %.2f s of CPU (%.2f %%, budget 2 %%)"
+      % (status["frames"], status["making_seconds"], main_cpu, 100 * status["making_seconds"] / main_cpu))
 print("%d failed" % fails)
 sys.exit(1 if fails else 0)

@@ -19,7 +19,7 @@ heavy=$(echo "$line" | awk '{print $6}') light=$(echo "$line" | awk '{print $8}'
 port=$(echo "$url" | sed 's|.*:\([0-9]*\)/$|\1|')
 case $mode in
   protocol)
-    "$python" "$dir/protocol.py" "$port" "$n" || fail "protocol checks"
+    "$python" "$dir/protocol.py" "$port" "$n" "$run" || fail "protocol checks"
     err=$("$bilayer" scenario "$dir/watched.lua" view="$port" 2>&1 >/dev/null)
     status=$?
     echo "a taken port -> $status: $err"
