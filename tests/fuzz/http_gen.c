@@ -34,13 +34,13 @@ static void open_view(void) {
   port = bl_view_port(view);
 }
 
-/* Sends n bytes on a fresh connection, reads what comes back for at most 100 ms; returns the
- * first bytes of the reply in head (NUL-terminated). */
-static void exchange(const void *bytes, size_t n, char *head, size_t cap) {
+/* Sends n bytes on a fresh connection, reads what comes back until a pause of wait_us; returns
+ * the first bytes of the reply in head (NUL-terminated). */
+static void exchange(const void *bytes, size_t n, char *head, size_t cap, long wait_us) {
   int fd = socket(AF_INET, SOCK_STREAM, 0);
   struct sockaddr_in a = {.sin_family = AF_INET, .sin_port = htons((uint16_t)port)};
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  struct timeval tv = {0, 100000};
+  struct timeval tv = {wait_us / 1000000, wait_us % 1000000};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
   head[0] = 0;
@@ -71,11 +71,11 @@ int bl_http_run(const uint8_t *data, size_t size) {
   if (mode & 4) memcpy(request + n, "\r\n\r\n", 4), n += 4;
   if (mode & 8) bl_view_snapshot(view);
   char head[64];
-  exchange(request, n, head, sizeof head);
+  exchange(request, n, head, sizeof head, 100000); /* an event stream never ends by itself */
   char status[128];
   int len =
       snprintf(status, sizeof status, "GET /status HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n\r\n", port);
-  exchange(status, (size_t)len, head, sizeof head);
+  exchange(status, (size_t)len, head, sizeof head, 5000000); /* a busy machine is no finding */
   if (strncmp(head, "HTTP/1.1 200", 12))
     fprintf(stderr, "the view stopped answering: '%s'\n", head), abort();
   return 0;
