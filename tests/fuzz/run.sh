@@ -6,10 +6,11 @@
 #            and fast (a million executions in well under an hour)
 #   files    real checkpoint and output files, mutated, through the resume, restore, export and
 #            plot readers (files_gen.c)
+#   http     raw requests to a live view's HTTP server (http_gen.c), one connection an input
 # The whole budget is spent (fork mode, crashes collected, not fatal); every crash, sanitizer
 # report, timeout or oversized allocation is written to tests/fuzz/findings/; copy it with the fix
 # to the target's regressions folder (tests/fuzz/regressions/, tests/fuzz/options/regressions/,
-# tests/fuzz/files/regressions/) and ctest's fuzz.replay* tests run it from then on.
+# tests/fuzz/files/regressions/, tests/fuzz/http/regressions/) and ctest's fuzz.replay* tests run it from then on.
 #   tests/fuzz/run.sh [TARGET=lua_api] [SECONDS=300] [JOBS=1] [RUNS=-1] [CORPUS=a temporary one]
 set -e
 case ${1:-} in [0-9]*) set -- lua_api "$@" ;; esac # the old form: run.sh SECONDS [JOBS]
@@ -22,7 +23,8 @@ case $target in
     # each job exits, and ctest's replays of the seeds and findings run it after every one
     perinput_leaks=0 ;;
   files) seeds="$root/tests/fuzz/files/seeds $root/tests/fuzz/files/regressions"; len=262144 ;;
-  *) echo "run.sh: unknown target '$target' (lua_api, options, files)" >&2; exit 2 ;;
+  http) seeds="$root/tests/fuzz/http/seeds $root/tests/fuzz/http/regressions"; len=40000 ;;
+  *) echo "run.sh: unknown target '$target' (lua_api, options, files, http)" >&2; exit 2 ;;
 esac
 CC=clang cmake -S "$root" -B "$root/build-fuzz" -DBILAYER_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$root/build-fuzz" -j2 --target "fuzz_$target" > /dev/null
