@@ -164,6 +164,51 @@ typedef struct {
  * elastic counts every contact, potential is m g z. species < 0: all. */
 void bl_sim_energy(bl_sim *sim, int species, bl_energy *e);
 
+/* ---- the contacts now (contacts.c): re-evaluated from the state when asked, never in a step ----
+ * A contact's forces are those of the last force evaluation (the edge impulse the kernel adds in
+ * the step a contact starts or ends is left out). Its powers split the work of its force
+ * exactly, with the velocities now: on a mobile particle, force . v + torque . w =
+ * injected - dashpot - d/dt(elastic normal energy) - friction. These functions first bring the
+ * forces up to date with the state, as a run does before its first step. */
+#define BL_CONTACT_PLATE ((size_t)-1) /* j of a contact with the plate */
+typedef struct {
+  size_t i, j;              /* particle indices (j: BL_CONTACT_PLATE for the plate) */
+  int species_i, species_j; /* species_j: BL_PLATE for the plate */
+  double overlap;           /* m */
+  double normal[3];         /* unit vector from i toward j (the plate: -z) */
+  double fn;                /* normal force, repulsive when > 0 (N); on i it is -fn normal */
+  double ft[3];             /* tangential force on i (N) */
+  double dashpot;  /* W: the power the normal force's non-elastic part takes from the motion */
+  double friction; /* W: the power the tangential force takes from the contact point's motion */
+  double injected; /* W: the force on the mobile particle times the driving body's velocity
+                    * (the plate's, or a glued partner's); 0 between two mobile particles */
+} bl_contact;
+typedef void (*bl_contact_fn)(void *user, const bl_contact *c);
+/* Calls fn for each contact now: overlapping pairs, then mobile particles on the plate. */
+bl_status bl_sim_contacts(bl_sim *sim, bl_contact_fn fn, void *user, size_t *count);
+/* Contact types: the pairs (a, b) of species, b = BL_PLATE included, as one index (a, b in
+ * either order) in [0, bl_contact_types). */
+int bl_contact_types(const bl_sim *sim);
+int bl_contact_type(const bl_sim *sim, int a, int b);
+/* The sums over the contacts now; the per-type and per-species arrays are the caller's (NULL:
+ * not wanted), with bl_contact_types and bl_species_count entries. */
+typedef struct {
+  size_t contacts, plate_contacts; /* particle pairs, mobile particles on the plate */
+  double injected;                 /* W: the sum of the contacts' */
+  double plate_force[3];      /* N: the force the plate (and the particles glued to it) exerts on
+                          * the mobile particles */
+  double *dashpot, *friction; /* W, per type */
+  double *normal_force;       /* N, per type: the sum of fn */
+  size_t *count;              /* contacts per type */
+  double *coordination; /* per species: particle contacts per mobile particle (plate excluded) */
+} bl_contact_sums;
+bl_status bl_sim_contact_sums(bl_sim *sim, bl_contact_sums *s);
+/* The force (gravity included) and torque on particle i at the last force evaluation: those
+ * the integrator uses; NaN for a glued particle (it rides the plate). */
+bl_status bl_particle_force(bl_sim *sim, size_t i, double f[3], double t[3]);
+/* Brings the forces up to date with the state (what a run does before its first step). */
+bl_status bl_sim_prepare(bl_sim *sim);
+
 /* ---- neighbour search, exposed for tests ---- */
 /* Pairs (i < j) with |r_i - r_j| < R_i + R_j + margin by the Verlet list (rebuilt now) and by
  * brute force; both sorted; returns the count written to pairs[2k], pairs[2k+1]. */

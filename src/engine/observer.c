@@ -109,6 +109,7 @@ bl_observer *bl_observe_type(bl_sim *sim, const bl_observer_type *type,
   o->next = fmax(opts->start, sim->time);
   if (type->init && type->init(o, sim) != BL_OK) {
     if (type->free) type->free(o);
+    free(o->state); /* as bl_observers_free does */
     free(o);
     return NULL;
   }

@@ -162,7 +162,7 @@ void bl_sim_stats(const bl_sim *sim, bl_stats *st) {
 }
 
 /* Makes the forces consistent with the current state before the first step of a run. */
-static bl_status sim_prepare(bl_sim *sim) {
+bl_status bl_sim_prepare(bl_sim *sim) {
   if (sim->forces_valid) return BL_OK;
   if (!(sim->cfg.lx > 0 && sim->cfg.ly > 0))
     return bl_fail(sim, BL_EINVAL, "the box is not set: give box= or create a lattice first");
@@ -266,7 +266,7 @@ static void sim_step(bl_sim *sim, run_shared *sh, int t, int nt) {
 
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
-  run_shared sh = {sim_prepare(sim), 0, {0}};
+  run_shared sh = {bl_sim_prepare(sim), 0, {0}};
   if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
   const int nt = sim->want_events ? 1 : sim->threads; /* events are recorded in order */
   if (sh.st == BL_OK && nsteps > 0) {

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_particle.c: one particle seen from Lua, by index: position, velocity, spin, species,
- * glued; all settable but species. */
+ * glued; all settable but species; force and torque (read only) at the last force evaluation. */
 #include "lua_util.h"
 
 #include <string.h>
@@ -34,7 +34,12 @@ static int lparticle_index(lua_State *L) {
     lutil_push_vec3(L, v);
   else if (strcmp(key, "spin") == 0)
     lutil_push_vec3(L, w);
-  else if (strcmp(key, "glued") == 0)
+  else if (strcmp(key, "force") == 0 || strcmp(key, "torque") == 0) {
+    double f[3], t[3];
+    if (bl_particle_force(sim, h->index, f, t) != BL_OK) return lsim_fail(L, sim);
+    if (bl_particle_glued(sim, h->index)) return lua_pushnil(L), 1;
+    lutil_push_vec3(L, key[0] == 'f' ? f : t);
+  } else if (strcmp(key, "glued") == 0)
     lua_pushboolean(L, bl_particle_glued(sim, h->index));
   else if (strcmp(key, "index") == 0)
     lua_pushinteger(L, (lua_Integer)h->index + 1);

@@ -148,6 +148,8 @@ static int lplate_index(lua_State *L) {
     lua_pushnumber(L, bl_plate_phase(sim));
   else if (strcmp(key, "ramp_time") == 0)
     lua_pushnumber(L, ramp_of(s));
+  else if (strcmp(key, "force") == 0 || strcmp(key, "power") == 0)
+    lcontacts_plate(L, sim, key[0] == 'p');
   else if (strcmp(key, "ramp") == 0)
     lua_pushcfunction(L, lplate_ramp);
   else

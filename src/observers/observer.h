@@ -19,6 +19,23 @@ void bl_columns_push(bl_observer *o, const double *row, int n);
 void bl_columns_result(bl_observer *o, const char *const *names, int n, bl_result *r);
 void bl_columns_free(bl_observer *o, int n);
 
+/* Columns whose names depend on the simulation (per species, per contact type): the observer
+ * writes name k into text[k] at init. Published and checkpointed as the columns above. */
+#define BL_COLUMN_NAME 80
+typedef struct {
+  int n;
+  bl_series *col;
+  char (*text)[BL_COLUMN_NAME];
+  const char **names;
+} bl_named_columns;
+bl_status bl_named_columns_init(bl_named_columns *c, bl_sim *sim, int n);
+void bl_named_columns_free(bl_named_columns *c);
+/* The types of contact (a, b), a <= b, b = the plate last, in a fixed order: fills type[k]
+ * with the bl_contact_type index and text with "prefix<a>_<b>" (b: "plate"); returns the count
+ * (nspecies (nspecies + 3) / 2). */
+int bl_contact_type_names(const bl_sim *sim, int *type, char (*text)[BL_COLUMN_NAME],
+                          const char *prefix);
+
 /* Checkpointing an observer's accumulators (state.c): each call stores the field, or, when
  * loading, fills it. Series are resized; buffers and histograms made on first use allocated. */
 int bl_io_loading(const bl_state_io *io);
@@ -44,7 +61,7 @@ void bl_block_mean(const bl_series *s, double *mean, double *err);
 // clang-format off
 #define BL_OBSERVER_TYPES(X) \
   X(energy) X(velocity) X(collisions) X(first_collision) X(trajectory) X(correlation) X(mixing) \
-  X(snapshot) X(height_profile)
+  X(snapshot) X(height_profile) X(contacts) X(power)
 // clang-format on
 
 #define BL_DECLARE_OBSERVER(name) extern const bl_observer_type bl_obs_##name;

@@ -3,6 +3,8 @@
  * error, a block-averaged mean, and the table-of-columns storage of time-series observers. */
 #include "observer.h"
 
+#include <stdio.h>
+
 #include <gsl/gsl_statistics_double.h>
 #include <math.h>
 
@@ -63,4 +65,34 @@ void bl_columns_result(bl_observer *o, const char *const *names, int n, bl_resul
 void bl_columns_free(bl_observer *o, int n) {
   bl_series *s = o->state;
   for (int c = 0; s && c < n; c++) bl_series_free(&s[c]);
+}
+
+bl_status bl_named_columns_init(bl_named_columns *c, bl_sim *sim, int n) {
+  c->n = n;
+  c->col = calloc((size_t)n, sizeof *c->col);
+  c->text = calloc((size_t)n, sizeof *c->text);
+  c->names = calloc((size_t)n, sizeof *c->names);
+  if (!c->col || !c->text || !c->names) return bl_fail(sim, BL_ENOMEM, "out of memory");
+  for (int k = 0; k < n; k++) c->names[k] = c->text[k];
+  return BL_OK;
+}
+
+void bl_named_columns_free(bl_named_columns *c) {
+  for (int k = 0; c->col && k < c->n; k++) bl_series_free(&c->col[k]);
+  free(c->col), free(c->text), free(c->names);
+}
+
+int bl_contact_type_names(const bl_sim *sim, int *type, char (*text)[BL_COLUMN_NAME],
+                          const char *prefix) {
+  const int ns = bl_species_count(sim);
+  int k = 0;
+  for (int a = 0; a < ns; a++)
+    for (int b = a; b <= ns; b++, k++) {
+      const int bb = b == ns ? BL_PLATE : b;
+      if (type) type[k] = bl_contact_type(sim, a, bb);
+      if (text)
+        snprintf(text[k], BL_COLUMN_NAME, "%s%s_%s", prefix, bl_species_name(sim, a),
+                 b == ns ? "plate" : bl_species_name(sim, b));
+    }
+  return k;
 }
