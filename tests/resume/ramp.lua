@@ -1,5 +1,5 @@
 -- tests/resume/ramp.lua: a Gamma ramp with observers (a camera-frame velocity, collisions, first
--- collisions, energy) and HDF5 output, checkpointed every 0.05 s; die=T ends the process hard
+-- collisions, energy, power, contacts) and HDF5 output, checkpointed every 0.05 s; die=T ends the process hard
 -- (os.exit, as a crash would) at T. Prints the final state and results as exact hex floats.
 local die = param("die", 0)
 local tag = param("tag", "full")
@@ -11,6 +11,8 @@ local c = sim:observe("collisions", {species = light})
 local fc = sim:observe("first_collision", {species = light, partner = heavy})
 local e = sim:observe("energy", {})
 local cam = sim:observe("velocity", {species = heavy, frame = 0.003, interval = 0.0101})
+local pw = sim:observe("power", {})
+local ct = sim:observe("contacts", {})
 sim:run{time = 0.1}
 plate:ramp{gamma = 3, time = 0.2}
 sim:run{time = time, checkpoint = {file = tag .. ".ck.h5", interval = 0.05}, interval = 0.001,
@@ -19,6 +21,8 @@ local x, y, z, vx, vy, vz = sim:state()
 local h = 0
 for i = 1, #x do h = h + x[i] * 1.1 + y[i] * 1.3 + z[i] * 1.7 + vx[i] + vy[i] * 0.9 + vz[i] * 0.7 end
 local r, rc, rf, re, rcam = v:result(), c:result(), fc:result(), e:result(), cam:result()
-print(string.format("state %a F %a T %a coll %a %a fc %d energy %d %a cam %a step %d", h, r.F_h,
-      r.temperature_mean, rc.count[1], rc.count[2], #rf.same_h + #rf.other_h, #re.time,
-      re.total[#re.total], rcam.F_h, sim.step))
+local rp, rct = pw:result(), ct:result()
+print(string.format("state %a F %a T %a coll %a %a fc %d energy %d %a cam %a power %d %a %a " ..
+      "contacts %d %a step %d", h, r.F_h, r.temperature_mean, rc.count[1], rc.count[2],
+      #rf.same_h + #rf.other_h, #re.time, re.total[#re.total], rcam.F_h, #rp.time,
+      rp.injected_mean, rp.dissipated_mean, #rct.time, rct.coordination_heavy[#rct.time], sim.step))
