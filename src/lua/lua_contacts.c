@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lua_contacts.c: the contacts now seen from Lua: sim:contacts() (the list), sim:power() (the
- * plate's force and power, dissipation by contact type), sim:coordination(). The engine
+ * plate's force and power, dissipation by contact type), sim:coordination() (plate.force and
+ * plate.power are lua_plate.c's). The engine
  * re-evaluates them from the state when asked (src/engine/contacts.c). */
 #include "lua_util.h"
 
@@ -113,14 +114,4 @@ int lsim_coordination(lua_State *L) {
   for (int a = 0; a < bl_species_count(sim); a++)
     set_number(L, bl_species_name(sim, a), s.coordination[a]);
   return 1;
-}
-
-/* plate.force, plate.power: the force the plate exerts on the particles, the power it injects */
-void lcontacts_plate(lua_State *L, bl_sim *sim, int power) {
-  bl_contact_sums s = {0};
-  if (bl_sim_contact_sums(sim, &s) != BL_OK) lsim_fail(L, sim);
-  if (power)
-    lua_pushnumber(L, s.injected);
-  else
-    lutil_push_vec3(L, s.plate_force);
 }

@@ -125,6 +125,18 @@ static int lplate_ramp(lua_State *L) {
   return 0;
 }
 
+/* plate.force and plate.power: what the plate (with the particles glued to it) exerts on the
+ * mobile particles now, and the power it injects (src/engine/contacts.c). */
+static int plate_push_contacts(lua_State *L, bl_sim *sim, int power) {
+  bl_contact_sums sums = {0};
+  if (bl_sim_contact_sums(sim, &sums) != BL_OK) return lsim_fail(L, sim);
+  if (power)
+    lua_pushnumber(L, sums.injected);
+  else
+    lutil_push_vec3(L, sums.plate_force);
+  return 1;
+}
+
 static int lplate_index(lua_State *L) {
   lsim *s = plate_owner(L);
   bl_sim *sim = s->sim;
@@ -149,7 +161,7 @@ static int lplate_index(lua_State *L) {
   else if (strcmp(key, "ramp_time") == 0)
     lua_pushnumber(L, ramp_of(s));
   else if (strcmp(key, "force") == 0 || strcmp(key, "power") == 0)
-    lcontacts_plate(L, sim, key[0] == 'p');
+    return plate_push_contacts(L, sim, key[0] == 'p');
   else if (strcmp(key, "ramp") == 0)
     lua_pushcfunction(L, lplate_ramp);
   else

@@ -73,12 +73,10 @@ int lsim_run(lua_State *L);
 int lsim_observe(lua_State *L);
 int lbilayer_observer_types(lua_State *L);
 int lsim_output(lua_State *L);
-/* lua_contacts.c: sim:contacts, sim:power, sim:coordination; plate.force (power 0) and
- * plate.power (1) pushed */
+/* lua_contacts.c: sim:contacts, sim:power, sim:coordination */
 int lsim_contacts(lua_State *L);
 int lsim_power(lua_State *L);
 int lsim_coordination(lua_State *L);
-void lcontacts_plate(lua_State *L, bl_sim *sim, int power);
 void lresult_push(lua_State *L, const bl_result *r);
 
 /* Called by the command: the signal handler's flag is the engine's interrupt. */
