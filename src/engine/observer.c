@@ -118,6 +118,16 @@ bl_observer *bl_observe_type(bl_sim *sim, const bl_observer_type *type,
   return o;
 }
 
+/* The next sampling time, a whole number of intervals after the last. A time that falls on a
+ * step (every = N, or 0.01 s at dt = 1e-5) is put exactly on it: added up again and again, the
+ * interval drifts by round-off, and after some 10^5 samples a sample lands just past its step
+ * time and is skipped a step (every = 1 then loses samples). */
+static void schedule_next(bl_observer *o, const bl_sim *sim, double eps) {
+  while (o->next <= sim->time + eps) o->next += o->opts.interval;
+  const double step = rint(o->next / sim->cfg.dt) * sim->cfg.dt; /* as sim->time is formed */
+  if (fabs(o->next - step) < eps) o->next = step;
+}
+
 /* Samples every observer that is due; a function observer may fail the run. */
 bl_status bl_observers_sample(bl_sim *sim) {
   double eps = 1e-6 * sim->cfg.dt;
@@ -130,7 +140,7 @@ bl_status bl_observers_sample(bl_sim *sim) {
     if (o->opts.interval < sim->cfg.dt)
       o->next = sim->time + eps;
     else
-      while (o->next <= sim->time + eps) o->next += o->opts.interval;
+      schedule_next(o, sim, eps);
     if (sim->observer_failed)
       return bl_fail(sim, BL_EOBSERVER, "observer '%s' failed at t = %.6g s", o->type->name,
                      sim->time);

@@ -92,4 +92,20 @@ mix:run{steps = 1}
 local mr, sr = mo:result(), so:result()
 C.check(mr.mixing[1] == 0.5, "mixing order parameter of the placed configuration: %.3f (0.5)", mr.mixing[1])
 C.check(#sr.x == 6 and sr.species[3] == 2, "snapshot holds %d particles with their species", #sr.x)
+
+-- every = 1 samples every step however long the run (the summed interval drifted by round-off
+-- and dropped a sample after about 2 x 10^5 of them); every = 7 every seventh step
+local lone = bilayer.new{box = {0.05, 0.05}, dt = 1e-5, gravity = 0, seed = 1}
+lone:species{name = "a", mass = 1e-4, radius = 1e-3}
+lone:contact("a", "a", {e = 0.7, tn = 1e-3})
+lone:contact("a", "plate", {e = 0.7, tn = 1e-3})
+lone:plate{}
+lone:add("a", {0.01, 0.01, 0.01}, {0, 0, 0})
+lone:run{steps = 1000}
+local each, seventh = lone:observe("energy", {every = 1}), lone:observe("energy", {every = 7})
+lone:run{steps = 300000}
+C.check(#each:result().time == 300000, "every = 1 over 300000 steps: %d samples",
+        #each:result().time)
+C.check(#seventh:result().time == 300000 // 7 + 1, "every = 7: %d samples (%d)",
+        #seventh:result().time, 300000 // 7 + 1)
 C.finish()
