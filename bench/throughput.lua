@@ -1,7 +1,8 @@
 -- throughput.lua: particle-steps per second of the engine alone (no observer, no callback) on
 -- the baseline after it has settled.
 --   bilayer scenario bench/throughput.lua [c=0.2] [settle=1] [steps=100000] [glued=false] [mu=0.5]
---     [threads=1] [skin=5e-4] [nx=50] [observers=none|velocity|collisions]
+--     [threads=1] [skin=5e-4] [nx=50] [observers=none|velocity|collisions|power|contacts]
+--     (power: the power observer every step; contacts: the contacts observer at its default)
 local c = param("c", 0.2)
 local settle = param("settle", 1)
 local steps = param("steps", 100000)
@@ -10,7 +11,7 @@ local mu = param("mu", 0.5)
 local threads = param("threads", 1)
 local skin = param("skin", 5e-4)
 local nx = param("nx", 50)
-local observers = param("observers", "none") -- none, velocity (one per species) or collisions
+local observers = param("observers", "none") -- none, velocity (one per species), collisions, ...
 local sim, heavy = bilayer.baseline{c = c, mu = mu, threads = threads, skin = skin, nx = nx, ny = nx}
 if glued then heavy:glue() end
 local light = sim:get_species("light")
@@ -18,6 +19,10 @@ if observers == "velocity" then
   sim:observe("velocity", {species = heavy}); sim:observe("velocity", {species = light})
 elseif observers == "collisions" then
   sim:observe("collisions", {species = light})
+elseif observers == "power" then
+  sim:observe("power", {every = 1})
+elseif observers == "contacts" then
+  sim:observe("contacts", {})
 end
 sim:run{time = settle, progress = false}
 local s0 = sim:stats()
