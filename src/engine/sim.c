@@ -161,7 +161,8 @@ void bl_sim_stats(const bl_sim *sim, bl_stats *st) {
   st->list_pairs = sim->nl.npairs;
 }
 
-/* Makes the forces consistent with the current state before the first step of a run. */
+/* Makes the forces consistent with the current state: before the first step of a run, and
+ * before the contacts are read outside one (contacts.c). */
 bl_status bl_sim_prepare(bl_sim *sim) {
   if (sim->forces_valid) return BL_OK;
   if (!(sim->cfg.lx > 0 && sim->cfg.ly > 0))
