@@ -147,4 +147,23 @@ for _, glued in ipairs{false, true} do
   T.check(inj > 0 and math.abs(inj - dis - de) < 5e-3 * inj,
           "  budget mismatch %.2e of the injected work", (inj - dis - de) / inj)
 end
+
+-- Reading the contacts never changes the run: the same bilayer with the contacts and power
+-- observers (every step) and sim:contacts() between runs ends in the same state, bit for bit.
+print("the same run with and without the contact observers")
+local function final_state(observe)
+  local sim = bilayer.baseline{c = 0.2, nx = 8, ny = 8, seed = 5}
+  if observe then
+    sim:observe("power", {every = 1})
+    sim:observe("contacts", {every = 3})
+  end
+  sim:run{time = 0.02}
+  if observe then local _ = sim:contacts(), sim:power(), sim:particle(1).force end
+  sim:run{time = 0.02}
+  local x, y, z, vx, vy, vz = sim:state()
+  local t = {}
+  for i = 1, #x do t[#t + 1] = string.format("%a %a %a %a %a %a", x[i], y[i], z[i], vx[i], vy[i], vz[i]) end
+  return table.concat(t, ";")
+end
+T.check(final_state(false) == final_state(true), "  identical final states")
 T.finish()
