@@ -77,6 +77,10 @@ int lsim_output(lua_State *L);
 int lsim_view(lua_State *L);
 /* Opens the view asked for on the command line (bilayer._view) on the simulation at sim_idx. */
 void lview_auto(lua_State *L, int sim_idx);
+/* lua_contacts.c: sim:contacts, sim:power, sim:coordination */
+int lsim_contacts(lua_State *L);
+int lsim_power(lua_State *L);
+int lsim_coordination(lua_State *L);
 void lresult_push(lua_State *L, const bl_result *r);
 
 /* Called by the command: the signal handler's flag is the engine's interrupt. */
