@@ -111,6 +111,7 @@ end
 
 --- Writes text to path (the markdown fragments of docs/reproduction).
 function bilayer.write_text(path, text)
+  if bilayer.planning() then return end -- a study being planned writes no report yet
   local f = assert(io.open(path, "w"))
   f:write(text)
   f:close()

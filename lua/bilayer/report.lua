@@ -79,6 +79,7 @@ function bilayer.measure_layers(sim, species, o)
     local r = results[k]
     r.height = bilayer.mean_height(sim, s)
     out[s.name] = r
+    bilayer.summary{[s.name] = r} -- what a sweep's task leaves for the sweep to collect
     local err = r.F_h_err == r.F_h_err and string.format("%.3f", r.F_h_err)
                 or "? (too few samples for a block error)"
     print(string.format("  %-6s %5d particles: F = %.3f +- %s (vx, vy pooled; %d samples), " ..

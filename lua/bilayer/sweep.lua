@@ -1,7 +1,9 @@
 -- SPDX-License-Identifier: GPL-3.0-or-later
--- sweep.lua: sweeps of independent points run side by side (one bilayer process per point,
--- `jobs` at a time), the small table files the points leave for the sweep to collect, and
--- figures drawn with gnuplot.
+-- sweep.lua: a sweep as tasks on disk: the manifest (task id, parameters, seed), each task's
+-- output, log, summary and markers (started, done last, failed), the task runner that skips
+-- finished tasks and resumes interrupted ones from their checkpoint, the local engine (`jobs`
+-- processes at a time) and bilayer.sweep{...}. The cluster engines are sweep_engines.lua, the
+-- results table sweep_collect.lua, the command sweep_command.lua.
 local bilayer = ...
 
 local function serialize(v, indent, out)
@@ -50,68 +52,347 @@ local function quiet_mkdir(dir)
 end
 bilayer.mkdir = quiet_mkdir
 
---- results = bilayer.sweep{scenario=, points={{name=value...}...}, dir=, jobs=2, args={...},
----   stem=function(point) -> string, cost=function(point) -> number}
---- Runs `bilayer scenario SCENARIO name=value ... output=DIR/STEM.h5 summary=DIR/STEM.lua`
---- for every point, `jobs` at a time (the costliest first, so the cores finish together), each
---- with its log in DIR/STEM.log. Returns, in the points' order, {point=, stem=, file=, status=,
---- wall=, summary=} (summary: the table the point saved, nil when it failed). A failed point is
---- reported with the end of its log and does not stop the others.
-local sweep_options = {scenario = "string", points = "table", dir = "string", jobs = "count",
-                       args = "table", stem = "function", cost = "function"}
 
-function bilayer.sweep(o)
-  o = bilayer.check_options("bilayer.sweep", o, sweep_options, {"scenario", "points", "dir"})
-  local jobs = o.jobs or 2
-  quiet_mkdir(o.dir)
-  local order, results = {}, {}
-  for k, p in ipairs(o.points) do
-    local stem = o.stem and o.stem(p) or ("point" .. k)
-    results[k] = {point = p, stem = stem, file = o.dir .. "/" .. stem .. ".h5"}
-    order[k] = k
+local function readable(path)
+  local f = io.open(path)
+  if f then f:close() end
+  return f ~= nil
+end
+bilayer._readable = readable
+
+--- bilayer.load_table(path): the table a file written by save_table holds, nil when it is
+--- missing or unreadable (a marker half written by a killed process is not a marker).
+function bilayer.load_table(path)
+  if not readable(path) then return nil end
+  local chunk = loadfile(path, "t", {math = {huge = math.huge}})
+  if not chunk then return nil end
+  local ok, t = pcall(chunk)
+  return ok and type(t) == "table" and t or nil
+end
+
+local function shell_quote(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
+bilayer._shell_quote = shell_quote
+
+local function absolute(path)
+  if path:sub(1, 1) == "/" then return path end
+  local pwd = os.getenv("PWD")
+  if not pwd or pwd == "" then
+    local p = io.popen("pwd")
+    pwd = p:read("l")
+    p:close()
   end
-  if o.cost then
-    table.sort(order, function(a, b) return o.cost(o.points[a]) > o.cost(o.points[b]) end)
+  return (pwd .. "/" .. path):gsub("/%./", "/")
+end
+bilayer._absolute = absolute
+
+-- FNV-1a of a text: a task's key changes when its scenario's text does
+local function checksum(text)
+  local h = 0x811c9dc5
+  for i = 1, #text do h = ((h ~ text:byte(i)) * 0x01000193) & 0xffffffff end
+  return string.format("%08x", h)
+end
+
+local function read_all(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local t = f:read("a")
+  f:close()
+  return t
+end
+bilayer._read_all = read_all
+
+local function hostname()
+  return (read_all("/proc/sys/kernel/hostname") or "?"):gsub("%s+$", "")
+end
+
+-- the scenario's path as the bilayer command resolves it: a file here, else a shipped one
+local function resolve_scenario(name)
+  if readable(name) then return absolute(name) end
+  local shipped = bilayer._scenario_dir and (bilayer._scenario_dir .. "/" .. name)
+  if shipped and readable(shipped) then return absolute(shipped) end
+  bilayer.raise("bilayer.sweep: scenario '" .. name .. "' is neither a file here nor a shipped scenario")
+end
+
+--- The files of a task, from its prefix (DIR/STEM): output, log, summary, checkpoint, markers.
+function bilayer.task_files(prefix)
+  return {output = prefix .. ".h5", log = prefix .. ".log", summary = prefix .. ".summary.lua",
+          checkpoint = prefix .. ".ck.h5", started = prefix .. ".started",
+          done = prefix .. ".done", failed = prefix .. ".failed"}
+end
+
+--- The state of a task from its markers: "done" (its done marker, for this very task: same
+--- key), "failed", "started" (running, or killed: no end marker) or "pending"; and the marker.
+function bilayer.task_state(task)
+  local f = bilayer.task_files(task.prefix)
+  local done = bilayer.load_table(f.done)
+  if done and done.key == task.key then return "done", done end
+  local failed = bilayer.load_table(f.failed)
+  if failed and failed.key == task.key then return "failed", failed end
+  local started = bilayer.load_table(f.started)
+  if started and started.key == task.key then return "started", started end
+  return "pending"
+end
+
+-- the process of a task: the scenario with its parameters, or its resume when a checkpoint of
+-- this very task exists (a started marker with its key: the checkpoint is not another's)
+local function task_command(task, f)
+  local state, marker = bilayer.task_state(task)
+  if (state == "started" or state == "failed") and readable(f.checkpoint) then
+    return {"resume", f.checkpoint}, marker.attempts or 1
   end
-  local running, next_job, done = {}, 1, 0
-  local function start(k)
-    local r = results[k]
-    local args = {"scenario", o.scenario}
-    local keys = {}
-    for key in pairs(r.point) do keys[#keys + 1] = key end
-    table.sort(keys)
-    for _, key in ipairs(keys) do args[#args + 1] = key .. "=" .. tostring(r.point[key]) end
-    for _, a in ipairs(o.args or {}) do args[#args + 1] = a end
-    args[#args + 1] = "output=" .. r.file
-    args[#args + 1] = "summary=" .. o.dir .. "/" .. r.stem .. ".lua"
-    args[#args + 1] = "overwrite=true"
-    os.remove(o.dir .. "/" .. r.stem .. ".lua")
-    r.started = bilayer.clock()
-    running[bilayer.spawn(args, {log = o.dir .. "/" .. r.stem .. ".log"})] = k
+  os.remove(f.checkpoint)
+  return task.args, state == "pending" and 0 or (marker.attempts or 1)
+end
+
+-- starts a task; returns its pid and what finish_task needs
+local function start_task(task)
+  local f = bilayer.task_files(task.prefix)
+  local args, attempts = task_command(task, f)
+  os.remove(f.summary)
+  local run = {task = task, files = f, resumed = args[1] == "resume", started = bilayer.clock(),
+               attempts = attempts + 1}
+  run.pid = bilayer.spawn(args, {log = f.log, append = run.resumed,
+                                 env = {BILAYER_SUMMARY = f.summary}})
+  bilayer.save_table(f.started, {key = task.key, host = hostname(), pid = run.pid,
+                                 attempts = run.attempts, time = os.time(),
+                                 resumed = run.resumed})
+  return run
+end
+
+local function log_tail(path, n)
+  local text = read_all(path) or ""
+  return text:sub(-(n or 400))
+end
+
+-- the markers of an ended task: done (written last, after its summary) or failed
+local function finish_task(run, status)
+  local f, task = run.files, run.task
+  local wall = bilayer.clock() - run.started
+  local summary = status == 0 and bilayer.load_table(f.summary) or nil
+  local marker = {key = task.key, id = task.id, status = status, wall = wall, host = hostname(),
+                  attempts = run.attempts, resumed = run.resumed, time = os.time()}
+  if summary then
+    os.remove(f.failed)
+    bilayer.save_table(f.done, marker)
+    return true, summary, marker
   end
-  while next_job <= #order and next_job <= jobs do start(order[next_job]); next_job = next_job + 1 end
+  if status == 0 then marker.status, marker.reason = 1, "no summary written" end
+  marker.log = log_tail(f.log)
+  bilayer.save_table(f.failed, marker)
+  return false, nil, marker
+end
+
+local function say(quiet, ...) if not quiet then print(string.format(...)) end end
+
+--- bilayer.run_tasks(tasks, jobs, {quiet=}): runs the tasks not done yet, `jobs` at a time (in
+--- the order given); a task interrupted before resumes from its checkpoint. Returns
+--- {[id] = {ok=, summary=, marker=, skipped=}} and the list of failed tasks.
+function bilayer.run_tasks(tasks, jobs, o)
+  o = o or {}
+  local out, failed, todo = {}, {}, {}
+  for _, task in ipairs(tasks) do
+    local state, marker = bilayer.task_state(task)
+    if state == "done" then
+      out[task.id] = {ok = true, skipped = true, marker = marker,
+                      summary = bilayer.load_table(bilayer.task_files(task.prefix).summary)}
+    else
+      todo[#todo + 1] = task
+    end
+  end
+  local running, next_job, count = {}, 1, 0
+  local function start_next()
+    local run = start_task(todo[next_job])
+    running[run.pid] = run
+    next_job = next_job + 1
+  end
+  while next_job <= #todo and next_job <= jobs do start_next() end
   while next(running) do
     local pid, status = bilayer.wait()
     if not pid then break end
-    local k = running[pid]
-    if k then
+    local run = running[pid]
+    if run then
       running[pid] = nil
-      local r = results[k]
-      r.status, r.wall = status, bilayer.clock() - r.started
-      local ok, s = pcall(dofile, o.dir .. "/" .. r.stem .. ".lua")
-      r.summary = ok and status == 0 and s or nil
-      done = done + 1
-      if r.summary then
-        print(string.format("  [%d/%d] %s: %.0f s", done, #order, r.stem, r.wall))
+      count = count + 1
+      local ok, summary, marker = finish_task(run, status)
+      out[run.task.id] = {ok = ok, summary = summary, marker = marker}
+      local name = run.task.stem
+      if ok then
+        say(o.quiet, "  [%d/%d] %s: %.1f s%s", count, #todo, name, marker.wall,
+            run.resumed and " (resumed from its checkpoint)" or "")
       else
-        local log = io.open(o.dir .. "/" .. r.stem .. ".log")
-        local text = log and log:read("a") or ""
-        if log then log:close() end
-        print(string.format("  [%d/%d] %s FAILED (status %d): %s", done, #order, r.stem, status,
-                            text:sub(-400)))
+        failed[#failed + 1] = run.task
+        say(o.quiet, "  [%d/%d] %s FAILED (status %d%s): %s", count, #todo, name, marker.status,
+            marker.reason and ", " .. marker.reason or "", marker.log)
       end
-      if next_job <= #order then start(order[next_job]); next_job = next_job + 1 end
+      if next_job <= #todo then start_next() end
     end
+  end
+  return out, failed
+end
+
+--- bilayer.summary(t): adds t's fields to the summary this process leaves for its sweep (the
+--- file BILAYER_SUMMARY names, written when the scenario ends); bilayer.measure_layers adds
+--- each species' results. Returns the summary so far.
+local summary_table = {}
+function bilayer.summary(t)
+  if t ~= nil then
+    bilayer.check_options("bilayer.summary", {t = t}, {t = "table"})
+    for k, v in pairs(t) do summary_table[k] = v end
+  end
+  return summary_table
+end
+
+local sweep_failures = {}
+
+--- Run by the bilayer command when a script has ended: the parameter check, the summary its
+--- sweep asked for, and the failures of its sweeps as an error (a non-zero status).
+function bilayer._finish()
+  bilayer.check_params()
+  local path = os.getenv("BILAYER_SUMMARY")
+  if path and path ~= "" then bilayer.save_table(path, summary_table) end
+  if #sweep_failures > 0 then
+    error(string.format("%d sweep task(s) failed: %s", #sweep_failures,
+                        table.concat(sweep_failures, "; ")), 0)
+  end
+end
+
+-- the planning mode of `bilayer sweep FILE --on ...`: sweeps list their tasks in this file
+-- (every process of the study appends to it) and run nothing; tables and figures are not drawn
+local function plan_file()
+  local p = os.getenv("BILAYER_SWEEP_PLAN")
+  return p ~= "" and p or nil
+end
+function bilayer.planning() return plan_file() ~= nil end
+
+local function append_plan(path, manifest)
+  local list = bilayer.load_table(path) or {}
+  list[#list + 1] = manifest.dir
+  bilayer.save_table(path, list)
+end
+
+-- points of a product: every combination of the lists, the first name varying slowest
+local function product_points(product)
+  local names = {}
+  for name in pairs(product) do names[#names + 1] = name end
+  table.sort(names)
+  local points = {{}}
+  for _, name in ipairs(names) do
+    local values = product[name]
+    if type(values) ~= "table" or #values == 0 then
+      bilayer.raise("bilayer.sweep: product." .. name .. " must be a non-empty list")
+    end
+    local grown = {}
+    for _, p in ipairs(points) do
+      for _, v in ipairs(values) do
+        local q = {}
+        for k, x in pairs(p) do q[k] = x end
+        q[name] = v
+        grown[#grown + 1] = q
+      end
+    end
+    points = grown
+  end
+  return points
+end
+
+local function point_args(scenario, point, extra, output)
+  local args = {"scenario", scenario}
+  local keys = {}
+  for key in pairs(point) do keys[#keys + 1] = key end
+  table.sort(keys)
+  for _, key in ipairs(keys) do args[#args + 1] = key .. "=" .. tostring(point[key]) end
+  for _, a in ipairs(extra or {}) do args[#args + 1] = a end
+  if output then
+    args[#args + 1] = "output=" .. output
+    args[#args + 1] = "overwrite=true"
+  end
+  return args
+end
+
+local sweep_options = {scenario = "string", points = "table", product = "table", dir = "string",
+                       jobs = "count", args = "table", stem = "function", cost = "function",
+                       seeds = "count", first_seed = "seed", seed = "string", name = "string",
+                       per_task = "count"}
+
+--- bilayer.sweep_manifest(o): the tasks of a sweep (o as bilayer.sweep's), written to
+--- DIR/manifest.lua. Task k (0-based) is point floor(k / seeds) with seed first_seed +
+--- k % seeds, so that the same id always runs the same numbers.
+function bilayer.sweep_manifest(o)
+  o = bilayer.check_options("bilayer.sweep", o, sweep_options, {"scenario", "dir"})
+  if (o.points == nil) == (o.product == nil) then
+    bilayer.raise("bilayer.sweep: give points= (a list of tables) or product= (name = list), one of them")
+  end
+  local points = o.points or product_points(o.product)
+  local scenario = resolve_scenario(o.scenario)
+  local text = read_all(scenario) or ""
+  local dir = absolute(o.dir)
+  quiet_mkdir(dir)
+  -- output= only for scenarios that take it (the layer scenarios' default_output)
+  local takes_output = text:find("default_output", 1, true) or text:find('param("output"', 1, true)
+  local seeds, seed_name = o.seeds or 1, o.seed or "seed"
+  local first_seed = o.first_seed or 1
+  local tasks = {}
+  for k, p in ipairs(points) do
+    if type(p) ~= "table" then bilayer.raise("bilayer.sweep: point " .. k .. " is not a table") end
+    for s = 0, seeds - 1 do
+      local id = #tasks
+      local point = {}
+      for name, v in pairs(p) do point[name] = v end
+      if o.seeds then point[seed_name] = first_seed + s end
+      local stem = o.stem and o.stem(p) or string.format("task%04d", id)
+      if o.stem and seeds > 1 then stem = stem .. "_s" .. point[seed_name] end
+      local prefix = dir .. "/" .. stem
+      local args = point_args(scenario, point, o.args, takes_output and (prefix .. ".h5"))
+      tasks[#tasks + 1] = {id = id, point = point, seed = point[seed_name], stem = stem,
+                           prefix = prefix, args = args, point_index = k,
+                           cost = o.cost and o.cost(p) or nil,
+                           key = table.concat(args, "\n") .. "\n" .. checksum(text) .. "\n" ..
+                                 bilayer.version}
+    end
+  end
+  local manifest = {name = o.name or dir:match("([^/]+)$"), dir = dir, scenario = scenario,
+                    scenario_text = text, args = o.args or {}, seeds = seeds,
+                    per_task = o.per_task or 1, version = bilayer.version, tasks = tasks,
+                    executable = bilayer.executable()}
+  bilayer.save_table(dir .. "/manifest.lua", manifest)
+  return manifest
+end
+
+--- results = bilayer.sweep{scenario=, points= or product=, dir=, seeds=, first_seed=1,
+---   seed="seed", jobs=2, args={...}, stem=function(point), cost=function(point), per_task=}
+--- Runs the scenario at every point (seeds times, seed=first_seed, first_seed + 1, ...)
+--- through the task machinery: DIR/manifest.lua, per task DIR/STEM.h5, .log, .summary.lua
+--- and its markers; tasks done before are skipped, interrupted ones resume from their
+--- checkpoint. Returns, in the tasks' order, {point=, stem=, file=, status=, wall=, summary=}
+--- (summary nil when it failed). Failed tasks do not stop the others; the script that called
+--- the sweep then ends with an error naming them.
+function bilayer.sweep(o)
+  local manifest = bilayer.sweep_manifest(o)
+  local plan = plan_file()
+  if plan then append_plan(plan, manifest) end
+  local order = {}
+  for k, t in ipairs(manifest.tasks) do order[k] = t end
+  if o.cost then table.sort(order, function(a, b) return a.cost > b.cost end) end
+  local out, failed = {}, {}
+  if plan then
+    for _, t in ipairs(manifest.tasks) do
+      local state = bilayer.task_state(t)
+      out[t.id] = {ok = state == "done", summary = state == "done" and
+                   bilayer.load_table(bilayer.task_files(t.prefix).summary) or nil}
+    end
+  else
+    out, failed = bilayer.run_tasks(order, o.jobs or 2)
+  end
+  local results = {}
+  for k, t in ipairs(manifest.tasks) do
+    local r = out[t.id] or {}
+    results[k] = {point = t.point, stem = t.stem, file = t.prefix .. ".h5", id = t.id,
+                  status = r.marker and r.marker.status or (r.ok and 0 or nil),
+                  wall = r.marker and r.marker.wall, summary = r.ok and r.summary or nil}
+  end
+  for _, t in ipairs(failed) do
+    sweep_failures[#sweep_failures + 1] = string.format("%s (its log: %s)", t.stem,
+                                                        bilayer.task_files(t.prefix).log)
   end
   return results
 end
@@ -119,6 +400,7 @@ end
 --- bilayer.gnuplot(script): runs gnuplot on a script (data inline, `$D << EOD` blocks); an error
 --- if gnuplot fails.
 function bilayer.gnuplot(script)
+  if bilayer.planning() then return end -- a study being planned draws nothing yet
   local gp = assert(io.popen("gnuplot 2>&1", "w"))
   gp:write(script)
   local ok, _, code = gp:close()

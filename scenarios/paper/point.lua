@@ -88,4 +88,5 @@ for _, name in ipairs{"light", "heavy"} do
                       r.temperature_mean, r.temperature_err))
 end
 print(string.format("  %.3g s simulated in %.0f s of wall time", time, out.wall))
+bilayer.summary(out) -- for bilayer.sweep (the file BILAYER_SUMMARY names)
 if summary ~= "none" then bilayer.save_table(summary, out) end

@@ -64,4 +64,5 @@ local out = {parameters = {gamma0 = gamma0, gamma1 = gamma1, hold0 = hold0, ramp
 print(string.format("  mixing: %.3f at the start, %.3f at the top (Gamma %g), %.3f at the end " ..
                     "(%g s simulated, %.0f s of wall time)", out.mixing_start, out.mixing_top,
                     gamma1, out.mixing_end, sim.time, out.wall))
+bilayer.summary(out) -- for bilayer.sweep (the file BILAYER_SUMMARY names)
 if summary ~= "none" then bilayer.save_table(summary, out) end

@@ -49,21 +49,24 @@ static void on_signal(int sig) {
 }
 
 static void usage(FILE *out) {
-  fprintf(out,
-          "usage: bilayer scenario FILE.lua [name=value ...]   run a scenario\n"
-          "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
-          "       bilayer resume CHECKPOINT.h5 [name=value ...]   continue a checkpointed run\n"
-          "       bilayer export FILE.h5 [OUT.dump] [--overwrite]  LAMMPS text dump (OVITO)\n"
-          "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
-          "       bilayer test [FILES|DIRS] [-j N] [--timeout S] [--junit FILE] [name=value ...]\n"
-          "                                           run *_test.lua, each in its own process\n"
-          "       bilayer --help | --version\n"
-          "\n"
-          "A relative scenario name that is not a file here is looked up in %s.\n"
-          "name=value pairs set the scenario's parameters, declared in the script with\n"
-          "param(\"name\", default); an undeclared name is an error.\n"
-          "Exit status: 0 done, 1 error (one line on stderr), 2 usage, 130 interrupted.\n",
-          BL_SCENARIO_DIR);
+  fprintf(
+      out,
+      "usage: bilayer scenario FILE.lua [name=value ...]   run a scenario\n"
+      "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
+      "       bilayer resume CHECKPOINT.h5 [name=value ...]   continue a checkpointed run\n"
+      "       bilayer export FILE.h5 [OUT.dump] [--overwrite]  LAMMPS text dump (OVITO)\n"
+      "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
+      "       bilayer test [FILES|DIRS] [-j N] [--timeout S] [--junit FILE] [name=value ...]\n"
+      "                                           run *_test.lua, each in its own process\n"
+      "       bilayer sweep SWEEP.lua [--on local|slurm|parallel] [options]  run a study\n"
+      "       bilayer sweep status DIR | collect DIR | task DIR ID...   (bilayer sweep --help)\n"
+      "       bilayer --help | --version\n"
+      "\n"
+      "A relative scenario name that is not a file here is looked up in %s.\n"
+      "name=value pairs set the scenario's parameters, declared in the script with\n"
+      "param(\"name\", default); an undeclared name is an error.\n"
+      "Exit status: 0 done, 1 error (one line on stderr), 2 usage, 130 interrupted.\n",
+      BL_SCENARIO_DIR);
 }
 
 static int file_exists(const char *path) {
@@ -196,6 +199,8 @@ static int open_state(lua_State *L) {
   lua_getglobal(L, "require");
   lua_pushliteral(L, "bilayer");
   if (cli_pcall(L, 1, 1) != LUA_OK) return 0;
+  lua_pushliteral(L, BL_SCENARIO_DIR); /* where the sweep resolves a shipped scenario's name */
+  lua_setfield(L, -2, "_scenario_dir");
   lua_getfield(L, -1, "param");
   lua_setglobal(L, "param");
   lua_setglobal(L, "bilayer");
@@ -242,8 +247,10 @@ static int run_text(lua_State *L, const char *text, size_t len, const char *path
   }
   if ((interactive_run ? cli_pcall_keeping_locals(L, chunk) : cli_pcall(L, 0, 0)) != LUA_OK)
     return 0;
+  /* bilayer._finish: the parameter check, then the summary a sweep asked for and the sweeps'
+   * failures as this script's status (lua/bilayer/sweep.lua) */
   lua_getglobal(L, "bilayer");
-  lua_getfield(L, -1, "check_params");
+  lua_getfield(L, -1, "_finish");
   lua_remove(L, -2);
   return cli_pcall(L, 0, 0) == LUA_OK;
 }
@@ -352,6 +359,28 @@ done:
   return status;
 }
 
+/* bilayer sweep ...: the workflow of lua/bilayer/sweep.lua (bilayer._sweep_command), under
+ * the same signal handling as a scenario; its result is the exit status. */
+static int sweep_command(int argc, char **argv) {
+  install_signals();
+  lua_State *L = luaL_newstate();
+  if (!L) return fprintf(stderr, "bilayer: out of memory\n"), EXIT_ERROR;
+  running = L;
+  int status = EXIT_ERROR;
+  if (open_state(L)) {
+    lua_getglobal(L, "bilayer");
+    lua_getfield(L, -1, "_sweep_command");
+    lua_remove(L, -2);
+    for (int k = 2; k < argc; k++) lua_pushstring(L, argv[k]);
+    if (cli_pcall(L, argc - 2, 1) == LUA_OK)
+      status = (int)luaL_optinteger(L, -1, EXIT_SUCCESS);
+    else
+      status = exit_status(0);
+  }
+  lua_close(L);
+  return status;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) return usage(stderr), EXIT_USAGE;
   if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) return usage(stdout), 0;
@@ -359,6 +388,7 @@ int main(int argc, char **argv) {
   if (!strcmp(argv[1], "export")) return export_command(argc, argv);
   if (!strcmp(argv[1], "plot")) return bl_plot_command(argc, argv);
   if (!strcmp(argv[1], "test")) return bl_test_command(argc, argv);
+  if (!strcmp(argv[1], "sweep")) return sweep_command(argc, argv);
   int interactive = !strcmp(argv[1], "-i"), resuming = !strcmp(argv[1], "resume");
   if (resuming) {
     install_signals();

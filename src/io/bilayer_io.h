@@ -50,4 +50,16 @@ int bl_h5_read_attr(const char *file, const char *obj, const char *name, double 
 int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, char *out,
                            size_t len);
 
+/* ---- a results table (bilayer sweep collect) ---- */
+/* One column: `values` (nrows doubles) or, when `text` is set, nrows strings. */
+typedef struct {
+  const char *name;
+  const double *values;
+  const char *const *text;
+} bl_table_column;
+/* Writes (replacing) path with the columns under /table and attrs, nattrs key-value pairs of
+ * strings (attrs[2k], attrs[2k+1]), on the root; else BL_EIO and the reason in err. */
+bl_status bl_table_write(const char *path, const bl_table_column *cols, int ncols, size_t nrows,
+                         const char *const *attrs, int nattrs, char *err, size_t errlen);
+
 #endif

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* lua_process.c: bilayer.lbilayer_spawn(args, {log=}) and bilayer.wait(): independent runs of the bilayer
+/* lua_process.c: bilayer.spawn(args, {log=, env=}) and bilayer.wait(): independent runs of the bilayer
  * command side by side, so that a sweep's points use every core (lua/bilayer/sweep.lua). A
  * separate process per point keeps each point's output file, parameters and failure its own. */
 #include "lua_util.h"
@@ -29,8 +29,42 @@ static const char *executable(char *buf, size_t len) {
   return BL_BINARY;
 }
 
-/* bilayer.lbilayer_spawn({"scenario", "x.lua", "c=0.2", ...}, {log = "x.log"}): starts the bilayer command
- * with these arguments (stdout and stderr into log when given) and returns its process id. */
+/* The environment of a child: this one's, with the NAME=value strings of the table at idx added
+ * (replacing a NAME already set). A userdatum on the stack owns the array; the strings are kept
+ * by the table and by environ. */
+static char **child_environment(lua_State *L, int idx) {
+  size_t n = 0, added = 0;
+  while (environ[n]) n++;
+  lua_newtable(L); /* the NAME=value strings, kept alive here */
+  int list = lua_gettop(L);
+  for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1)) {
+    if (lua_type(L, -2) != LUA_TSTRING || lua_type(L, -1) != LUA_TSTRING)
+      luaL_error(L, "bilayer.spawn: env= must map names to strings");
+    lua_pushfstring(L, "%s=%s", lua_tostring(L, -2), lua_tostring(L, -1));
+    lua_rawseti(L, list, (lua_Integer)++added);
+  }
+  char **env = lua_newuserdatauv(L, (n + added + 1) * sizeof *env, 0);
+  lua_rawseti(L, list, 0); /* the array lives as long as the strings */
+  for (size_t j = 0; j < added; j++) {
+    lua_rawgeti(L, list, (lua_Integer)j + 1);
+    env[j] = (char *)lua_tostring(L, -1);
+    lua_pop(L, 1);
+  }
+  size_t m = added;
+  for (size_t k = 0; k < n; k++) {
+    int replaced = 0;
+    for (size_t j = 0; j < added && !replaced; j++)
+      replaced = !strncmp(environ[k], env[j], strcspn(env[j], "=") + 1);
+    if (!replaced) env[m++] = environ[k];
+  }
+  env[m] = NULL;
+  return env;
+}
+
+/* bilayer.spawn({"scenario", "x.lua", "c=0.2", ...}, {log = "x.log", append = false,
+ * env = {NAME = "value"}}):
+ * starts the bilayer command with these arguments (stdout and stderr into log when given,
+ * appended to it with append=true, NAME=value added to its environment) and returns its process id. */
 static int lbilayer_spawn(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   lua_Integer n = luaL_len(L, 1);
@@ -46,22 +80,29 @@ static int lbilayer_spawn(lua_State *L) {
     lua_pop(L, 1);
   }
   argv[n + 1] = NULL;
+  char **env = environ;
+  if (lua_istable(L, 2) && lua_getfield(L, 2, "env") == LUA_TTABLE) {
+    env = child_environment(L, lua_gettop(L));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (lua_istable(L, 2) && lua_getfield(L, 2, "log") == LUA_TSTRING) {
     const char *log = lua_tostring(L, -1);
-    posix_spawn_file_actions_addopen(&actions, 1, log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    lua_getfield(L, 2, "append"); /* a resumed task's log goes on after the first attempt's */
+    int mode = lua_toboolean(L, -1) ? O_APPEND : O_TRUNC;
+    lua_pop(L, 1);
+    posix_spawn_file_actions_addopen(&actions, 1, log, O_WRONLY | O_CREAT | mode, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   }
   pid_t pid;
-  int err = posix_spawn(&pid, argv[0], &actions, NULL, (char *const *)argv, environ);
+  int err = posix_spawn(&pid, argv[0], &actions, NULL, (char *const *)argv, env);
   posix_spawn_file_actions_destroy(&actions);
   if (err) return luaL_error(L, "bilayer.spawn: cannot run %s: %s", argv[0], strerror(err));
   lua_pushinteger(L, pid);
   return 1;
 }
 
-/* bilayer.wait(): waits for any child started by bilayer.lbilayer_spawn; returns its pid and exit status
+/* bilayer.wait(): waits for any child started by bilayer.spawn; returns its pid and exit status
  * (128 + signal when a signal ended it), or nil when none is left. */
 static int lbilayer_wait(lua_State *L) {
   int status;
@@ -74,7 +115,18 @@ static int lbilayer_wait(lua_State *L) {
   return 2;
 }
 
+/* bilayer.executable(): the path of the bilayer command that spawn runs (the sweep writes it
+ * into job scripts, which run on other nodes of a shared file system). */
+static int lbilayer_executable(lua_State *L) {
+  char exe[4096];
+  lua_pushstring(L, executable(exe, sizeof exe));
+  return 1;
+}
+
 void lprocess_register(lua_State *L) {
-  static const luaL_Reg fns[] = {{"spawn", lbilayer_spawn}, {"wait", lbilayer_wait}, {NULL, NULL}};
+  static const luaL_Reg fns[] = {{"spawn", lbilayer_spawn},
+                                 {"wait", lbilayer_wait},
+                                 {"executable", lbilayer_executable},
+                                 {NULL, NULL}};
   luaL_setfuncs(L, fns, 0);
 }

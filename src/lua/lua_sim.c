@@ -456,6 +456,7 @@ int luaopen_bilayer_core(lua_State *L) {
   lobserver_register(L);
   luaL_newlib(L, module);
   lprocess_register(L);
+  ltable_register(L);
   lua_pushliteral(L, BL_VERSION);
   lua_setfield(L, -2, "version");
   return 1;

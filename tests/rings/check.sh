@@ -57,7 +57,7 @@ if [ -n "$build" ]; then
   check_nm "$build/libbilayer.a" '^bl_'
   check_nm "$build/libbilayer_observers.a" '^bl_'
   check_nm "$build/libbilayer_io.a" '^bl_'
-  check_nm "$build/libbilayer_lua.a" '^(l(bilayer|sim|species|plate|particle|observer|output|opt|util|handle|result|resume|provenance|process)_|luaopen_bilayer|bl_embedded_lua$)'
+  check_nm "$build/libbilayer_lua.a" '^(l(bilayer|sim|species|plate|particle|observer|output|opt|util|handle|result|resume|provenance|process|table)_|luaopen_bilayer|bl_embedded_lua$)'
   for t in "$build/tests/test_neighbours" "$build/examples/baseline"; do # engine-only programs
     if [ -f "$t" ]; then
       nm "$t" | grep -Eq ' [TU] (H5|lua_|luaL_)' && bad "$(basename "$t") links HDF5 or Lua"
