@@ -81,7 +81,7 @@ local function absolute(path)
     pwd = p:read("l")
     p:close()
   end
-  return (pwd .. "/" .. path):gsub("/%./", "/")
+  return ((pwd .. "/" .. path):gsub("/%./", "/"))
 end
 bilayer._absolute = absolute
 
@@ -353,6 +353,7 @@ function bilayer.sweep_manifest(o)
   local manifest = {name = o.name or dir:match("([^/]+)$"), dir = dir, scenario = scenario,
                     scenario_text = text, args = o.args or {}, seeds = seeds,
                     per_task = o.per_task or 1, version = bilayer.version, tasks = tasks,
+                    seed_name = seed_name,
                     executable = bilayer.executable()}
   bilayer.save_table(dir .. "/manifest.lua", manifest)
   return manifest
