@@ -102,8 +102,9 @@ end
 bilayer._read_all = read_all
 
 local function hostname()
-  return (read_all("/proc/sys/kernel/hostname") or "?"):gsub("%s+$", "")
+  return ((read_all("/proc/sys/kernel/hostname") or "?"):gsub("%s+$", ""))
 end
+bilayer._hostname = hostname
 
 -- the scenario's path as the bilayer command resolves it: a file here, else a shipped one
 local function resolve_scenario(name)

@@ -213,8 +213,13 @@ function bilayer.sweep_status(dir, o)
     local s = slurm and slurm[bundle]
     local shown = state
     if state == "started" then
-      -- a started task whose scheduler says it has ended was killed: it resumes when rerun
-      local live = not s or s.state == "RUNNING" or s.state == "COMPLETING"
+      -- a started task whose scheduler says it has ended (or, on this host, whose process is
+      -- gone) was killed: it resumes when rerun
+      local live
+      if s then live = s.state == "RUNNING" or s.state == "COMPLETING"
+      elseif slurm and has_squeue then live = false
+      elseif marker.host == bilayer._hostname() then live = bilayer._readable("/proc/" .. marker.pid .. "/stat")
+      else live = true end
       shown = live and "running" or "failed"
     elseif state == "pending" and s and s.state == "RUNNING" then
       shown = "running"
