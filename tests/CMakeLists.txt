@@ -88,3 +88,15 @@ add_test(NAME scenarios.lua_submodules COMMAND bilayer test ${CMAKE_CURRENT_SOUR
 add_test(NAME format.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check.sh ${CMAKE_SOURCE_DIR})
 # sim:run's checkpoint options (wall=, false, the default next to the output) and its return values
 add_test(NAME scenarios.run_checkpoint COMMAND bilayer test ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_checkpoint_test.lua)
+
+# bilayer sweep: local processes (both builds; the baseline case of issue 15 in the optimised
+# one), and the real engines, Slurm (a one-node cluster the test starts and stops) and GNU
+# parallel, in the optimised build (about 30 s each)
+if(BILAYER_SANITIZE)
+  add_test(NAME sweep.local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/local.sh $<TARGET_FILE:bilayer>)
+else()
+  add_test(NAME sweep.local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/local.sh $<TARGET_FILE:bilayer> baseline)
+  add_test(NAME sweep.slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm.sh $<TARGET_FILE:bilayer>)
+  add_test(NAME sweep.parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/parallel.sh $<TARGET_FILE:bilayer>)
+  set_tests_properties(sweep.slurm sweep.parallel PROPERTIES TIMEOUT 180)
+endif()

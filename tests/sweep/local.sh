@@ -1,0 +1,53 @@
+#!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# local.sh BILAYER [baseline]: bilayer sweep --on local and bilayer.sweep{...}: any scenario
+# can be swept (one without an output= parameter too), the manifest gives each task its seed,
+# a rerun skips finished tasks, a sweep with a failed task exits non-zero naming it, and a rerun
+# after the fix runs only that task. With `baseline`, also the case of the issue: a
+# bilayer.sweep of baseline.lua, which failed at every point ("unknown parameter 'summary'")
+# and exited 0.
+. "$(dirname "$0")/common.sh"
+trap 'rm -rf "$work"' EXIT
+
+cat >any.lua <<LUA
+local bad = param("bad", false)
+local r = bilayer.sweep{scenario = "bouncing_ball.lua", product = {e_n = {0.5, bad and 7 or 0.9}},
+                        dir = "any", args = {"time=0.02"}}
+for _, x in ipairs(r) do print(x.stem, x.point.e_n, x.status) end
+LUA
+"$bilayer" sweep any.lua bad=true >any.out 2>&1 && fail "a sweep with a failed task exited 0"
+grep -q "1 of 2 task(s) failed or did not finish: task0001" any.out ||
+  fail "the failed task is not named: $(cat any.out)"
+[ -e any/task0000.done ] && [ -e any/task0001.failed ] || fail "markers: $(ls any)"
+cp any/task0000.done task0000.before
+"$bilayer" scenario any.lua bad=true >any2.out 2>&1 && fail "bilayer.sweep with a failed task exited 0"
+grep -q "1 sweep task(s) failed: task0001" any2.out || fail "not named: $(cat any2.out)"
+cmp -s any/task0000.done task0000.before || fail "a finished task ran again"
+# the fixed point is another task (another key): it runs; the finished one does not
+"$bilayer" sweep any.lua >any3.out 2>&1 || fail "the fixed sweep failed: $(cat any3.out)"
+cmp -s any/task0000.done task0000.before || fail "a finished task ran again after the fix"
+grep -q "task0000" any3.out && grep -q "\[1/1\] task0001" any3.out || fail "not only task0001 ran: $(cat any3.out)"
+ok "bouncing_ball.lua swept; a failed task exits 1 and is named; reruns skip what is done"
+
+# seeds from the task id: task k of a product with 2 seeds runs seed 1 + k % 2
+"$bilayer" sweep "$here/study.lua" dir=st time=0.15 >st.out 2>&1 || fail "study: $(tail st.out)"
+for k in 0 1 2 3; do
+  grep -q "^seed=$((1 + k % 2))$" <(tr -d '"' <"st/task000$k.done" | tr '\\' '\n' | tr -d ' ') ||
+    fail "task $k does not run seed $((1 + k % 2))"
+done
+grep -q "seeds_done" st/results.csv && [ -s st/results.h5 ] && [ -s st/results.md ] ||
+  fail "collect wrote no table"
+h5dump -a /table/columns st/results.h5 >/dev/null 2>&1 || fail "results.h5 has no /table"
+"$bilayer" sweep status st | grep -q "4 done, 0 failed" || fail "status"
+ok "seeds from the task id; results.h5, .csv, .md collected"
+
+if [ "$2" = baseline ]; then
+  cat >base.lua <<LUA
+local r = bilayer.sweep{scenario = "baseline.lua", points = {{coverage = 0.2}}, dir = "base",
+                        args = {"time=0.05", "transient=0.02"}}
+assert(r[1].summary and r[1].summary.light.F_h == r[1].summary.light.F_h, "no F in the summary")
+print("F =", r[1].summary.light.F_h)
+LUA
+  "$bilayer" scenario base.lua >base.out 2>&1 || fail "bilayer.sweep of baseline.lua: $(cat base.out)"
+  ok "bilayer.sweep{scenario = \"baseline.lua\"}: $(grep 'F =' base.out)"
+fi
