@@ -149,6 +149,7 @@ function bilayer.sweep_figures(prefix, xlabel, curves, x, extra)
   script[#script + 1] = "set format y '%.2g'\nset ylabel 'granular temperature T_g of the light layer (J)'"
   script[#script + 1] = "plot " .. table.concat(plots_t, ", ")
   bilayer.gnuplot(table.concat(script, "\n") .. "\n")
+  if bilayer.planning() then return end
   print("wrote " .. prefix .. "_flatness.png, " .. prefix .. "_temperature.png")
 end
 
@@ -173,5 +174,6 @@ function bilayer.distributions_figure(path, curves)
   plots[#plots + 1] = "exp(-x*x/2)/sqrt(2*pi) w l dt 2 lc rgb 'magenta' t 'Gaussian'"
   script[#script + 1] = "plot " .. table.concat(plots, ", ")
   bilayer.gnuplot(table.concat(script, "\n") .. "\n")
+  if bilayer.planning() then return end
   print("wrote " .. path)
 end
