@@ -115,7 +115,7 @@ local function resolve_scenario(name)
 end
 
 --- The files of a task, from its prefix (DIR/STEM): output, log, summary, checkpoint, markers.
-function bilayer.task_files(prefix)
+function bilayer._task_files(prefix)
   return {output = prefix .. ".h5", log = prefix .. ".log", summary = prefix .. ".summary.lua",
           checkpoint = prefix .. ".ck.h5", started = prefix .. ".started",
           done = prefix .. ".done", failed = prefix .. ".failed"}
@@ -123,8 +123,8 @@ end
 
 --- The state of a task from its markers: "done" (its done marker, for this very task: same
 --- key), "failed", "started" (running, or killed: no end marker) or "pending"; and the marker.
-function bilayer.task_state(task)
-  local f = bilayer.task_files(task.prefix)
+function bilayer._task_state(task)
+  local f = bilayer._task_files(task.prefix)
   local done = bilayer.load_table(f.done)
   if done and done.key == task.key then return "done", done end
   local failed = bilayer.load_table(f.failed)
@@ -137,7 +137,7 @@ end
 -- the process of a task: the scenario with its parameters, or its resume when a checkpoint of
 -- this very task exists (a started marker with its key: the checkpoint is not another's)
 local function task_command(task, f)
-  local state, marker = bilayer.task_state(task)
+  local state, marker = bilayer._task_state(task)
   if (state == "started" or state == "failed") and readable(f.checkpoint) then
     return {"resume", f.checkpoint}, marker.attempts or 1
   end
@@ -147,7 +147,7 @@ end
 
 -- starts a task; returns its pid and what finish_task needs
 local function start_task(task)
-  local f = bilayer.task_files(task.prefix)
+  local f = bilayer._task_files(task.prefix)
   local args, attempts = task_command(task, f)
   os.remove(f.summary)
   local run = {task = task, files = f, resumed = args[1] == "resume", started = bilayer.clock(),
@@ -185,17 +185,17 @@ end
 
 local function say(quiet, ...) if not quiet then print(string.format(...)) end end
 
---- bilayer.run_tasks(tasks, jobs, {quiet=}): runs the tasks not done yet, `jobs` at a time (in
+--- bilayer._run_tasks(tasks, jobs, {quiet=}): runs the tasks not done yet, `jobs` at a time (in
 --- the order given); a task interrupted before resumes from its checkpoint. Returns
 --- {[id] = {ok=, summary=, marker=, skipped=}} and the list of failed tasks.
-function bilayer.run_tasks(tasks, jobs, o)
+function bilayer._run_tasks(tasks, jobs, o)
   o = o or {}
   local out, failed, todo = {}, {}, {}
   for _, task in ipairs(tasks) do
-    local state, marker = bilayer.task_state(task)
+    local state, marker = bilayer._task_state(task)
     if state == "done" then
       out[task.id] = {ok = true, skipped = true, marker = marker,
-                      summary = bilayer.load_table(bilayer.task_files(task.prefix).summary)}
+                      summary = bilayer.load_table(bilayer._task_files(task.prefix).summary)}
     else
       todo[#todo + 1] = task
     end
@@ -315,10 +315,10 @@ local sweep_options = {scenario = "string", points = "table", product = "table",
                        seeds = "count", first_seed = "seed", seed = "string", name = "string",
                        per_task = "count"}
 
---- bilayer.sweep_manifest(o): the tasks of a sweep (o as bilayer.sweep's), written to
+--- bilayer._sweep_manifest(o): the tasks of a sweep (o as bilayer.sweep's), written to
 --- DIR/manifest.lua. Task k (0-based) is point floor(k / seeds) with seed first_seed +
 --- k % seeds, so that the same id always runs the same numbers.
-function bilayer.sweep_manifest(o)
+function bilayer._sweep_manifest(o)
   o = bilayer.check_options("bilayer.sweep", o, sweep_options, {"scenario", "dir"})
   if (o.points == nil) == (o.product == nil) then
     bilayer.raise("bilayer.sweep: give points= (a list of tables) or product= (name = list), one of them")
@@ -369,7 +369,7 @@ end
 --- (summary nil when it failed). Failed tasks do not stop the others; the script that called
 --- the sweep then ends with an error naming them.
 function bilayer.sweep(o)
-  local manifest = bilayer.sweep_manifest(o)
+  local manifest = bilayer._sweep_manifest(o)
   local plan = plan_file()
   if plan then append_plan(plan, manifest) end
   local order = {}
@@ -378,12 +378,12 @@ function bilayer.sweep(o)
   local out, failed = {}, {}
   if plan then
     for _, t in ipairs(manifest.tasks) do
-      local state = bilayer.task_state(t)
+      local state = bilayer._task_state(t)
       out[t.id] = {ok = state == "done", summary = state == "done" and
-                   bilayer.load_table(bilayer.task_files(t.prefix).summary) or nil}
+                   bilayer.load_table(bilayer._task_files(t.prefix).summary) or nil}
     end
   else
-    out, failed = bilayer.run_tasks(order, o.jobs or 2)
+    out, failed = bilayer._run_tasks(order, o.jobs or 2)
   end
   local results = {}
   for k, t in ipairs(manifest.tasks) do
@@ -394,7 +394,7 @@ function bilayer.sweep(o)
   end
   for _, t in ipairs(failed) do
     sweep_failures[#sweep_failures + 1] = string.format("%s (its log: %s)", t.stem,
-                                                        bilayer.task_files(t.prefix).log)
+                                                        bilayer._task_files(t.prefix).log)
   end
   return results
 end

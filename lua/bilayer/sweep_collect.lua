@@ -37,8 +37,8 @@ local function gather(m)
       order[#order + 1] = p
     end
     p.tasks = p.tasks + 1
-    local state, marker = bilayer.task_state(t)
-    local s = state == "done" and bilayer.load_table(bilayer.task_files(t.prefix).summary)
+    local state, marker = bilayer._task_state(t)
+    local s = state == "done" and bilayer.load_table(bilayer._task_files(t.prefix).summary)
     if s then
       p.summaries[#p.summaries + 1] = scalars(s, "", {})
       p.walls[#p.walls + 1] = marker.wall
@@ -76,9 +76,9 @@ local function param_number(v)
   return tonumber(v)
 end
 
---- bilayer.sweep_table(dir): the columns of DIR's results table ({name=, values= or text=})
+--- bilayer._sweep_table(dir): the columns of DIR's results table ({name=, values= or text=})
 --- and what made them: {columns=, params=, points=, quantities=}.
-function bilayer.sweep_table(dir)
+function bilayer._sweep_table(dir)
   local m = bilayer.load_table(dir .. "/manifest.lua")
     or bilayer.raise("bilayer sweep collect: no manifest in " .. dir)
   local points = gather(m)
@@ -249,7 +249,7 @@ end
 --- bilayer.sweep_collect(dir): writes DIR/results.h5 (the columns under /table, provenance
 --- as attributes), results.csv, results.md and the figures; returns the table.
 function bilayer.sweep_collect(dir)
-  local t = bilayer.sweep_table(dir)
+  local t = bilayer._sweep_table(dir)
   local nrows, m = #t.points, t.manifest
   local params = {}
   for _, p in ipairs(t.points) do

@@ -115,7 +115,7 @@ local function plan_study(o)
     bilayer.raise("bilayer sweep: " .. o.file .. " ran no bilayer.sweep{...}: nothing to run")
   end
   local dir = o.dir and bilayer._absolute(o.dir) or common_parent(dirs)
-  return bilayer.study(dir, dirs, o.per_task or 1)
+  return bilayer._study(dir, dirs, o.per_task or 1)
 end
 
 local function run_study(o)
@@ -123,12 +123,12 @@ local function run_study(o)
   print(string.format("bilayer sweep: %d task(s) in %d sweep(s), study %s/study.lua, on %s",
                       #study.tasks, #study.sweeps, study.dir, o.on))
   if o.on == "slurm" then
-    bilayer.engine_slurm(study, o)
+    bilayer._engine_slurm(study, o)
     return 0
   end
   local t0 = bilayer.clock()
-  local failed = o.on == "parallel" and bilayer.engine_parallel(study, o)
-                 or bilayer.engine_local(study, o)
+  local failed = o.on == "parallel" and bilayer._engine_parallel(study, o)
+                 or bilayer._engine_local(study, o)
   if #failed > 0 then
     local names = {}
     for _, t in ipairs(failed) do names[#names + 1] = t.stem end
@@ -159,7 +159,7 @@ function bilayer._sweep_command(...)
       local c = bilayer.sweep_status(dir, {all = argv[3] == "--all"})
       return c.failed > 0 and 1 or 0
     end
-    local study = bilayer.load_study(dir)
+    local study = bilayer._load_study(dir)
     for _, d in ipairs(study.sweeps) do bilayer.sweep_collect(d) end
     return 0
   end
@@ -170,7 +170,7 @@ function bilayer._sweep_command(...)
       ids[#ids + 1] = math.tointeger(tonumber(argv[k])) or
                       bilayer.raise("bilayer sweep task: '" .. argv[k] .. "' is not a task number")
     end
-    return bilayer.sweep_task(argv[2], ids)
+    return bilayer._sweep_task(argv[2], ids)
   end
   local o, err = parse(argv)
   if not o then io.stderr:write("bilayer sweep: ", err, " (bilayer sweep --help)\n"); return 2 end

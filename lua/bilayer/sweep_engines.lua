@@ -12,10 +12,10 @@ local function write_file(path, text)
   f:close()
 end
 
---- bilayer.study(dir, sweep_dirs, per_task): the study of these sweeps (their manifests),
+--- bilayer._study(dir, sweep_dirs, per_task): the study of these sweeps (their manifests),
 --- written to DIR/study.lua: every task once, numbered 0..N-1 in the sweeps' order; array
 --- task i of an engine runs tasks i * per_task ... (i + 1) * per_task - 1.
-function bilayer.study(dir, sweep_dirs, per_task)
+function bilayer._study(dir, sweep_dirs, per_task)
   local study = {dir = dir, sweeps = sweep_dirs, per_task = per_task or 1, tasks = {},
                  executable = bilayer.executable(), version = bilayer.version}
   for _, d in ipairs(sweep_dirs) do
@@ -33,11 +33,11 @@ end
 
 --- The study of DIR: its study.lua, or one made from DIR/manifest.lua (a sweep run by a
 --- script); an error naming DIR when it has neither.
-function bilayer.load_study(dir)
+function bilayer._load_study(dir)
   local s = bilayer.load_table(dir .. "/study.lua")
   if s then return s end
   if bilayer._readable(dir .. "/manifest.lua") then
-    return bilayer.study(dir, {bilayer._absolute(dir)}, 1)
+    return bilayer._study(dir, {bilayer._absolute(dir)}, 1)
   end
   bilayer.raise("bilayer sweep: '" .. dir .. "' holds no study.lua or manifest.lua (not a sweep folder)")
 end
@@ -59,7 +59,7 @@ local function unfinished(study)
   local out = {}
   for i = 0, bundles(study) - 1 do
     for _, t in ipairs(bundle_tasks(study, i)) do
-      if bilayer.task_state(t) ~= "done" then out[#out + 1] = i; break end
+      if bilayer._task_state(t) ~= "done" then out[#out + 1] = i; break end
     end
   end
   return out
@@ -79,8 +79,8 @@ end
 
 --- `bilayer sweep task DIR [I ...]`: runs array tasks I of the study (default: the one
 --- SLURM_ARRAY_TASK_ID names), their tasks one after the other; 0 when all are done.
-function bilayer.sweep_task(dir, indices)
-  local study = bilayer.load_study(dir)
+function bilayer._sweep_task(dir, indices)
+  local study = bilayer._load_study(dir)
   if #indices == 0 then
     local env = os.getenv("SLURM_ARRAY_TASK_ID")
     indices = {tonumber(env) or bilayer.raise("bilayer sweep task: no task given and " ..
@@ -94,12 +94,12 @@ function bilayer.sweep_task(dir, indices)
     end
     for _, t in ipairs(bundle_tasks(study, i)) do tasks[#tasks + 1] = t end
   end
-  local _, failed = bilayer.run_tasks(tasks, 1)
+  local _, failed = bilayer._run_tasks(tasks, 1)
   return #failed == 0 and 0 or 1
 end
 
 --- Local processes: `jobs` tasks at a time, the costliest first.
-function bilayer.engine_local(study, o)
+function bilayer._engine_local(study, o)
   local order = {}
   for k, t in ipairs(study.tasks) do order[k] = t end
   table.sort(order, function(a, b) -- stable: the costliest first, else the study's order
@@ -107,7 +107,7 @@ function bilayer.engine_local(study, o)
     if ca ~= cb then return ca > cb end
     return a.prefix < b.prefix
   end)
-  local _, failed = bilayer.run_tasks(order, o.jobs or 2)
+  local _, failed = bilayer._run_tasks(order, o.jobs or 2)
   return failed
 end
 
@@ -120,7 +120,7 @@ end
 
 --- Slurm: the job script DIR/slurm/job.sh and an array of the array tasks not done
 --- (`%throttle` at a time), extra sbatch options passed through; returns the job id.
-function bilayer.engine_slurm(study, o)
+function bilayer._engine_slurm(study, o)
   local dir = study.dir
   local todo = unfinished(study)
   if #todo == 0 then print("bilayer sweep: every task is done; nothing submitted"); return nil end
@@ -155,7 +155,7 @@ end
 
 --- GNU parallel: one job per array task not done, `--joblog DIR/parallel.joblog
 --- --resume-failed`, `-j jobs`, `-S hosts` (ssh logins, `:` this host), extra options passed.
-function bilayer.engine_parallel(study, o)
+function bilayer._engine_parallel(study, o)
   local dir = study.dir
   local cmd = {"parallel", "--joblog", dir .. "/parallel.joblog", "--resume-failed",
                "-j", tostring(o.jobs or 2)}
@@ -172,7 +172,7 @@ function bilayer.engine_parallel(study, o)
   if not ok and code == 127 then bilayer.raise("bilayer sweep: GNU parallel is not installed") end
   local failed = {}
   for _, t in ipairs(study.tasks) do
-    if bilayer.task_state(t) ~= "done" then failed[#failed + 1] = t end
+    if bilayer._task_state(t) ~= "done" then failed[#failed + 1] = t end
   end
   return failed
 end
@@ -203,12 +203,12 @@ end
 --- markers and, for a study sent to Slurm, from squeue and sacct where they answer; a line
 --- for every task not done. Returns the counts.
 function bilayer.sweep_status(dir, o)
-  local study = bilayer.load_study(dir)
+  local study = bilayer._load_study(dir)
   local slurm, has_sacct, has_squeue = slurm_states(study.dir)
   local counts = {pending = 0, running = 0, done = 0, failed = 0}
   local lines = {}
   for g, t in ipairs(study.tasks) do
-    local state, marker = bilayer.task_state(t)
+    local state, marker = bilayer._task_state(t)
     local bundle = (g - 1) // study.per_task
     local s = slurm and slurm[bundle]
     local shown = state
@@ -229,7 +229,7 @@ function bilayer.sweep_status(dir, o)
       local detail = marker and marker.host and string.format(" on %s, attempt %d", marker.host,
                                                                marker.attempts or 1) or ""
       if state == "failed" then detail = detail .. string.format(", status %d", marker.status) end
-      if bilayer._readable(bilayer.task_files(t.prefix).checkpoint) then
+      if bilayer._readable(bilayer._task_files(t.prefix).checkpoint) then
         detail = detail .. ", checkpoint kept (a rerun resumes it)"
       end
       lines[#lines + 1] = string.format("  %-24s %-8s%s%s", t.stem, shown, detail,

@@ -4,7 +4,8 @@
 --   bilayer test tests/scenarios/modules_test.lua root=SOURCE_DIR
 local T = require "bilayer.test"
 local root = param("root", ".")
-local files = {"api", "options", "paper", "paper_report", "prelude", "repl", "report", "sweep", "test"}
+local files = {"api", "options", "paper", "paper_report", "prelude", "repl", "report", "sweep", "sweep_collect", "sweep_command",
+               "sweep_engines", "test"}
 for _, name in ipairs(files) do
   local m = require("bilayer." .. name)
   local n, same = 0, true
