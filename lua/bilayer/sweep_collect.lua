@@ -80,7 +80,7 @@ end
 --- and what made them: {columns=, params=, points=, quantities=}.
 function bilayer._sweep_table(dir)
   local m = bilayer.load_table(dir .. "/manifest.lua")
-    or bilayer.raise("bilayer sweep collect: no manifest in " .. dir)
+    or bilayer.raise("sweep collect: no manifest in " .. dir)
   local points = gather(m)
   local pset, qset = {}, {}
   for _, p in ipairs(points) do

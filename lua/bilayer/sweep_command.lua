@@ -105,14 +105,14 @@ local function plan_study(o)
   local list = bilayer.load_table(plan) or {}
   os.remove(plan)
   if status ~= 0 then
-    bilayer.raise(string.format("bilayer sweep: planning %s failed (status %d)", o.file, status))
+    bilayer.raise(string.format("sweep: planning %s failed (status %d)", o.file, status))
   end
   local dirs, seen = {}, {}
   for _, d in ipairs(list) do
     if not seen[d] then seen[d] = true; dirs[#dirs + 1] = d end
   end
   if #dirs == 0 then
-    bilayer.raise("bilayer sweep: " .. o.file .. " ran no bilayer.sweep{...}: nothing to run")
+    bilayer.raise("sweep: " .. o.file .. " ran no bilayer.sweep{...}: nothing to run")
   end
   local dir = o.dir and bilayer._absolute(o.dir) or common_parent(dirs)
   return bilayer._study(dir, dirs, o.per_task or 1)
@@ -168,7 +168,7 @@ function bilayer._sweep_command(...)
     local ids = {}
     for k = 3, #argv do
       ids[#ids + 1] = math.tointeger(tonumber(argv[k])) or
-                      bilayer.raise("bilayer sweep task: '" .. argv[k] .. "' is not a task number")
+                      bilayer.raise("sweep task: '" .. argv[k] .. "' is not a task number")
     end
     return bilayer._sweep_task(argv[2], ids)
   end

@@ -20,7 +20,7 @@ function bilayer._study(dir, sweep_dirs, per_task)
                  executable = bilayer.executable(), version = bilayer.version}
   for _, d in ipairs(sweep_dirs) do
     local m = bilayer.load_table(d .. "/manifest.lua")
-      or bilayer.raise("bilayer sweep: no manifest in " .. d)
+      or bilayer.raise("sweep: no manifest in " .. d)
     for _, t in ipairs(m.tasks) do
       study.tasks[#study.tasks + 1] = {id = #study.tasks, prefix = t.prefix, key = t.key, args = t.args,
                                        stem = t.stem, cost = t.cost}
@@ -39,7 +39,7 @@ function bilayer._load_study(dir)
   if bilayer._readable(dir .. "/manifest.lua") then
     return bilayer._study(dir, {bilayer._absolute(dir)}, 1)
   end
-  bilayer.raise("bilayer sweep: '" .. dir .. "' holds no study.lua or manifest.lua (not a sweep folder)")
+  bilayer.raise("sweep: '" .. dir .. "' holds no study.lua or manifest.lua (not a sweep folder)")
 end
 
 local function bundles(study)
@@ -83,13 +83,13 @@ function bilayer._sweep_task(dir, indices)
   local study = bilayer._load_study(dir)
   if #indices == 0 then
     local env = os.getenv("SLURM_ARRAY_TASK_ID")
-    indices = {tonumber(env) or bilayer.raise("bilayer sweep task: no task given and " ..
+    indices = {tonumber(env) or bilayer.raise("sweep task: no task given and " ..
                                               "SLURM_ARRAY_TASK_ID is not set")}
   end
   local tasks = {}
   for _, i in ipairs(indices) do
     if math.tointeger(i) == nil or i < 0 or i >= bundles(study) then
-      bilayer.raise(string.format("bilayer sweep task: no array task %s in %s (0 to %d)",
+      bilayer.raise(string.format("sweep task: no array task %s in %s (0 to %d)",
                                   tostring(i), dir, bundles(study) - 1))
     end
     for _, t in ipairs(bundle_tasks(study, i)) do tasks[#tasks + 1] = t end
@@ -141,7 +141,7 @@ function bilayer._engine_slurm(study, o)
   local ok, text, code = run_capture(table.concat(quoted, " "))
   local id = ok and text:match("^(%d+)")
   if not id then
-    bilayer.raise(string.format("bilayer sweep: sbatch failed (status %s): %s", tostring(code),
+    bilayer.raise(string.format("sweep: sbatch failed (status %s): %s", tostring(code),
                                 (text:gsub("%s+$", ""))))
   end
   local jobs = bilayer.load_table(dir .. "/slurm/jobs.lua") or {}
@@ -169,7 +169,7 @@ function bilayer._engine_parallel(study, o)
   local quoted = {}
   for k, a in ipairs(cmd) do quoted[k] = q(a) end
   local ok, _, code = os.execute(table.concat(quoted, " "))
-  if not ok and code == 127 then bilayer.raise("bilayer sweep: GNU parallel is not installed") end
+  if not ok and code == 127 then bilayer.raise("sweep: GNU parallel is not installed") end
   local failed = {}
   for _, t in ipairs(study.tasks) do
     if bilayer._task_state(t) ~= "done" then failed[#failed + 1] = t end

@@ -41,6 +41,19 @@ h5dump -a /table/columns st/results.h5 >/dev/null 2>&1 || fail "results.h5 has n
 "$bilayer" sweep status st | grep -q "4 done, 0 failed" || fail "status"
 ok "seeds from the task id; results.h5, .csv, .md collected"
 
+# bad command lines: one line, status 2; a folder that is no sweep: one line, status 1
+"$bilayer" sweep any.lua --on moon 2>err.txt >/dev/null
+[ $? = 2 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "local, slurm or parallel" err.txt ||
+  fail "--on moon: $(cat err.txt)"
+"$bilayer" sweep any.lua --jobs 0 2>err.txt >/dev/null
+[ $? = 2 ] && grep -q "integer >= 1" err.txt || fail "--jobs 0: $(cat err.txt)"
+"$bilayer" sweep status nowhere 2>err.txt
+[ $? = 1 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "nowhere' holds no study.lua" err.txt ||
+  fail "status of no sweep: $(cat err.txt)"
+"$bilayer" sweep task st 9 2>err.txt
+[ $? = 1 ] && grep -q "no array task 9" err.txt || fail "task 9: $(cat err.txt)"
+ok "bad sweep command lines and folders: one line each, status 2 or 1"
+
 if [ "$2" = baseline ]; then
   cat >base.lua <<LUA
 local r = bilayer.sweep{scenario = "baseline.lua", points = {{coverage = 0.2}}, dir = "base",
