@@ -73,15 +73,18 @@ end
 local function shell_quote(s) return "'" .. tostring(s):gsub("'", "'\\''") .. "'" end
 bilayer._shell_quote = shell_quote
 
+-- the current folder, as the tasks on other nodes will find it (a shared file system)
+local function cwd()
+  local p = io.popen("pwd -P")
+  local here = p:read("l")
+  p:close()
+  return here
+end
+bilayer._cwd = cwd
+
 local function absolute(path)
   if path:sub(1, 1) == "/" then return path end
-  local pwd = os.getenv("PWD")
-  if not pwd or pwd == "" then
-    local p = io.popen("pwd")
-    pwd = p:read("l")
-    p:close()
-  end
-  return ((pwd .. "/" .. path):gsub("/%./", "/"))
+  return ((cwd() .. "/" .. path):gsub("/%./", "/"))
 end
 bilayer._absolute = absolute
 

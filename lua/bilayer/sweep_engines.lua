@@ -17,7 +17,8 @@ end
 --- task i of an engine runs tasks i * per_task ... (i + 1) * per_task - 1.
 function bilayer._study(dir, sweep_dirs, per_task)
   local study = {dir = dir, sweeps = sweep_dirs, per_task = per_task or 1, tasks = {},
-                 executable = bilayer.executable(), version = bilayer.version}
+                 executable = bilayer.executable(), version = bilayer.version,
+                 cwd = bilayer._cwd()} -- the tasks run there, where their relative paths point
   for _, d in ipairs(sweep_dirs) do
     local m = bilayer.load_table(d .. "/manifest.lua")
       or bilayer.raise("sweep: no manifest in " .. d)
@@ -133,7 +134,7 @@ function bilayer._engine_slurm(study, o)
     "exec " .. q(study.executable) .. " sweep task " .. q(dir), ""}, "\n"))
   local array = ranges(todo) .. (o.throttle and ("%" .. o.throttle) or "")
   local cmd = {"sbatch", "--parsable", "--array=" .. array, "--job-name=bilayer-sweep",
-               "--output=" .. dir .. "/slurm/%A_%a.out", "--chdir=" .. dir}
+               "--output=" .. dir .. "/slurm/%A_%a.out", "--chdir=" .. (study.cwd or dir)}
   for _, a in ipairs(o.sbatch or {}) do cmd[#cmd + 1] = a end
   cmd[#cmd + 1] = script
   local quoted = {}
@@ -160,6 +161,9 @@ function bilayer._engine_parallel(study, o)
   local cmd = {"parallel", "--joblog", dir .. "/parallel.joblog", "--resume-failed",
                "-j", tostring(o.jobs or 2)}
   if o.hosts then cmd[#cmd + 1] = "-S"; cmd[#cmd + 1] = o.hosts end
+  if o.hosts or o.sshloginfile then -- on other hosts too, the tasks run in this folder
+    cmd[#cmd + 1] = "--workdir"; cmd[#cmd + 1] = study.cwd or dir
+  end
   if o.sshloginfile then cmd[#cmd + 1] = "--sshloginfile"; cmd[#cmd + 1] = o.sshloginfile end
   for _, a in ipairs(o.parallel or {}) do cmd[#cmd + 1] = a end
   for _, a in ipairs{study.executable, "sweep", "task", dir, ":::"} do cmd[#cmd + 1] = a end
