@@ -31,7 +31,7 @@ bilayer.api = {
     {"mean_height", "function", "bilayer.mean_height(sim, species)", "Mean height of a species' centres, m."},
     {"default_output", "function", "bilayer.default_output(sim, name)",
      "The shipped scenarios' output: parameters output= (NAME.h5, none for no file) and overwrite=."},
-    {"sweep", "function", "bilayer.sweep{scenario=, points= or product=, dir=, seeds=, first_seed=1, seed=\"seed\", jobs=2, args=, stem=, cost=, per_task=}",
+    {"sweep", "function", "bilayer.sweep{scenario=, points= or product=, dir=, seeds=, first_seed=1, seed=\"seed\", jobs=2, args=, stem=, cost=, name=}",
      "Runs a scenario at each point (a table of name=value, or every combination of product's lists), seeds times each, as tasks on disk (manifest, output, log, summary, markers): tasks done are skipped, killed ones resume from their checkpoint; returns each task's point, status, wall time and summary. Failed tasks make the calling script fail, naming them. Under `bilayer sweep FILE --on slurm|parallel` it plans instead (docs/cluster.md)."},
     {"spawn", "function", "bilayer.spawn(args, {log=, append=, env=})", "Starts one bilayer process (its output into log, appended with append=true, env= added to its environment); bilayer.wait() reaps one."},
     {"executable", "function", "bilayer.executable()", "The path of the bilayer command that bilayer.spawn runs."},

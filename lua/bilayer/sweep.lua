@@ -315,8 +315,7 @@ end
 
 local sweep_options = {scenario = "string", points = "table", product = "table", dir = "string",
                        jobs = "count", args = "table", stem = "function", cost = "function",
-                       seeds = "count", first_seed = "seed", seed = "string", name = "string",
-                       per_task = "count"}
+                       seeds = "count", first_seed = "seed", seed = "string", name = "string"}
 
 --- bilayer._sweep_manifest(o): the tasks of a sweep (o as bilayer.sweep's), written to
 --- DIR/manifest.lua. Task k (0-based) is point floor(k / seeds) with seed first_seed +
@@ -356,7 +355,7 @@ function bilayer._sweep_manifest(o)
   end
   local manifest = {name = o.name or dir:match("([^/]+)$"), dir = dir, scenario = scenario,
                     scenario_text = text, args = o.args or {}, seeds = seeds,
-                    per_task = o.per_task or 1, version = bilayer.version, tasks = tasks,
+                    version = bilayer.version, tasks = tasks,
                     seed_name = seed_name,
                     executable = bilayer.executable()}
   bilayer.save_table(dir .. "/manifest.lua", manifest)
@@ -364,7 +363,7 @@ function bilayer._sweep_manifest(o)
 end
 
 --- results = bilayer.sweep{scenario=, points= or product=, dir=, seeds=, first_seed=1,
----   seed="seed", jobs=2, args={...}, stem=function(point), cost=function(point), per_task=}
+---   seed="seed", jobs=2, args={...}, stem=function(point), cost=function(point), name=}
 --- Runs the scenario at every point (seeds times, seed=first_seed, first_seed + 1, ...)
 --- through the task machinery: DIR/manifest.lua, per task DIR/STEM.h5, .log, .summary.lua
 --- and its markers; tasks done before are skipped, interrupted ones resume from their
