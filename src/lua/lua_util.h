@@ -62,9 +62,8 @@ void lprovenance_scenario(lua_State *L);
 void lprovenance_params(lua_State *L);
 /* bilayer resume: 1 (and the checkpoint's step) while the script is replayed up to it. */
 int lresume_pending(lua_State *L, uint64_t *step);
-void lprocess_register(
-    lua_State *L);                  /* bilayer.lbilayer_spawn, bilayer.wait into the table on top */
-void ltable_register(lua_State *L); /* bilayer.write_table (HDF5 results tables) */
+void lprocess_register(lua_State *L); /* bilayer.spawn, wait, executable into the table on top */
+void ltable_register(lua_State *L);   /* bilayer.write_table (HDF5 results tables) */
 int lplate_push(lua_State *L, int sim_idx);
 int lsim_plate(lua_State *L);
 int lspecies_push(lua_State *L, int sim_idx, int s);
