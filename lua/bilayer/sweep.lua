@@ -355,7 +355,7 @@ function bilayer._sweep_manifest(o)
   end
   local manifest = {name = o.name or dir:match("([^/]+)$"), dir = dir, scenario = scenario,
                     scenario_text = text, args = o.args or {}, seeds = seeds,
-                    version = bilayer.version, tasks = tasks,
+                    version = bilayer.version, tasks = tasks, jobs = o.jobs,
                     seed_name = seed_name,
                     executable = bilayer.executable()}
   bilayer.save_table(dir .. "/manifest.lua", manifest)

@@ -16,7 +16,7 @@ that does, paper/all.lua included); name=value pairs are its parameters.
 options:
   --on ENGINE        local (default): --jobs tasks at a time; slurm: a job array (sbatch),
                      returns at once; parallel: GNU parallel (joblog, --resume-failed)
-  --jobs N           tasks at a time, local and parallel (default 2)
+  --jobs N           tasks at a time, local and parallel (default: the sweeps' jobs=, else 2)
   --dir DIR          the study folder (default: the sweep's dir, or the folder above several)
   --per-task N       tasks per array task / parallel job, for short tasks (default 1)
   --throttle K       slurm: at most K array tasks at once (--array=...%K)

@@ -22,6 +22,7 @@ function bilayer._study(dir, sweep_dirs, per_task)
   for _, d in ipairs(sweep_dirs) do
     local m = bilayer.load_table(d .. "/manifest.lua")
       or bilayer.raise("sweep: no manifest in " .. d)
+    if m.jobs and m.jobs > (study.jobs or 0) then study.jobs = m.jobs end -- the sweeps' jobs=
     for _, t in ipairs(m.tasks) do
       study.tasks[#study.tasks + 1] = {id = #study.tasks, prefix = t.prefix, key = t.key, args = t.args,
                                        stem = t.stem, cost = t.cost}
@@ -99,7 +100,8 @@ function bilayer._sweep_task(dir, indices)
   return #failed == 0 and 0 or 1
 end
 
---- Local processes: `jobs` tasks at a time, the costliest first.
+--- Local processes: --jobs tasks at a time (else the largest jobs= of the sweeps, else 2),
+--- the costliest first.
 function bilayer._engine_local(study, o)
   local order = {}
   for k, t in ipairs(study.tasks) do order[k] = t end
@@ -108,7 +110,7 @@ function bilayer._engine_local(study, o)
     if ca ~= cb then return ca > cb end
     return a.prefix < b.prefix
   end)
-  local _, failed = bilayer._run_tasks(order, o.jobs or 2)
+  local _, failed = bilayer._run_tasks(order, o.jobs or study.jobs or 2)
   return failed
 end
 
@@ -159,7 +161,7 @@ end
 function bilayer._engine_parallel(study, o)
   local dir = study.dir
   local cmd = {"parallel", "--joblog", dir .. "/parallel.joblog", "--resume-failed",
-               "-j", tostring(o.jobs or 2)}
+               "-j", tostring(o.jobs or study.jobs or 2)}
   if o.hosts then cmd[#cmd + 1] = "-S"; cmd[#cmd + 1] = o.hosts end
   if o.hosts or o.sshloginfile then -- on other hosts too, the tasks run in this folder
     cmd[#cmd + 1] = "--workdir"; cmd[#cmd + 1] = study.cwd or dir
