@@ -97,3 +97,15 @@ add_test(NAME view.protocol COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/run.sh $<TA
 if(NOT BILAYER_SANITIZE) # Chromium is the heavy part, and not ours to sanitize
 add_test(NAME view.browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/view browser ${CMAKE_CURRENT_BINARY_DIR}/view.png)
 endif()
+
+# bilayer sweep: local processes (both builds; the baseline case of issue 15 in the optimised
+# one), and the real engines, Slurm (a one-node cluster the test starts and stops) and GNU
+# parallel, in the optimised build (about 30 s each)
+if(BILAYER_SANITIZE)
+  add_test(NAME sweep.local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/local.sh $<TARGET_FILE:bilayer>)
+else()
+  add_test(NAME sweep.local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/local.sh $<TARGET_FILE:bilayer> baseline)
+  add_test(NAME sweep.slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm.sh $<TARGET_FILE:bilayer>)
+  add_test(NAME sweep.parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/parallel.sh $<TARGET_FILE:bilayer>)
+  set_tests_properties(sweep.slurm sweep.parallel PROPERTIES TIMEOUT 180)
+endif()
