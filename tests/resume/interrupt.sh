@@ -24,7 +24,10 @@ cut() {
   wait $pid
   st=$?
   [ $st = 130 ] || fail "$tag: status $st after SIG$sig (want 130): $(cat "$tag.err")"
-  grep -q "interrupt.lua:[0-9]*: interrupted at t = .*continue with: bilayer resume $tag.ck.h5" "$tag.err" ||
+  # the signal lands in the engine's step ("interrupted at t = ...") or, now and then on a busy
+  # machine, in the Lua callback ("interrupted (SIGINT), in the callback at t = ..."): both stop
+  # after a complete step and resume exactly
+  grep -Eq "interrupt.lua:[0-9]*: interrupted( \(SIG$sig\), in the callback)? at t = .*continue with: bilayer resume $tag.ck.h5" "$tag.err" ||
     fail "$tag: the message does not say where and how to go on: $(cat "$tag.err")"
   check "$tag" ""
 }
