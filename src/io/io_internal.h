@@ -21,4 +21,10 @@ void bl_output_set_next_frame(bl_output *o, double t);
  * chunks hold), else -1: nothing is allocated from a count the file does not back. */
 hssize_t bl_h5_count(hid_t d);
 
+/* A whole dataset of doubles of an open file (malloc'ed into *out); its element count, 0 on
+ * failure. */
+size_t bl_h5_read_all(hid_t file, const char *path, double **out);
+/* Whether attribute a holds one element (H5Aread writes them all). */
+int bl_h5_attr_one(hid_t a);
+
 #endif
