@@ -37,6 +37,11 @@ add_test(NAME checkpoint.resume_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME stress.kill9_short COMMAND ${CMAKE_COMMAND} -E env ROUNDS=3 ${CMAKE_CURRENT_SOURCE_DIR}/stress/kill9.sh ${CMAKE_BINARY_DIR})
 # the output file opens at any moment: a run SIGKILLed before and after its first flush
 add_test(NAME files.kill_early COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/kill_early.sh $<TARGET_FILE:bilayer>)
+if(NOT BILAYER_SANITIZE) # pvpython reads what the optimised build wrote: the same file format
+# the output's XDMF side files in ParaView (pvpython): points, times, every array against the file
+add_test(NAME files.paraview COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run.sh $<TARGET_FILE:bilayer>)
+set_tests_properties(files.paraview PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 # export and plot on checkpoints, other HDF5 files, text, missing files; export --overwrite
 add_test(NAME files.commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/commands.sh $<TARGET_FILE:bilayer>)
 

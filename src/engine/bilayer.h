@@ -194,9 +194,10 @@ void bl_sim_thermo(bl_sim *sim, bl_thermo *t);
 
 /* ---- hooks: what the caller runs after each step (output frames, a live view) ---- */
 /* The engine never calls I/O itself: a caller installs a hook, whose after_step runs on the
- * master thread after every step (a status other than BL_OK stops the run, the error set with
- * bl_fail-like text through bl_sim_set_error) and whose close runs when it is removed or the
- * simulation is freed. At most BL_HOOKS_MAX. */
+ * master thread after every step and once before the first step of each run, on the state the
+ * run starts from (the hook decides whether anything is due then); a status other than BL_OK
+ * stops the run, the error set with bl_fail-like text through bl_sim_set_error. Its close runs
+ * when it is removed or the simulation is freed. At most BL_HOOKS_MAX. */
 #define BL_HOOKS_MAX 8
 typedef struct {
   bl_status (*after_step)(void *user, bl_sim *sim);

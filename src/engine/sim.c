@@ -268,6 +268,9 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
   run_shared sh = {sim_prepare(sim), 0, {0}};
   if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
+  /* the hooks see the state a run starts from: an output's first frame is the initial state */
+  for (int h = 0; sh.st == BL_OK && h < sim->nhooks; h++)
+    sh.st = sim->hooks[h].after_step(sim->hooks[h].user, sim);
   const int nt = sim->want_events ? 1 : sim->threads; /* events are recorded in order */
   if (sh.st == BL_OK && nsteps > 0) {
     if (nt <= 1) {

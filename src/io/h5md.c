@@ -116,6 +116,42 @@ static void write_h5md_header(bl_output *o) {
   H5Gclose(c), H5Gclose(h);
 }
 
+/* A fixed-size rank-1 dataset of n values, written once. */
+static herr_t fixed(hid_t g, const char *name, hid_t type, hsize_t n, const void *data) {
+  hid_t space = H5Screate_simple(1, &n, NULL);
+  hid_t d = H5Dcreate2(g, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t st = d < 0 ? -1 : H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (d >= 0) H5Dclose(d);
+  H5Sclose(space);
+  return st;
+}
+
+/* The time-independent per-particle data of species s as H5MD datasets beside position/: id
+ * (the 1-based particle index of Lua and the observables), species (1-based index), mass and
+ * radius. Readers that cannot reach HDF5 attributes (XDMF, hence ParaView) read these; files of
+ * earlier versions lack them and get them when continued. */
+static bl_status particle_data(bl_output *o, int s, hid_t g) {
+  const bl_particles *p = &o->sim->p;
+  size_t n = o->sp[s].count, k = 0;
+  long long *id = malloc((n + 1) * sizeof *id);
+  int *species = malloc((n + 1) * sizeof *species);
+  double *mass = malloc((n + 1) * sizeof *mass), *radius = malloc((n + 1) * sizeof *radius);
+  herr_t e = id && species && mass && radius ? 0 : -1;
+  for (size_t i = 0; e >= 0 && i < p->n && k < n; i++)
+    if (p->species[i] == s)
+      id[k] = (long long)i + 1, species[k] = s + 1, mass[k] = p->mass[i],
+      radius[k++] = p->radius[i];
+  static const char *const names[4] = {"id", "species", "mass", "radius"};
+  const hid_t types[4] = {H5T_NATIVE_LLONG, H5T_NATIVE_INT, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE};
+  const void *data[4] = {id, species, mass, radius};
+  for (int q = 0; e >= 0 && q < 4; q++)
+    if (H5Lexists(g, names[q], H5P_DEFAULT) <= 0) e = fixed(g, names[q], types[q], n, data[q]);
+  free(id), free(species), free(mass), free(radius);
+  if (e < 0)
+    return bl_fail(o->sim, BL_EIO, "output: writing the particles' data to '%s' failed", o->path);
+  return BL_OK;
+}
+
 static bl_status open_species(bl_output *o) {
   bl_sim *sim = o->sim;
   hid_t parts = H5Gcreate2(o->file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -148,6 +184,7 @@ static bl_status open_species(bl_output *o) {
     time_series_group(g, "velocity", n);
     time_series_group(g, "spin", n); /* angular velocity: with these, the full state */
     o->sp[s] = (species_out){g, n, 0};
+    if (particle_data(o, s, g) != BL_OK) return H5Gclose(parts), BL_EIO;
   }
   H5Gclose(parts);
   return BL_OK;
@@ -215,6 +252,8 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   H5Gclose(H5Gcreate2(o->file, "observables", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   bl_status st = o->buf ? open_species(o) : bl_fail(sim, BL_ENOMEM, "out of memory");
   if (st != BL_OK) {
+    for (int s = 0; o->sp && s < o->nsp; s++)
+      if (o->sp[s].group > 0) H5Gclose(o->sp[s].group);
     H5Fclose(o->file);
     free(o->buf), free(o->sp), free(o);
     return st;
@@ -290,6 +329,7 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
       H5Gclose(tg);
     }
     o->sp[s] = (species_out){g, n, frames};
+    ok = ok && particle_data(o, s, g) == BL_OK;
   }
   if (parts >= 0) H5Gclose(parts);
   if (!ok) {
@@ -393,14 +433,91 @@ static void write_observers(bl_output *o) {
   H5Gclose(obs);
 }
 
-/* The XDMF 2 side file: one temporal collection of point clouds per species. */
-static void write_xdmf(const bl_output *o) {
+/* One frame's slice of a [frames, n, 3] dataset, or a whole [n] dataset (frames == 0), as an
+ * XDMF DataItem. ParaView has two readers that agree on no slicing syntax: its default Xdmf3
+ * reader follows the `file:/path|start:stride:count:dims` form of Xdmf3 and not the HyperSlab
+ * item, the legacy "XDMF Reader" the HyperSlab item and not the other. */
+static void xdmf_item(FILE *f, int legacy, const char *base, const char *path, hsize_t t,
+                      hsize_t frames, size_t n, int width, const char *type, int precision) {
+  char dims[48];
+  if (width > 1)
+    snprintf(dims, sizeof dims, "%zu %d", n, width);
+  else
+    snprintf(dims, sizeof dims, "%zu", n);
+  const char *fmt = "NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\"";
+  if (!frames) {
+    fprintf(f, "     <DataItem Dimensions=\"%s\" ", dims);
+    fprintf(f, fmt, type, precision);
+    fprintf(f, ">%s:%s</DataItem>\n", base, path);
+  } else if (legacy) {
+    fprintf(f,
+            "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"%s\" Type=\"HyperSlab\">\n"
+            "      <DataItem Dimensions=\"3 3\" Format=\"XML\">%llu 0 0 1 1 1 1 %zu %d</DataItem>\n"
+            "      <DataItem Dimensions=\"%llu %zu %d\" ",
+            dims, (unsigned long long)t, n, width, (unsigned long long)frames, n, width);
+    fprintf(f, fmt, type, precision);
+    fprintf(f, ">%s:%s</DataItem>\n     </DataItem>\n", base, path);
+  } else {
+    fprintf(f, "     <DataItem Dimensions=\"%s\" ", dims);
+    fprintf(f, fmt, type, precision);
+    fprintf(f, ">%s:%s|%llu 0 0:1 1 1:1 %zu %d:%llu %zu %d</DataItem>\n", base, path,
+            (unsigned long long)t, n, width, (unsigned long long)frames, n, width);
+  }
+}
+
+/* One species' frame t: points, velocity and spin, and its per-particle data. */
+static void xdmf_frame(FILE *f, int legacy, const char *base, const char *name, hsize_t t,
+                       hsize_t frames, size_t n, double time) {
+  char path[160];
+  fprintf(f, "   <Grid Name=\"%s\" GridType=\"Uniform\">\n    <Time Value=\"%.17g\"/>\n", name,
+          time);
+  fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n", n);
+  fprintf(f, "    <Geometry GeometryType=\"XYZ\">\n");
+  snprintf(path, sizeof path, "/particles/%s/position/value", name);
+  xdmf_item(f, legacy, base, path, t, frames, n, 3, "Float", 8);
+  fprintf(f, "    </Geometry>\n");
+  static const char *const vectors[2] = {"velocity", "spin"};
+  for (int q = 0; q < 2; q++) {
+    fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Vector\" Center=\"Node\">\n",
+            vectors[q]);
+    snprintf(path, sizeof path, "/particles/%s/%s/value", name, vectors[q]);
+    xdmf_item(f, legacy, base, path, t, frames, n, 3, "Float", 8);
+    fprintf(f, "    </Attribute>\n");
+  }
+  static const struct {
+    const char *name, *type;
+    int precision;
+  } scalars[4] = {
+      {"id", "Int", 8}, {"species", "Int", 4}, {"mass", "Float", 8}, {"radius", "Float", 8}};
+  for (int q = 0; q < 4; q++) {
+    fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n",
+            scalars[q].name);
+    snprintf(path, sizeof path, "/particles/%s/%s", name, scalars[q].name);
+    xdmf_item(f, legacy, base, path, 0, 0, n, 1, scalars[q].type, scalars[q].precision);
+    fprintf(f, "    </Attribute>\n");
+  }
+  fprintf(f, "   </Grid>\n");
+}
+
+/* The frames' times of species s (the file holds them; the side file repeats them). */
+static double *frame_times(const bl_output *o, int s) {
+  double *times = malloc((o->sp[s].frames + 1) * sizeof *times);
+  hid_t d = times ? H5Dopen2(o->sp[s].group, "position/time", H5P_DEFAULT) : -1;
+  if (d < 0 || H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times) < 0)
+    free(times), times = NULL;
+  if (d >= 0) H5Dclose(d);
+  return times;
+}
+
+/* An XDMF side file: one temporal collection of point clouds per species, with the particles'
+ * velocity, spin, id, species, mass and radius, at the frames' times in seconds. Written to
+ * PATH.xmf for ParaView's default (Xdmf3) reader, and to PATH.xdmf2.xmf for its legacy "XDMF
+ * Reader". */
+static void write_xdmf(const bl_output *o, int legacy) {
   char path[1100];
-  snprintf(path, sizeof path, "%.*s.xmf",
-           (int)(strlen(o->path) > 3 && !strcmp(o->path + strlen(o->path) - 3, ".h5")
-                     ? strlen(o->path) - 3
-                     : strlen(o->path)),
-           o->path);
+  size_t len = strlen(o->path);
+  if (len > 3 && !strcmp(o->path + len - 3, ".h5")) len -= 3;
+  snprintf(path, sizeof path, "%.*s%s", (int)len, o->path, legacy ? ".xdmf2.xmf" : ".xmf");
   FILE *f = fopen(path, "w");
   if (!f) return;
   const char *base = strrchr(o->path, '/') ? strrchr(o->path, '/') + 1 : o->path;
@@ -408,27 +525,12 @@ static void write_xdmf(const bl_output *o) {
   for (int s = 0; s < o->nsp; s++) {
     const species_out *so = &o->sp[s];
     const char *name = o->sim->species[s].name;
+    double *times = frame_times(o, s);
     fprintf(f, "  <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name);
-    for (hsize_t t = 0; t < so->frames; t++) {
-      fprintf(f, "   <Grid Name=\"%s_%llu\" GridType=\"Uniform\">\n    <Time Value=\"%llu\"/>\n",
-              name, (unsigned long long)t, (unsigned long long)t);
-      fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n",
-              so->count);
-      fprintf(f,
-              "    <Geometry GeometryType=\"XYZ\">\n     <DataItem ItemType=\"HyperSlab\" "
-              "Dimensions=\"%zu 3\" Type=\"HyperSlab\">\n",
-              so->count);
-      fprintf(
-          f,
-          "      <DataItem Dimensions=\"3 3\" Format=\"XML\">%llu 0 0 1 1 1 1 %zu 3</DataItem>\n",
-          (unsigned long long)t, so->count);
-      fprintf(f,
-              "      <DataItem Dimensions=\"%llu %zu 3\" NumberType=\"Float\" Precision=\"8\" "
-              "Format=\"HDF\">%s:/particles/%s/position/value</DataItem>\n",
-              (unsigned long long)so->frames, so->count, base, name);
-      fprintf(f, "     </DataItem>\n    </Geometry>\n   </Grid>\n");
-    }
+    for (hsize_t t = 0; times && t < so->frames; t++)
+      xdmf_frame(f, legacy, base, name, t, so->frames, so->count, times[t]);
     fprintf(f, "  </Grid>\n");
+    free(times);
   }
   fprintf(f, " </Domain>\n</Xdmf>\n");
   fclose(f);
@@ -443,7 +545,8 @@ bl_status bl_output_flush(bl_output *o) {
   hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);
   attr_doubles(par, "simulated_time", &t, 1);
   H5Gclose(par);
-  write_xdmf(o);
+  write_xdmf(o, 0);
+  write_xdmf(o, 1);
   o->last_flush_wall = wall();
   if (H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0)
     return bl_fail(o->sim, BL_EIO, "output: flushing '%s' failed", o->path);
