@@ -42,6 +42,8 @@ if(NOT BILAYER_SANITIZE) # pvpython reads what the optimised build wrote: the sa
 add_test(NAME files.paraview COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run.sh $<TARGET_FILE:bilayer>)
 set_tests_properties(files.paraview PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+# bilayer export: ids and species order as the script made them, the columns OVITO maps
+add_test(NAME files.export_ovito COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/export)
 # export and plot on checkpoints, other HDF5 files, text, missing files; export --overwrite
 add_test(NAME files.commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/commands.sh $<TARGET_FILE:bilayer>)
 
