@@ -544,6 +544,8 @@ bl_status bl_output_flush(bl_output *o) {
   double t = o->sim->time;
   hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);
   attr_doubles(par, "simulated_time", &t, 1);
+  double f = bl_plate_frequency(o->sim); /* bilayer plot averages over one period */
+  attr_doubles(par, "plate_frequency", &f, 1);
   H5Gclose(par);
   write_xdmf(o, 0);
   write_xdmf(o, 1);

@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* obs_mixing.c: the mixing observer: the order parameter of two species and their mean heights. */
+/* obs_mixing.c: the mixing observer: the order parameter of two species, their mean heights and
+ * the plate's Gamma at each sample (mixing is studied against a ramp of Gamma). */
 #include "observer.h"
 
-enum { M_T, M_ORDER, M_HB, M_HT, M_N };
-static const char *const mixing_names[M_N] = {"time", "mixing", "height_bottom", "height_top"};
+enum { M_T, M_ORDER, M_HB, M_HT, M_GAMMA, M_N };
+static const char *const mixing_names[M_N] = {"time", "mixing", "height_bottom", "height_top",
+                                              "gamma"};
 
 static bl_status mixing_init(bl_observer *o, bl_sim *sim) {
   if (o->species < 0 || o->partner < 0 || o->species == o->partner)
@@ -26,7 +28,10 @@ static void mixing_sample(bl_observer *o, bl_sim *sim) {
   double level = hb + sim->species[b].radius, below = 0, n = 0;
   for (size_t i = 0; i < sim->p.n; i++)
     if (sim->p.species[i] == t) below += sim->p.z[i] < level, n++;
-  double row[M_N] = {sim->time, n ? below / n : 0, hb, ht};
+  double a, f, w, g = sim->cfg.gravity;
+  bl_plate_now(sim, &a, &f);
+  w = 2 * M_PI * f;
+  double row[M_N] = {sim->time, n ? below / n : 0, hb, ht, g > 0 ? a * w * w / g : 0};
   bl_columns_push(o, row, M_N);
 }
 

@@ -108,7 +108,7 @@ static void plot(const char *path) {
   char groups[64][64];
   int ng = bl_h5_list(path, "/observables", groups, 64);
   if (ng < 0) return;
-  plotter p = {path, "fz_plot", fopen("/dev/null", "w"), 0};
+  plotter p = {path, "fz_plot", fopen("/dev/null", "w"), 0, NULL, NULL, 0, ""};
   if (!p.gp) return;
   draw_all(&p, groups, ng);
   char *two[2] = {(char *)path, (char *)path}, param[80];
