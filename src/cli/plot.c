@@ -267,8 +267,9 @@ static void mixing(plotter *p, const char *g, const char *name) {
   size_t n = columns(p, g, cols, 5, c), old = 0;
   if (!n) old = n = columns(p, g, cols, 4, c); /* files before the gamma column */
   if (!n) return;
-  double gmin = INFINITY, gmax = -INFINITY;
+  double gmin = INFINITY, gmax = -INFINITY, top = 0;
   for (size_t k = 0; !old && k < n; k++) gmin = fmin(gmin, c[4][k]), gmax = fmax(gmax, c[4][k]);
+  for (size_t k = 0; k < n; k++) top = fmax(top, c[1][k]);
   int by_gamma = !old && gmax - gmin > 1e-3;
   double scale[5] = {1, 1, 1e3, 1e3, 1};
   write_block(p, "M", c, old ? 4 : 5, n, scale);
@@ -280,9 +281,9 @@ static void mixing(plotter *p, const char *g, const char *name) {
   fprintf(f, "set multiplot layout 2,1 title 'mixing of the layers%s'\n",
           by_gamma ? " as " GAMMA " is ramped" : "");
   fprintf(f,
-          "set xlabel ''\nset ylabel 'fraction mixed'\nset yrange [0:*]\n"
+          "set xlabel ''\nset ylabel 'fraction mixed'\nset yrange [0:%g]\n"
           "plot $M u %s:2 w l lw 2 t 'top-layer centres below <z_%s> + R_%s'\n",
-          x, who, who);
+          top > 0 ? 1.15 * top : 1, x, who, who);
   fprintf(f,
           "set xlabel '%s'\nset ylabel 'mean height (mm)'\nset yrange [*:*]\n"
           "plot $M u %s:3 w l lw 2 t '%s (bottom layer)', $M u %s:4 w l lw 2 t 'top layer'\n",

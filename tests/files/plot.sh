@@ -1,0 +1,35 @@
+#!/bin/sh
+# plot.sh BILAYER: bilayer plot writes its figures into the current folder, not beside the
+# input, each as PNG and SVG; a figure per observer type it draws; `plot A.h5 A.h5` (no
+# parameter differs) draws the files' figures and exits 0 with a note instead of failing.
+bilayer=$1 fails=0
+cd "$(mktemp -d)" || exit 1
+mkdir data figures
+cat > data/tiny.lua <<'LUA'
+local sim, heavy, light = bilayer.baseline{nx = 8, ny = 8}
+sim:output{file = "data/tiny.h5", interval = 0.01, overwrite = true}
+sim:observe("velocity", {species = light, interval = 1e-3})
+sim:observe("energy", {interval = 1e-3})
+sim:observe("mixing", {species = heavy, partner = light, interval = 1e-3})
+sim:run{time = 0.3}
+LUA
+"$bilayer" scenario data/tiny.lua > /dev/null || { echo "FAIL  tiny.lua did not run"; exit 1; }
+check() { if [ "$1" = 0 ]; then echo "ok    $2"; else echo "FAIL  $2"; fails=$((fails + 1)); fi; }
+cd figures
+"$bilayer" plot ../data/tiny.h5 > list.txt 2> err.txt
+check $? "plot ../data/tiny.h5 exits 0: $(cat err.txt)"
+[ -z "$(ls ../data | grep -v '^tiny\.\(h5\|xmf\|xdmf2\.xmf\|lua\)$')" ]
+check $? "nothing written beside the input: $(ls ../data | tr '\n' ' ')"
+for f in velocity_light_horizontal velocity_light_vertical velocity_light_temperature energy \
+         mixing_heavy top_view; do
+  [ -s tiny_$f.png ] && [ -s tiny_$f.svg ] && grep -q "<svg" tiny_$f.svg
+  check $? "tiny_$f.png and tiny_$f.svg in the current folder"
+done
+[ "$(grep -c '\.png$' list.txt)" = "$(grep -c '\.svg$' list.txt)" ]
+check $? "an SVG for every PNG ($(grep -c '\.png$' list.txt) of each)"
+"$bilayer" plot ../data/tiny.h5 ../data/tiny.h5 > /dev/null 2> err.txt
+check $? "plot A.h5 A.h5 exits 0"
+grep -q "no command-line parameter differs between the files: no sweep figures" err.txt
+check $? "  and says why there is no sweep: $(tail -1 err.txt)"
+echo "$fails failed"
+[ "$fails" = 0 ]
