@@ -245,7 +245,9 @@ static void energy(plotter *p, const char *g, const char *name) {
   char who[64];
   subject(name, "energy", who, sizeof who);
   FILE *f = begin(p, name);
-  fprintf(f, "set multiplot layout 2,1 title 'energies of the %s (mobile particles)'\n", who);
+  fprintf(f, "set multiplot layout 2,1 title 'energies of the %s%s'\n",
+          strcmp(who, "all particles") ? who : "mobile particles",
+          strcmp(who, "all particles") ? " particles" : "");
   for (int panel = 0; panel < 2; panel++) {
     fprintf(f, "set xlabel '%s'\nset ylabel 'E (%sJ)'\nset format y '%%g'\nplot ",
             panel ? "t (s)" : "", pre[panel]);
@@ -282,7 +284,7 @@ static void mixing(plotter *p, const char *g, const char *name) {
           by_gamma ? " as " GAMMA " is ramped" : "");
   fprintf(f,
           "set xlabel ''\nset ylabel 'fraction mixed'\nset yrange [0:%g]\n"
-          "plot $M u %s:2 w l lw 2 t 'top-layer centres below <z_%s> + R_%s'\n",
+          "plot $M u %s:2 w l lw 2 t 'top-layer centres below <z_{%s}> + R_{%s}'\n",
           top > 0 ? 1.15 * top : 1, x, who, who);
   fprintf(f,
           "set xlabel '%s'\nset ylabel 'mean height (mm)'\nset yrange [*:*]\n"
@@ -332,6 +334,7 @@ static void first_collision(plotter *p, const char *g, const char *name) {
   log_axis(f, fmax(lo, 1e-6), hi);
   fprintf(f,
           "set xlabel 'z = v . v^* / <v_{1x}^2>'\nset ylabel 'P(z)'\nset xrange [-12:12]\n"
+          "set key outside below maxrows 3\n"
           "plot $P0 u 1:($2>0?$2:1/0) w p pt 7 t 'same species, horizontal', "
           "$P1 u 1:($2>0?$2:1/0) w p pt 5 t 'other species, horizontal', "
           "$P2 u 1:($2>0?$2:1/0) w p pt 6 t 'same species, 3D', "
@@ -355,7 +358,7 @@ static void correlation(plotter *p, const char *g, const char *name) {
   subject(name, "correlation", who, sizeof who);
   FILE *f = begin(p, name);
   fprintf(f, "set title 'velocity correlations of the %s particles'\n", who);
-  fprintf(f, "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n"
+  fprintf(f, "set xrange [0:*]\nset offsets 0, graph 0.03, graph 0.05, graph 0.05\n"
              "set xlabel 'r (mm)'\nset ylabel 'C(r) / <v_x^2>'\n"
              "plot $C u 1:2:3 w yerrorbars pt 7 t 'parallel to the separation, C_{par}', "
              "$C u 1:4:5 w yerrorbars pt 5 t 'perpendicular, C_{perp}', 0 lc rgb 'black' t ''\n");
@@ -371,6 +374,12 @@ static void box_edges(plotter *p, double *lx, double *ly) {
   snprintf(path, sizeof path, "/particles/%s/box/edges", species[0]);
   if (bl_h5_read_doubles(p->file, path, &e) >= 2) *lx = e[0], *ly = e[1];
   free(e);
+}
+
+/* A tick step of 1, 2 or 5 times a power of ten, at least x (a narrow path's ticks apart). */
+static double nice_step(double x) {
+  double p = pow(10, floor(log10(x)));
+  return x <= p ? p : x <= 2 * p ? 2 * p : x <= 5 * p ? 5 * p : 10 * p;
 }
 
 static double nearest_image(double d, double l) { return l > 0 ? d - l * round(d / l) : d; }
@@ -442,11 +451,17 @@ static void trajectory(plotter *p, const char *g, const char *name) {
               1e3 * (wy[k] + nearest_image(m[3][q] - c[3][k], ly)), m[4][q]); /* 1-based partner */
     }
     fprintf(p->gp, "EOD\n");
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t k = 0; wx && k < kept; k++) lo = fmin(lo, wx[k]), hi = fmax(hi, wx[k]);
     free(wx), free(wy);
     FILE *f = begin(p, name);
     fprintf(f, "set title 'path of particle %.0f seen from above, with its collisions'\n", first);
-    fprintf(f, "set size ratio -1\nset key outside right top\nset xlabel 'x (mm), from its start'\n"
-               "set ylabel 'y (mm)'\nplot $J u 1:2 w l lc rgb 'gray40' t 'path'");
+    fprintf(
+        f,
+        "set size ratio -1\nset key outside below maxrows 2\nset xlabel 'x (mm), from its start'\n"
+        "set ylabel 'y (mm)'\n");
+    if (hi > lo) fprintf(f, "set xtics %g\n", nice_step(1e3 * (hi - lo) / 4));
+    fprintf(f, "plot $J u 1:2 w l lc rgb 'gray40' t 'path'");
     char species[8][64];
     int ns = species_in_order(p, species, 8);
     for (int q = 0; q <= ns; q++) /* partner categories: the species in order, the plate last */

@@ -54,7 +54,7 @@ const bl_observer_type bl_obs_mixing = {
     .options = options,
     .name = "mixing",
     .doc = "mixing order parameter (top-layer fraction below the bottom layer's mean height + "
-           "R) and both mean heights (species= bottom, partner= top)",
+           "R), both mean heights and the plate's Gamma (species= bottom, partner= top)",
     .default_interval = 0.01,
     .init = mixing_init,
     .sample = mixing_sample,
