@@ -44,7 +44,7 @@ set_tests_properties(files.paraview PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 # bilayer export: ids and species order as the script made them, the columns OVITO maps
 add_test(NAME files.export_ovito COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/export)
-# bilayer plot: PNG and SVG in the current folder, plot A.h5 A.h5 exits 0
+# bilayer plot: PNG and PDF in the current folder, plot A.h5 A.h5 exits 0
 add_test(NAME files.plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/plot.sh $<TARGET_FILE:bilayer>)
 # export and plot on checkpoints, other HDF5 files, text, missing files; export --overwrite
 add_test(NAME files.commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/commands.sh $<TARGET_FILE:bilayer>)

@@ -54,7 +54,7 @@ static void usage(FILE *out) {
           "       bilayer -i [FILE.lua] [name=value ...]       interactive prompt (after FILE)\n"
           "       bilayer resume CHECKPOINT.h5 [name=value ...]   continue a checkpointed run\n"
           "       bilayer export FILE.h5 [OUT.dump] [--overwrite]  LAMMPS text dump (OVITO)\n"
-          "       bilayer plot FILE.h5 [PREFIX]                  PNG figures with gnuplot\n"
+          "       bilayer plot FILE.h5 [PREFIX]                  PNG + PDF figures here (gnuplot)\n"
           "       bilayer test [FILES|DIRS] [-j N] [--timeout S] [--junit FILE] [name=value ...]\n"
           "                                           run *_test.lua, each in its own process\n"
           "       bilayer --help | --version\n"

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* plot.c: bilayer plot FILE.h5 [PREFIX]: the paper's pictures drawn by gnuplot from an output
- * file, each as PNG and SVG in the current folder: velocity distributions against the Gaussian
+ * file, each as PNG and PDF in the current folder: velocity distributions against the Gaussian
  * on a log scale (Fig. 2), the temperature series with its mean over a plate period, the mixing
  * order parameter and heights against Gamma, the energies, P(z) (Fig. 6), C(r), a trajectory
  * with its collision marks (Fig. 5) and a top view of the last frame with discs to scale
@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define GAMMA "\xce\x93" /* UTF-8, which the cairo and SVG terminals draw */
+#define GAMMA "\xce\x93" /* UTF-8, which the cairo terminals draw */
 #define GAMMA_LABEL                                                                                \
   GAMMA " = A (2\xcf\x80"                                                                          \
         "f)^2 / g"
@@ -27,12 +27,12 @@ typedef struct {
   char what[200];
 } plotter;
 
-/* The formats of every figure: gnuplot terminal and file extension. Enhanced text: v_x, <v^2>,
+/* The formats of every figure: gnuplot terminal and file extension (PDF rather than SVG: gnuplot's
+ * SVG draws each disc of the top view as a polygon, 11 MB for the baseline). Enhanced text: v_x, <v^2>,
  * 10^{-3} read as in print; names from the file are written noenhanced. */
 static const char *const terminals[2][2] = {
     {"pngcairo size 900,650 enhanced font 'Sans,13' linewidth 1.5", "png"},
-    {"svg size 900,650 dynamic enhanced font 'Sans,15' linewidth 1.5 background rgb 'white'",
-     "svg"}};
+    {"pdfcairo size 6in,4.33in enhanced font 'Sans,10' linewidth 1.5", "pdf"}};
 
 /* Starts figure PREFIX_what: its gnuplot commands go to p->fig until end(). */
 static FILE *begin(plotter *p, const char *what) {
@@ -84,7 +84,11 @@ static void write_block(plotter *p, const char *name, double **data, int ncols, 
                         const double *scale) {
   fprintf(p->gp, "$%s << EOD\n", name);
   for (size_t k = 0; k < n; k++) {
-    for (int c = 0; c < ncols; c++) fprintf(p->gp, "%.9g ", data[c][k] * (scale ? scale[c] : 1));
+    for (int c = 0; c < ncols; c++)
+      if (isnan(data[c][k])) /* gnuplot skips it: a gap */
+        fprintf(p->gp, "NaN ");
+      else
+        fprintf(p->gp, "%.9g ", data[c][k] * (scale ? scale[c] : 1));
     fprintf(p->gp, "\n");
   }
   fprintf(p->gp, "EOD\n");
@@ -151,14 +155,16 @@ static void distribution(plotter *p, const char *hg, const char *const *cols, co
   end(p);
 }
 
-/* The mean of y over a centred window of width w (cumulative sums; the ends use what exists). */
+/* The mean of y over a centred window of width w (a running sum); NaN where the window runs past
+ * the series' ends (a mean over part of a period swings with the plate). */
 static void running_mean(const double *t, const double *y, size_t n, double w, double *out) {
   size_t a = 0, b = 0;
   double sum = 0;
   for (size_t k = 0; k < n; k++) {
     while (b < n && t[b] <= t[k] + w / 2) sum += y[b++];
     while (a < b && t[a] < t[k] - w / 2) sum -= y[a++];
-    out[k] = b > a ? sum / (double)(b - a) : y[k];
+    int whole = t[k] - w / 2 >= t[0] && t[k] + w / 2 <= t[n - 1];
+    out[k] = whole && b > a ? sum / (double)(b - a) : NAN;
   }
 }
 
@@ -603,7 +609,9 @@ static void sweep_figure(plotter *p, char **files, int n, const char *param, cha
   FILE *f = begin(p, name);
   fprintf(f, "set title '%s against %s'\n", q ? "granular temperature" : "flatness", param);
   double pad = 0.08 * (hi - lo) * scale;
-  fprintf(f, "set offsets graph 0.05, graph 0.05, 0, 0\nset yrange [%g:%g]\nset format y '%%g'\n",
+  fprintf(f,
+          "set offsets graph 0.05, graph 0.05, 0, 0\nset yrange [%g:%g]\nset format y '%%g'\n"
+          "set key outside below horizontal\n",
           q ? 0 : lo * scale - pad, hi * scale + pad);
   fprintf(f, "set xlabel '%s'\n", param_label(param));
   if (q)
@@ -696,7 +704,7 @@ int bl_plot_command(int argc, char **argv) {
     else if (!p.made)
       fprintf(stderr, "bilayer: plot: '%s' holds no frames and no results yet\n", file), status = 1;
     else
-      fprintf(stderr, "bilayer: %d figure(s) from %s, PNG and SVG\n", p.made, file);
+      fprintf(stderr, "bilayer: %d figure(s) from %s, PNG and PDF\n", p.made, file);
   }
   if (nfiles > 1) status |= sweep(argv + 2, nfiles, given ? given : "sweep");
   return status;

@@ -1,6 +1,6 @@
 #!/bin/sh
 # plot.sh BILAYER: bilayer plot writes its figures into the current folder, not beside the
-# input, each as PNG and SVG; a figure per observer type it draws; `plot A.h5 A.h5` (no
+# input, each as PNG and PDF; a figure per observer type it draws; `plot A.h5 A.h5` (no
 # parameter differs) draws the files' figures and exits 0 with a note instead of failing.
 bilayer=$1 fails=0
 cd "$(mktemp -d)" || exit 1
@@ -22,11 +22,11 @@ check $? "plot ../data/tiny.h5 exits 0: $(cat err.txt)"
 check $? "nothing written beside the input: $(ls ../data | tr '\n' ' ')"
 for f in velocity_light_horizontal velocity_light_vertical velocity_light_temperature energy \
          mixing_heavy top_view; do
-  [ -s tiny_$f.png ] && [ -s tiny_$f.svg ] && grep -q "<svg" tiny_$f.svg
-  check $? "tiny_$f.png and tiny_$f.svg in the current folder"
+  [ -s tiny_$f.png ] && [ "$(head -c 4 tiny_$f.pdf)" = "%PDF" ]
+  check $? "tiny_$f.png and tiny_$f.pdf in the current folder"
 done
-[ "$(grep -c '\.png$' list.txt)" = "$(grep -c '\.svg$' list.txt)" ]
-check $? "an SVG for every PNG ($(grep -c '\.png$' list.txt) of each)"
+[ "$(grep -c '\.png$' list.txt)" = "$(grep -c '\.pdf$' list.txt)" ]
+check $? "a PDF for every PNG ($(grep -c '\.png$' list.txt) of each)"
 "$bilayer" plot ../data/tiny.h5 ../data/tiny.h5 > /dev/null 2> err.txt
 check $? "plot A.h5 A.h5 exits 0"
 grep -q "no command-line parameter differs between the files: no sweep figures" err.txt
