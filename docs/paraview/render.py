@@ -65,6 +65,7 @@ view.CameraPosition = [0.5, -1.3, 0.9]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 0, 1]
 view.ResetCamera()
+view.GetActiveCamera().Dolly(1.3)  # the layer fills the picture, not a third of it
 view.CameraParallelProjection = 0
 SaveScreenshot(png, view, ImageResolution=[1200, 900])
 print("wrote %s (t = %g s)" % (png, time))
