@@ -193,7 +193,7 @@ static void temperature(plotter *p, const char *g, const char *who) {
   fprintf(fp, "set title 'granular temperature of the %s particles'\n", who);
   fprintf(fp,
           "set xlabel 't (s)'\nset ylabel 'T_g = (1/2) m <v_x^2 + v_y^2>   (%sJ)'\n"
-          "set format y '%%g'\nset yrange [0:*]\n"
+          "set format y '%%g'\nset yrange [0:*]\nset autoscale xfix\n"
           "plot $T u 1:2 w l lw 0.5 lc rgb '#a0a0a0' t 'every sample', "
           "$T u 1:3 w l lw 2.5 lc rgb '#1f4e9c' t 'mean over %s%.3g ms'\n",
           pre, known ? "one plate period, " : "", 1e3 * w);
@@ -251,7 +251,7 @@ static void energy(plotter *p, const char *g, const char *name) {
   char who[64];
   subject(name, "energy", who, sizeof who);
   FILE *f = begin(p, name);
-  fprintf(f, "set multiplot layout 2,1 title 'energies of the %s%s'\n",
+  fprintf(f, "set autoscale xfix\nset multiplot layout 2,1 title 'energies of the %s%s'\n",
           strcmp(who, "all particles") ? who : "mobile particles",
           strcmp(who, "all particles") ? " particles" : "");
   for (int panel = 0; panel < 2; panel++) {
@@ -286,7 +286,7 @@ static void mixing(plotter *p, const char *g, const char *name) {
   subject(name, "mixing", who, sizeof who);
   const char *x = by_gamma ? "5" : "1";
   FILE *f = begin(p, name);
-  fprintf(f, "set multiplot layout 2,1 title 'mixing of the layers%s'\n",
+  fprintf(f, "set autoscale xfix\nset multiplot layout 2,1 title 'mixing of the layers%s'\n",
           by_gamma ? " as " GAMMA " is ramped" : "");
   fprintf(f,
           "set xlabel ''\nset ylabel 'fraction mixed'\nset yrange [0:%g]\n"

@@ -55,13 +55,13 @@ if ! "$bilayer" scenario baseline.lua tim=1 output=typo.h5 2>err.txt && grep -q 
 else
   echo "FAIL  misspelt parameter with output=: $(cat err.txt; ls typo.*)"; fails=$((fails + 1))
 fi
-if "$bilayer" export baseline.h5 >/dev/null && grep -q "ITEM: ATOMS id type x y z vx vy vz radius" baseline.dump; then
+if "$bilayer" export baseline.h5 >/dev/null && grep -q "ITEM: ATOMS id type element x y z vx vy vz omegax omegay omegaz radius mass" baseline.dump; then
   echo "ok    bilayer export writes a LAMMPS dump ($(grep -c TIMESTEP baseline.dump) frames)"
 else
   echo "FAIL  bilayer export"; fails=$((fails + 1))
 fi
-if "$bilayer" plot baseline.h5 fig >/dev/null 2>&1 && [ -s fig_velocity_light_horizontal.png ] && [ -s fig_top_view.png ]; then
-  echo "ok    bilayer plot draws $(ls fig_*.png | wc -l) PNG figures"
+if "$bilayer" plot baseline.h5 fig >/dev/null 2>&1 && [ -s fig_velocity_light_horizontal.png ] && [ -s fig_top_view.png ] && [ -s fig_top_view.pdf ]; then
+  echo "ok    bilayer plot draws $(ls fig_*.png | wc -l) PNG figures and their PDFs"
 else
   echo "FAIL  bilayer plot"; fails=$((fails + 1))
 fi
