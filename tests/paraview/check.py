@@ -61,7 +61,12 @@ names = subprocess.run(["h5ls", h5 + "/particles"], check=True, capture_output=T
                        text=True).stdout.split()[::2]
 species = {}  # 1-based species index -> group name
 for name in names:
-    species[int(h5values("/particles/%s/species" % name)[0])] = name
+    try:
+        species[int(h5values("/particles/%s/species" % name)[0])] = name
+    except subprocess.CalledProcessError:
+        check(False, "%s has no /particles/%s/species dataset" % (h5, name))
+if len(species) != len(names):
+    sys.exit(1)
 times = h5values("/particles/%s/position/time" % names[0])
 frames = [0, len(times) - 1]
 base = h5[:-3] if h5.endswith(".h5") else h5
