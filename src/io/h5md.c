@@ -116,6 +116,42 @@ static void write_h5md_header(bl_output *o) {
   H5Gclose(c), H5Gclose(h);
 }
 
+/* A fixed-size rank-1 dataset of n values, written once. */
+static herr_t fixed(hid_t g, const char *name, hid_t type, hsize_t n, const void *data) {
+  hid_t space = H5Screate_simple(1, &n, NULL);
+  hid_t d = H5Dcreate2(g, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t st = d < 0 ? -1 : H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (d >= 0) H5Dclose(d);
+  H5Sclose(space);
+  return st;
+}
+
+/* The time-independent per-particle data of species s as H5MD datasets beside position/: id
+ * (the 1-based particle index of Lua and the observables), species (1-based index), mass and
+ * radius. Readers that cannot reach HDF5 attributes (XDMF, hence ParaView) read these; files of
+ * earlier versions lack them and get them when continued. */
+static bl_status particle_data(bl_output *o, int s, hid_t g) {
+  const bl_particles *p = &o->sim->p;
+  size_t n = o->sp[s].count, k = 0;
+  long long *id = malloc((n + 1) * sizeof *id);
+  int *species = malloc((n + 1) * sizeof *species);
+  double *mass = malloc((n + 1) * sizeof *mass), *radius = malloc((n + 1) * sizeof *radius);
+  herr_t e = id && species && mass && radius ? 0 : -1;
+  for (size_t i = 0; e >= 0 && i < p->n && k < n; i++)
+    if (p->species[i] == s)
+      id[k] = (long long)i + 1, species[k] = s + 1, mass[k] = p->mass[i],
+      radius[k++] = p->radius[i];
+  static const char *const names[4] = {"id", "species", "mass", "radius"};
+  const hid_t types[4] = {H5T_NATIVE_LLONG, H5T_NATIVE_INT, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE};
+  const void *data[4] = {id, species, mass, radius};
+  for (int q = 0; e >= 0 && q < 4; q++)
+    if (H5Lexists(g, names[q], H5P_DEFAULT) <= 0) e = fixed(g, names[q], types[q], n, data[q]);
+  free(id), free(species), free(mass), free(radius);
+  if (e < 0)
+    return bl_fail(o->sim, BL_EIO, "output: writing the particles' data to '%s' failed", o->path);
+  return BL_OK;
+}
+
 static bl_status open_species(bl_output *o) {
   bl_sim *sim = o->sim;
   hid_t parts = H5Gcreate2(o->file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -148,6 +184,7 @@ static bl_status open_species(bl_output *o) {
     time_series_group(g, "velocity", n);
     time_series_group(g, "spin", n); /* angular velocity: with these, the full state */
     o->sp[s] = (species_out){g, n, 0};
+    if (particle_data(o, s, g) != BL_OK) return H5Gclose(parts), BL_EIO;
   }
   H5Gclose(parts);
   return BL_OK;
@@ -215,6 +252,8 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   H5Gclose(H5Gcreate2(o->file, "observables", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   bl_status st = o->buf ? open_species(o) : bl_fail(sim, BL_ENOMEM, "out of memory");
   if (st != BL_OK) {
+    for (int s = 0; o->sp && s < o->nsp; s++)
+      if (o->sp[s].group > 0) H5Gclose(o->sp[s].group);
     H5Fclose(o->file);
     free(o->buf), free(o->sp), free(o);
     return st;
@@ -290,6 +329,7 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
       H5Gclose(tg);
     }
     o->sp[s] = (species_out){g, n, frames};
+    ok = ok && particle_data(o, s, g) == BL_OK;
   }
   if (parts >= 0) H5Gclose(parts);
   if (!ok) {
@@ -393,14 +433,91 @@ static void write_observers(bl_output *o) {
   H5Gclose(obs);
 }
 
-/* The XDMF 2 side file: one temporal collection of point clouds per species. */
-static void write_xdmf(const bl_output *o) {
+/* One frame's slice of a [frames, n, 3] dataset, or a whole [n] dataset (frames == 0), as an
+ * XDMF DataItem. ParaView has two readers that agree on no slicing syntax: its default Xdmf3
+ * reader follows the `file:/path|start:stride:count:dims` form of Xdmf3 and not the HyperSlab
+ * item, the legacy "XDMF Reader" the HyperSlab item and not the other. */
+static void xdmf_item(FILE *f, int legacy, const char *base, const char *path, hsize_t t,
+                      hsize_t frames, size_t n, int width, const char *type, int precision) {
+  char dims[48];
+  if (width > 1)
+    snprintf(dims, sizeof dims, "%zu %d", n, width);
+  else
+    snprintf(dims, sizeof dims, "%zu", n);
+  const char *fmt = "NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\"";
+  if (!frames) {
+    fprintf(f, "     <DataItem Dimensions=\"%s\" ", dims);
+    fprintf(f, fmt, type, precision);
+    fprintf(f, ">%s:%s</DataItem>\n", base, path);
+  } else if (legacy) {
+    fprintf(f,
+            "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"%s\" Type=\"HyperSlab\">\n"
+            "      <DataItem Dimensions=\"3 3\" Format=\"XML\">%llu 0 0 1 1 1 1 %zu %d</DataItem>\n"
+            "      <DataItem Dimensions=\"%llu %zu %d\" ",
+            dims, (unsigned long long)t, n, width, (unsigned long long)frames, n, width);
+    fprintf(f, fmt, type, precision);
+    fprintf(f, ">%s:%s</DataItem>\n     </DataItem>\n", base, path);
+  } else {
+    fprintf(f, "     <DataItem Dimensions=\"%s\" ", dims);
+    fprintf(f, fmt, type, precision);
+    fprintf(f, ">%s:%s|%llu 0 0:1 1 1:1 %zu %d:%llu %zu %d</DataItem>\n", base, path,
+            (unsigned long long)t, n, width, (unsigned long long)frames, n, width);
+  }
+}
+
+/* One species' frame t: points, velocity and spin, and its per-particle data. */
+static void xdmf_frame(FILE *f, int legacy, const char *base, const char *name, hsize_t t,
+                       hsize_t frames, size_t n, double time) {
+  char path[160];
+  fprintf(f, "   <Grid Name=\"%s\" GridType=\"Uniform\">\n    <Time Value=\"%.17g\"/>\n", name,
+          time);
+  fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n", n);
+  fprintf(f, "    <Geometry GeometryType=\"XYZ\">\n");
+  snprintf(path, sizeof path, "/particles/%s/position/value", name);
+  xdmf_item(f, legacy, base, path, t, frames, n, 3, "Float", 8);
+  fprintf(f, "    </Geometry>\n");
+  static const char *const vectors[2] = {"velocity", "spin"};
+  for (int q = 0; q < 2; q++) {
+    fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Vector\" Center=\"Node\">\n",
+            vectors[q]);
+    snprintf(path, sizeof path, "/particles/%s/%s/value", name, vectors[q]);
+    xdmf_item(f, legacy, base, path, t, frames, n, 3, "Float", 8);
+    fprintf(f, "    </Attribute>\n");
+  }
+  static const struct {
+    const char *name, *type;
+    int precision;
+  } scalars[4] = {
+      {"id", "Int", 8}, {"species", "Int", 4}, {"mass", "Float", 8}, {"radius", "Float", 8}};
+  for (int q = 0; q < 4; q++) {
+    fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n",
+            scalars[q].name);
+    snprintf(path, sizeof path, "/particles/%s/%s", name, scalars[q].name);
+    xdmf_item(f, legacy, base, path, 0, 0, n, 1, scalars[q].type, scalars[q].precision);
+    fprintf(f, "    </Attribute>\n");
+  }
+  fprintf(f, "   </Grid>\n");
+}
+
+/* The frames' times of species s (the file holds them; the side file repeats them). */
+static double *frame_times(const bl_output *o, int s) {
+  double *times = malloc((o->sp[s].frames + 1) * sizeof *times);
+  hid_t d = times ? H5Dopen2(o->sp[s].group, "position/time", H5P_DEFAULT) : -1;
+  if (d < 0 || H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times) < 0)
+    free(times), times = NULL;
+  if (d >= 0) H5Dclose(d);
+  return times;
+}
+
+/* An XDMF side file: one temporal collection of point clouds per species, with the particles'
+ * velocity, spin, id, species, mass and radius, at the frames' times in seconds. Written to
+ * PATH.xmf for ParaView's default (Xdmf3) reader, and to PATH.xdmf2.xmf for its legacy "XDMF
+ * Reader". */
+static void write_xdmf(const bl_output *o, int legacy) {
   char path[1100];
-  snprintf(path, sizeof path, "%.*s.xmf",
-           (int)(strlen(o->path) > 3 && !strcmp(o->path + strlen(o->path) - 3, ".h5")
-                     ? strlen(o->path) - 3
-                     : strlen(o->path)),
-           o->path);
+  size_t len = strlen(o->path);
+  if (len > 3 && !strcmp(o->path + len - 3, ".h5")) len -= 3;
+  snprintf(path, sizeof path, "%.*s%s", (int)len, o->path, legacy ? ".xdmf2.xmf" : ".xmf");
   FILE *f = fopen(path, "w");
   if (!f) return;
   const char *base = strrchr(o->path, '/') ? strrchr(o->path, '/') + 1 : o->path;
@@ -408,27 +525,12 @@ static void write_xdmf(const bl_output *o) {
   for (int s = 0; s < o->nsp; s++) {
     const species_out *so = &o->sp[s];
     const char *name = o->sim->species[s].name;
+    double *times = frame_times(o, s);
     fprintf(f, "  <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name);
-    for (hsize_t t = 0; t < so->frames; t++) {
-      fprintf(f, "   <Grid Name=\"%s_%llu\" GridType=\"Uniform\">\n    <Time Value=\"%llu\"/>\n",
-              name, (unsigned long long)t, (unsigned long long)t);
-      fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\"/>\n",
-              so->count);
-      fprintf(f,
-              "    <Geometry GeometryType=\"XYZ\">\n     <DataItem ItemType=\"HyperSlab\" "
-              "Dimensions=\"%zu 3\" Type=\"HyperSlab\">\n",
-              so->count);
-      fprintf(
-          f,
-          "      <DataItem Dimensions=\"3 3\" Format=\"XML\">%llu 0 0 1 1 1 1 %zu 3</DataItem>\n",
-          (unsigned long long)t, so->count);
-      fprintf(f,
-              "      <DataItem Dimensions=\"%llu %zu 3\" NumberType=\"Float\" Precision=\"8\" "
-              "Format=\"HDF\">%s:/particles/%s/position/value</DataItem>\n",
-              (unsigned long long)so->frames, so->count, base, name);
-      fprintf(f, "     </DataItem>\n    </Geometry>\n   </Grid>\n");
-    }
+    for (hsize_t t = 0; times && t < so->frames; t++)
+      xdmf_frame(f, legacy, base, name, t, so->frames, so->count, times[t]);
     fprintf(f, "  </Grid>\n");
+    free(times);
   }
   fprintf(f, " </Domain>\n</Xdmf>\n");
   fclose(f);
@@ -442,8 +544,11 @@ bl_status bl_output_flush(bl_output *o) {
   double t = o->sim->time;
   hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);
   attr_doubles(par, "simulated_time", &t, 1);
+  double f = bl_plate_frequency(o->sim); /* bilayer plot averages over one period */
+  attr_doubles(par, "plate_frequency", &f, 1);
   H5Gclose(par);
-  write_xdmf(o);
+  write_xdmf(o, 0);
+  write_xdmf(o, 1);
   o->last_flush_wall = wall();
   if (H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0)
     return bl_fail(o->sim, BL_EIO, "output: flushing '%s' failed", o->path);
@@ -485,267 +590,4 @@ bl_status bl_output_close(bl_output *o) {
   if (!o) return BL_OK;
   bl_sim_remove_hook(o->sim, output_tick, o);
   return output_end(o);
-}
-
-/* Reads a whole dataset of doubles; returns its element count (0 on failure). */
-static size_t read_all(hid_t file, const char *path, double **out) {
-  hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
-  if (d < 0) return 0;
-  hssize_t n = bl_h5_count(d);
-  *out = n > 0 ? malloc((size_t)n * sizeof **out) : NULL;
-  if (*out && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *out) < 0)
-    free(*out), *out = NULL;
-  H5Dclose(d);
-  return *out ? (size_t)n : 0;
-}
-
-/* Whether attribute a holds one element (H5Aread writes them all). */
-static int attr_one(hid_t a) {
-  hid_t sp = H5Aget_space(a);
-  int one = sp >= 0 && H5Sget_simple_extent_npoints(sp) == 1;
-  if (sp >= 0) H5Sclose(sp);
-  return one;
-}
-
-typedef struct {
-  char name[64];
-  double *pos, *vel, *steps, radius;
-  size_t n, frames;
-} export_species;
-
-typedef struct {
-  export_species *list;
-  int n, max;
-} species_list;
-
-static herr_t collect(hid_t g, const char *name, const H5L_info_t *info, void *ctx) {
-  (void)g, (void)info;
-  species_list *l = ctx;
-  if (l->n < l->max) snprintf(l->list[l->n++].name, sizeof l->list->name, "%s", name);
-  return 0;
-}
-
-/* The species groups under /particles that hold position frames, as an output file has. */
-static int output_species(hid_t f, export_species *list, int max) {
-  species_list l = {list, 0, max};
-  hid_t parts = H5Gopen2(f, "particles", H5P_DEFAULT);
-  if (parts < 0) return 0;
-  H5Literate(parts, H5_INDEX_NAME, H5_ITER_INC, NULL, collect, &l);
-  H5Gclose(parts);
-  int kept = 0;
-  for (int s = 0; s < l.n; s++) {
-    char path[96];
-    snprintf(path, sizeof path, "particles/%s/position", list[s].name);
-    int ok = H5Lexists(f, path, H5P_DEFAULT) > 0;
-    snprintf(path, sizeof path, "particles/%s/position/value", list[s].name);
-    if (ok && H5Lexists(f, path, H5P_DEFAULT) > 0) list[kept++] = list[s];
-  }
-  return kept;
-}
-
-bl_status bl_output_check(const char *h5path, char *err, size_t errlen) {
-  FILE *probe = fopen(h5path, "rb");
-  if (!probe) return snprintf(err, errlen, "'%s': %s", h5path, strerror(errno)), BL_EIO;
-  fclose(probe);
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  if (H5Fis_hdf5(h5path) <= 0)
-    return snprintf(err, errlen, "'%s' is not an HDF5 file", h5path), BL_EIO;
-  hid_t f = H5Fopen(h5path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0)
-    return snprintf(err, errlen, "'%s' is an HDF5 file that cannot be opened (damaged?)", h5path),
-           BL_EIO;
-  export_species found[64];
-  bl_status st = BL_EIO;
-  if (H5Lexists(f, "simulation", H5P_DEFAULT) > 0 && H5Lexists(f, "neighbours", H5P_DEFAULT) > 0)
-    snprintf(err, errlen,
-             "'%s' is a bilayer checkpoint, not an output file: `bilayer resume %s` "
-             "continues its run, whose output file holds the frames",
-             h5path, h5path);
-  else if (H5Lexists(f, "particles", H5P_DEFAULT) <= 0)
-    snprintf(err, errlen, "'%s' has no /particles group: not a bilayer output file", h5path);
-  else if (output_species(f, found, 64) == 0)
-    snprintf(err, errlen,
-             "'%s' has no /particles/*/position/value frames: not a bilayer output "
-             "file",
-             h5path);
-  else
-    st = BL_OK;
-  H5Fclose(f);
-  return st;
-}
-
-/* Reads a [frames, n, 3] dataset of doubles; 0 frames on failure. */
-static double *read_frames(hid_t f, const char *path, size_t *frames, size_t *n) {
-  *frames = *n = 0;
-  double *data = NULL;
-  hid_t d = H5Dopen2(f, path, H5P_DEFAULT);
-  if (d < 0) return NULL;
-  hid_t sp = H5Dget_space(d);
-  hsize_t dims[3] = {0, 0, 0};
-  if (H5Sget_simple_extent_ndims(sp) == 3 && H5Sget_simple_extent_dims(sp, dims, NULL) == 3 &&
-      dims[0] > 0 && dims[1] > 0 && dims[2] == 3 &&
-      bl_h5_count(d) == (hssize_t)(dims[0] * dims[1] * 3) && /* the file holds what it declares */
-      (data = malloc(dims[0] * dims[1] * 3 * sizeof *data)) &&
-      H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0)
-    *frames = dims[0], *n = dims[1];
-  H5Sclose(sp), H5Dclose(d);
-  if (!*frames) free(data), data = NULL;
-  return data;
-}
-
-/* One species' frames: positions, velocities and steps, as many frames as all three have. */
-static void read_species(hid_t f, export_species *s) {
-  char path[160];
-  size_t fv, nv;
-  snprintf(path, sizeof path, "/particles/%s/position/value", s->name);
-  s->pos = read_frames(f, path, &s->frames, &s->n);
-  snprintf(path, sizeof path, "/particles/%s/velocity/value", s->name);
-  s->vel = read_frames(f, path, &fv, &nv);
-  snprintf(path, sizeof path, "/particles/%s/position/step", s->name);
-  size_t steps = read_all(f, path, &s->steps);
-  if (nv != s->n) fv = 0; /* velocities that do not go with the positions */
-  if (fv < s->frames) s->frames = fv;
-  if (steps < s->frames) s->frames = steps;
-  snprintf(path, sizeof path, "/particles/%s", s->name);
-  hid_t g = H5Gopen2(f, path, H5P_DEFAULT);
-  hid_t a = g >= 0 && H5Aexists(g, "radius") > 0 ? H5Aopen(g, "radius", H5P_DEFAULT) : -1;
-  if (a >= 0 && attr_one(a)) H5Aread(a, H5T_NATIVE_DOUBLE, &s->radius);
-  if (a >= 0) H5Aclose(a);
-  if (g >= 0) H5Gclose(g);
-}
-
-static void write_dump(FILE *out, const export_species *sp, int nsp, size_t frames,
-                       const double *edges) {
-  size_t total = 0;
-  for (int s = 0; s < nsp; s++) total += sp[s].n;
-  for (size_t t = 0; t < frames; t++) {
-    fprintf(out, "ITEM: TIMESTEP\n%.0f\nITEM: NUMBER OF ATOMS\n%zu\n", sp[0].steps[t], total);
-    fprintf(out, "ITEM: BOX BOUNDS pp pp ff\n0 %.9g\n0 %.9g\n-0.01 0.1\n", edges[0], edges[1]);
-    fprintf(out, "ITEM: ATOMS id type x y z vx vy vz radius\n");
-    size_t id = 1;
-    for (int s = 0; s < nsp; s++)
-      for (size_t i = 0; i < sp[s].n; i++, id++) {
-        const double *r = sp[s].pos + 3 * (t * sp[s].n + i), *v = sp[s].vel + 3 * (t * sp[s].n + i);
-        fprintf(out, "%zu %d %.9g %.9g %.9g %.6g %.6g %.6g %.6g\n", id, s + 1, r[0], r[1], r[2],
-                v[0], v[1], v[2], sp[s].radius);
-      }
-  }
-}
-
-bl_status bl_output_export_lammps(const char *h5path, const char *dumppath, int overwrite,
-                                  char *err, size_t errlen) {
-  if (bl_output_check(h5path, err, errlen) != BL_OK) return BL_EIO;
-  FILE *probe = overwrite ? NULL : fopen(dumppath, "r");
-  if (probe)
-    return fclose(probe),
-           snprintf(err, errlen, "'%s' exists; remove it or pass --overwrite", dumppath), BL_EIO;
-  hid_t f = H5Fopen(h5path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return snprintf(err, errlen, "cannot open '%s' as HDF5", h5path), BL_EIO;
-  export_species sp[64];
-  memset(sp, 0, sizeof sp);
-  int nsp = output_species(f, sp, 64);
-  double edges[3] = {0, 0, 0}, *e = NULL;
-  size_t frames = SIZE_MAX;
-  for (int s = 0; s < nsp; s++) {
-    char path[128];
-    snprintf(path, sizeof path, "/particles/%s/box/edges", sp[s].name);
-    if (read_all(f, path, &e) == 3) memcpy(edges, e, sizeof edges);
-    free(e), e = NULL;
-    read_species(f, &sp[s]);
-    if (sp[s].frames < frames) frames = sp[s].frames;
-  }
-  H5Fclose(f);
-  bl_status st = BL_OK;
-  FILE *out = NULL;
-  if (!nsp || !frames) /* a run killed before its first frame reached the disk */
-    st = BL_EIO, snprintf(err, errlen, "'%s' holds no particle frames yet", h5path);
-  else if (!(out = fopen(dumppath, "w")))
-    st = BL_EIO, snprintf(err, errlen, "cannot write '%s': %s", dumppath, strerror(errno));
-  else
-    write_dump(out, sp, nsp, frames, edges);
-  if (out && fclose(out) != 0 && st == BL_OK)
-    st = BL_EIO, snprintf(err, errlen, "writing '%s' failed", dumppath);
-  for (int s = 0; s < nsp; s++) free(sp[s].pos), free(sp[s].vel), free(sp[s].steps);
-  return st;
-}
-
-/* ---- reading, for the plot and export commands ---- */
-size_t bl_h5_read_doubles(const char *file, const char *path, double **out) {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  *out = NULL;
-  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return 0;
-  size_t n = H5Lexists(f, path, H5P_DEFAULT) > 0 ? read_all(f, path, out) : 0;
-  H5Fclose(f);
-  return n;
-}
-
-typedef struct {
-  char (*names)[64];
-  int n, max;
-} name_list;
-
-static herr_t add_name(hid_t g, const char *name, const H5L_info_t *info, void *ctx) {
-  (void)g, (void)info;
-  name_list *l = ctx;
-  if (l->n < l->max) snprintf(l->names[l->n++], 64, "%s", name);
-  return 0;
-}
-
-int bl_h5_list(const char *file, const char *group, char (*names)[64], int max) {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return -1;
-  name_list l = {names, 0, max};
-  hid_t g = H5Lexists(f, group, H5P_DEFAULT) > 0 ? H5Gopen2(f, group, H5P_DEFAULT) : -1;
-  if (g >= 0) H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, NULL, add_name, &l), H5Gclose(g);
-  H5Fclose(f);
-  return l.n;
-}
-
-/* Opens attribute `name` of object `obj` in `file` for reading: a, with f and o to close by
- * attr_done; a < 0 if any of them is missing. */
-static hid_t attr_open(const char *file, const char *obj, const char *name, hid_t *f, hid_t *o) {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  *o = -1;
-  *f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (*f < 0) return -1;
-  *o = H5Oopen(*f, obj, H5P_DEFAULT);
-  return *o >= 0 && H5Aexists(*o, name) > 0 ? H5Aopen(*o, name, H5P_DEFAULT) : -1;
-}
-
-static void attr_done(hid_t f, hid_t o, hid_t a) {
-  if (a >= 0) H5Aclose(a);
-  if (o >= 0) H5Oclose(o);
-  if (f >= 0) H5Fclose(f);
-}
-
-/* A numeric attribute of an object; 0 if absent. */
-int bl_h5_read_attr(const char *file, const char *obj, const char *name, double *value) {
-  hid_t f, o, a = attr_open(file, obj, name, &f, &o);
-  int ok = a >= 0 && attr_one(a) && H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
-  attr_done(f, o, a);
-  return ok;
-}
-
-/* A string attribute of an object into out; 0 if absent. */
-int bl_h5_read_attr_string(const char *file, const char *obj, const char *name, char *out,
-                           size_t len) {
-  hid_t f, o, a = attr_open(file, obj, name, &f, &o);
-  int ok = 0;
-  if (a >= 0 && attr_one(a)) {
-    hid_t t = H5Aget_type(a);
-    size_t n = H5Tget_size(t);
-    int text = H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 && n < (1 << 26);
-    char *buf = text ? malloc(n + 1) : NULL; /* a fixed-length string of a sane size */
-    if (buf && H5Aread(a, t, buf) >= 0) {
-      buf[n] = 0;
-      snprintf(out, len, "%s", buf);
-      ok = 1;
-    }
-    free(buf);
-    H5Tclose(t);
-  }
-  attr_done(f, o, a);
-  return ok;
 }
