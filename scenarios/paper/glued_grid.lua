@@ -6,7 +6,7 @@
 -- F_free per point and averaged over the seeds. report=true rebuilds it from an earlier run.
 --   bilayer scenario paper/glued_grid.lua [mus=0,0.1,0.25,0.5] [seeds=1,2] [transient=0.5]
 --     [free=2] [settle=0.3] [glued=3] [jobs=2] [dir=results/paper] [figures=docs/reproduction]
---     [report=false]
+--     [report=false] [resume=false]
 local dir = param("dir", "results/paper")
 local figures = param("figures", "docs/reproduction")
 local jobs = param("jobs", 2)
@@ -15,6 +15,7 @@ local seeds = bilayer.numbers(param("seeds", "1,2"))
 local times = {transient = param("transient", 0.5), free = param("free", 2),
                settle = param("settle", 0.3), glued = param("glued", 3)}
 local report = param("report", false)
+local resume = param("resume", false) -- keep the points an earlier, interrupted run finished
 bilayer.mkdir(figures)
 local points = {}
 for _, mu in ipairs(mus) do
@@ -37,9 +38,20 @@ if report then
   end
 else
   local t0 = bilayer.clock()
-  results = bilayer.sweep{scenario = "paper/glue_point.lua", dir = sub, points = points, jobs = jobs,
-                          stem = stem, cost = function(p)
-                            return p.config == "snapshot" and 10 * (p.transient + p.free) or p.glued end}
+  local todo, done = {}, {}
+  for k, p in ipairs(points) do
+    local ok, s = false, nil
+    if resume then ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".lua") end
+    if ok then done[k] = {point = p, summary = s, status = 0} else todo[#todo + 1] = p end
+  end
+  local ran = bilayer.sweep{scenario = "paper/glue_point.lua", dir = sub, points = todo, jobs = jobs,
+                            stem = stem, cost = function(p)
+                              return p.config == "snapshot" and 10 * (p.transient + p.free) or p.glued end}
+  results = {}
+  local j = 1
+  for k = 1, #points do
+    if done[k] then results[k] = done[k] else results[k], j = ran[j], j + 1 end
+  end
   print(string.format("glued_grid: done in %.0f s of wall time", bilayer.clock() - t0))
 end
 

@@ -3,7 +3,10 @@
  * the start and end of a collision, for collisions with its own species and with the partner
  * species, horizontal (x, y) and 3D; z in units of s1^2 = <v1x^2>. With it the exponential
  * tail exp(beta z) for z < 0 that molecular chaos and Gaussian velocities predict (docs/
- * first_collision.md), and the slope fitted to the measured tail (GSL least squares). */
+ * first_collision.md), and the slope fitted to the measured tail (GSL least squares, ln P =
+ * c + slope z over fit_lo < z < fit_hi: the derivation's power-law prefactor is |z|^0). The
+ * vertical component of each collision's contact normal at its end, and both species'
+ * vertical velocity spreads, are kept for predictions that do not assume in-plane normals. */
 #include "collision_track.h"
 
 #include <gsl/gsl_multifit.h>
@@ -16,7 +19,10 @@ static const char *const kind_names[NK] = {"same_h", "same_3d", "other_h", "othe
 typedef struct {
   bl_tracker track;
   bl_series z[NK];
-  double t2[2], nt; /* sums of <vx^2> (per component) of the tagged and partner species */
+  bl_series nz[2];       /* |n_z| of the contact normal at the end: same, other species */
+  double t2[2], nt;      /* sums of <vx^2> (per component) of the tagged and partner species */
+  double t2z[2];         /* sums of <vz^2> */
+  double fit_lo, fit_hi; /* the fitted range of z / s1^2 */
   double *out;
   double beta[2], fit[2][2];
 } first_collision;
@@ -29,18 +35,27 @@ static bl_status init(bl_observer *o, bl_sim *sim) {
   first_collision *f = calloc(1, sizeof *f);
   if (!f) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->state = f;
+  f->fit_lo = bl_option(o, "fit_lo"), f->fit_hi = bl_option(o, "fit_hi");
+  if (!(f->fit_lo < f->fit_hi))
+    return bl_fail(sim, BL_EINVAL, "observer 'first_collision': fit_lo must be below fit_hi");
   return bl_tracker_init(&f->track, sim, o->species);
 }
 
 static void on_collision(void *ctx, bl_sim *sim, const bl_collision *c) {
   bl_observer *o = ctx;
   first_collision *f = o->state;
-  (void)sim;
   int same = c->category == o->species, other = c->category == o->partner;
   if (!same && !other) return;
   double zh = c->v[0] * c->vs[0] + c->v[1] * c->vs[1], z3 = zh + c->v[2] * c->vs[2];
   bl_series_push(&f->z[same ? LL_H : LH_H], zh);
   bl_series_push(&f->z[same ? LL_3 : LH_3], z3);
+  /* the normal from the centres at the collision's end (it turns little in t_n) */
+  const bl_particles *p = &sim->p;
+  size_t a = c->a, b = c->partner;
+  double dx = bl_min_image(p->x[b] - p->x[a], sim->cfg.lx);
+  double dy = bl_min_image(p->y[b] - p->y[a], sim->cfg.ly), dz = p->z[b] - p->z[a];
+  double d = sqrt(dx * dx + dy * dy + dz * dz);
+  if (d > 0) bl_series_push(&f->nz[same ? 0 : 1], fabs(dz) / d);
 }
 
 static void event(bl_observer *o, bl_sim *sim, const bl_event *ev) {
@@ -53,11 +68,13 @@ static void sample(bl_observer *o, bl_sim *sim) {
   first_collision *f = o->state;
   int s[2] = {o->species, o->partner};
   for (int k = 0; k < 2; k++) {
-    double a = 0, n = 0;
+    double a = 0, az = 0, n = 0;
     for (size_t i = 0; i < sim->p.n; i++)
       if (bl_observed(sim, i, s[k]))
-        a += 0.5 * (sim->p.vx[i] * sim->p.vx[i] + sim->p.vy[i] * sim->p.vy[i]), n++;
+        a += 0.5 * (sim->p.vx[i] * sim->p.vx[i] + sim->p.vy[i] * sim->p.vy[i]),
+            az += sim->p.vz[i] * sim->p.vz[i], n++;
     f->t2[k] += n ? a / n : 0;
+    f->t2z[k] += n ? az / n : 0;
   }
   f->nt++;
 }
@@ -76,8 +93,8 @@ static double predicted_beta(double m1, double m2, double s1sq, double s2sq, dou
 }
 
 /* Histogram of z / s1^2 over its range; density; slope of ln P over the negative tail. */
-static void histogram(const bl_series *z, double unit, size_t nb, double *x, double *p,
-                      double fit[2]) {
+static void histogram(const bl_series *z, double unit, size_t nb, double fit_lo, double fit_hi,
+                      double *x, double *p, double fit[2]) {
   double lo = 0, hi = 0;
   for (size_t k = 0; k < z->n; k++) lo = fmin(lo, z->v[k] / unit), hi = fmax(hi, z->v[k] / unit);
   gsl_histogram *h = gsl_histogram_alloc(nb);
@@ -94,24 +111,25 @@ static void histogram(const bl_series *z, double unit, size_t nb, double *x, dou
     x[b] = 0.5 * (a + c);
     p[b] = h->bin[b] / (z->n * (c - a));
   }
-  /* the tail, z < -0.5 (away from the peak at 0), bins with 20 counts or more: fit
-   * ln P = c + beta z + k ln|z|, the power law standing for the kernel's prefactor */
-  gsl_matrix *X = gsl_matrix_alloc(nb, 3), *cov = gsl_matrix_alloc(3, 3);
-  gsl_vector *y = gsl_vector_alloc(nb), *w = gsl_vector_alloc(nb), *cf = gsl_vector_alloc(3);
+  /* the tail over the fitted range (below the peak at 0), bins with 20 counts or more: fit
+   * ln P = c + beta z. The prefactor is |z|^0 (docs/first_collision.md): a free power law
+   * would trade against beta over the few bins of the range */
+  gsl_matrix *X = gsl_matrix_alloc(nb, 2), *cov = gsl_matrix_alloc(2, 2);
+  gsl_vector *y = gsl_vector_alloc(nb), *w = gsl_vector_alloc(nb), *cf = gsl_vector_alloc(2);
   size_t m = 0;
   for (size_t b = 0; X && cov && y && w && cf && b < nb; b++) {
-    if (!(x[b] < -0.5 && h->bin[b] >= 20)) continue;
-    gsl_matrix_set(X, m, 0, 1), gsl_matrix_set(X, m, 1, x[b]), gsl_matrix_set(X, m, 2, log(-x[b]));
+    if (!(x[b] > fit_lo && x[b] < fit_hi && h->bin[b] >= 20)) continue;
+    gsl_matrix_set(X, m, 0, 1), gsl_matrix_set(X, m, 1, x[b]);
     gsl_vector_set(y, m, log(p[b])), gsl_vector_set(w, m, h->bin[b]);
     m++;
   }
-  if (m > 4) {
-    gsl_matrix_view Xv = gsl_matrix_submatrix(X, 0, 0, m, 3);
+  if (m > 3) {
+    gsl_matrix_view Xv = gsl_matrix_submatrix(X, 0, 0, m, 2);
     gsl_vector_view yv = gsl_vector_subvector(y, 0, m), wv = gsl_vector_subvector(w, 0, m);
-    gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(m, 3);
+    gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(m, 2);
     double chi2;
     if (ws && gsl_multifit_wlinear(&Xv.matrix, &wv.vector, &yv.vector, cf, cov, &chi2, ws) == 0)
-      fit[0] = gsl_vector_get(cf, 1), fit[1] = sqrt(gsl_matrix_get(cov, 1, 1) * chi2 / (m - 3));
+      fit[0] = gsl_vector_get(cf, 1), fit[1] = sqrt(gsl_matrix_get(cov, 1, 1) * chi2 / (m - 2));
     if (ws) gsl_multifit_linear_free(ws);
   }
   if (X) gsl_matrix_free(X);
@@ -141,7 +159,8 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
                                      "slope_other_3d_err"};
   for (int k = 0; k < NK; k++) {
     double fit[2];
-    histogram(&f->z[k], s1sq, nb, f->out + 2 * k * nb, f->out + (2 * k + 1) * nb, fit);
+    histogram(&f->z[k], s1sq, nb, f->fit_lo, f->fit_hi, f->out + 2 * k * nb,
+              f->out + (2 * k + 1) * nb, fit);
     bl_result_group(r, "histograms");
     bl_result_array(r, xs[k], f->out + 2 * k * nb, nb);
     bl_result_array(r, ps[k], f->out + (2 * k + 1) * nb, nb);
@@ -152,11 +171,17 @@ static void result(bl_observer *o, bl_sim *sim, bl_result *r) {
   bl_result_scalar(r, "beta_same", f->beta[0]);
   bl_result_scalar(r, "beta_other", f->beta[1]);
   bl_result_scalar(r, "s1sq", s1sq), bl_result_scalar(r, "s2sq", s2sq);
+  bl_result_scalar(r, "s1zsq", f->nt ? f->t2z[0] / f->nt : NAN);
+  bl_result_scalar(r, "s2zsq", f->nt ? f->t2z[1] / f->nt : NAN);
+  bl_result_scalar(r, "fit_lo", f->fit_lo), bl_result_scalar(r, "fit_hi", f->fit_hi);
+  bl_result_group(r, "events");
+  bl_result_series(r, "nz_same", &f->nz[0]);
+  bl_result_series(r, "nz_other", &f->nz[1]);
   bl_result_attr(r, "z", "z = v . v* in units of s1^2 = <v1x^2> of the tagged species");
   bl_result_attr(r, "beta",
                  "predicted tail P ~ exp(beta z) for z < 0, same units; slope_* "
-                 "are weighted least-squares fits of ln P = c + slope z + k ln|z| "
-                 "over z < -0.5");
+                 "are weighted least-squares fits of ln P = c + slope z over "
+                 "fit_lo < z < fit_hi");
 }
 
 static void release(bl_observer *o) {
@@ -164,6 +189,7 @@ static void release(bl_observer *o) {
   if (!f) return;
   bl_tracker_free(&f->track);
   for (int k = 0; k < NK; k++) bl_series_free(&f->z[k]);
+  for (int k = 0; k < 2; k++) bl_series_free(&f->nz[k]);
   free(f->out);
 }
 
@@ -173,12 +199,16 @@ static void state(bl_observer *o, bl_state_io *io) {
   bl_io_series_n(io, "z", f->z, NK);
   bl_io_doubles(io, "t2", f->t2, 2);
   bl_io_doubles(io, "nt", &f->nt, 1);
+  bl_io_series_n(io, "nz", f->nz, 2);
+  bl_io_doubles(io, "t2z", f->t2z, 2);
 }
 
 static const bl_option_decl options[] = {
     {"species", BL_OPT_SPECIES, -1, 0, 0, "the tagged species (required)"},
     {"partner", BL_OPT_SPECIES, -1, 0, 0, "the other species (required)"},
     {"bins", BL_OPT_INTEGER, 80, 4, 100000, "bins of P(z)"},
+    {"fit_lo", BL_OPT_NUMBER, -4, -1e6, 0, "the fitted tail's lower end, z / s1^2"},
+    {"fit_hi", BL_OPT_NUMBER, -0.5, -1e6, 0, "the fitted tail's upper end, z / s1^2"},
     {NULL, 0, 0, 0, 0, NULL}};
 
 const bl_observer_type bl_obs_first_collision = {
