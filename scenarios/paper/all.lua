@@ -7,7 +7,7 @@ local dir = param("dir", "results/paper")
 local figures = param("figures", "docs/reproduction")
 local jobs = param("jobs", 2)
 local only = param("only", "baseline,restitution,coverage,mass_ratio,glued,frequency,friction," ..
-                           "mixing,mixing_onset,finite_size")
+                           "mixing,mixing_onset,finite_size,glued_grid,mixing_after,reread")
 local short = param("short", false)  -- seconds instead of minutes: the tests' version
 bilayer.mkdir(figures)
 local short_args = {
@@ -21,6 +21,10 @@ local short_args = {
   mixing = {"ramp=0.1", "hold0=0.05", "hold1=0.05", "hold2=0.05", "high=3", "long_hold=0.1"},
   mixing_onset = {"time=0.1", "gammas=2.2,3", "frequencies=50"},
   finite_size = {"time=0.1", "transient=0.05", "sizes=20,30"},
+  glued_grid = {"mus=0,0.5", "seeds=1", "transient=0.03", "free=0.05", "settle=0.02", "glued=0.05"},
+  mixing_after = {"hold=0.1", "hold_other=0.05", "window=0.05", "ramp=0.03", "hold0=0.02",
+                  "hold1=0.02"},
+  reread = {"time=0.1", "transient=0.03", "draws=20000"},
 }
 local lines = {"| scenario | command | wall time (s) | status |", "| --- | --- | --- | --- |"}
 local t_all = bilayer.clock()

@@ -9,7 +9,7 @@
 -- Writes FIGURES/correlation.md, FIGURES/correlation.png and FIGURES/first_collision_fits.md.
 -- report=true rebuilds them from the summaries of an earlier run.
 --   bilayer scenario paper/reread.lua [mus=0.5,0] [time=3.5] [transient=0.5] [seed=1]
---     [jobs=2] [dir=results/paper] [figures=docs/reproduction] [report=false]
+--     [draws=2e6] [jobs=2] [dir=results/paper] [figures=docs/reproduction] [report=false]
 local dir = param("dir", "results/paper")
 local figures = param("figures", "docs/reproduction")
 local jobs = param("jobs", 2)
@@ -18,6 +18,7 @@ local time = param("time", 3.5)
 local transient = param("transient", 0.5)
 local seed = param("seed", 1)
 local report = param("report", false)
+local draws = param("draws", 2000000) -- of the Monte Carlo prediction
 local point = param("point", false) -- set by the sweep: run one point
 local summary = param("summary", "none")
 local d = 2 * bilayer.paper.radius
@@ -183,8 +184,8 @@ local fl = {"Slopes of ln P(z) for z < 0 (horizontal z = v . v* in units of <vx^
             "layer), fitted with k = 0 (ln P = c + slope z, 0.25-wide bins with 20 counts or more) " ..
             "over each range. Predictions: the observer's beta (Gaussian velocities, normals in the " ..
             "plane) and the Monte Carlo of the measured geometry (normal tilts drawn from the " ..
-            "measured collisions, both layers' measured horizontal and vertical spreads; 2e6 " ..
-            "draws, fitted over -4 < z < -0.5 like the data).", "",
+            "measured collisions, both layers' measured horizontal and vertical spreads; " ..
+            string.format("%.0e", draws) .. " draws, fitted over -4 < z < -0.5 like the data).", "",
             "| mu | pair | collisions | median abs(n_z) | -4..-0.5 | -3..-0.5 | -5..-0.5 | -6..-0.5 | -4..-1 | -2..-0.25 | " ..
             "beta (normals in the plane) | Monte Carlo, measured normals |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"}
@@ -195,7 +196,7 @@ for _, res in ipairs(results) do
                           {"lh", fc.other_h, true, fc.beta_other, fc.nz_other}} do
       local cells = {}
       for k, r in ipairs(ranges) do cells[k] = F(fit_tail(pair[2], fc.s1sq, r[1], r[2])) end
-      local zs, ws = predicted(fc, pair[3], 2000000, 7)
+      local zs, ws = predicted(fc, pair[3], draws, 7)
       local nz = {}
       for i = 1, #pair[5] do nz[i] = pair[5][i] end
       table.sort(nz)

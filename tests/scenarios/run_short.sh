@@ -21,10 +21,12 @@ done
 # every scenario of scenarios/paper in its short version (paper/all.lua short=true), each
 # leaving its markdown table and figures
 if out=$("$bilayer" scenario paper/all.lua short=true dir=paper figures=paper_figures 2>&1) &&
-   [ "$(grep -c '| ok |' paper_figures/rebuild.md)" = 11 ] && [ -s paper_figures/fig2_distributions.png ] &&
+   [ "$(grep -c '| ok |' paper_figures/rebuild.md)" = 14 ] && [ -s paper_figures/fig2_distributions.png ] &&
    [ -s paper_figures/coverage_flatness.png ] && [ -s paper_figures/mixing_onset.png ] &&
-   grep -q '| 0.10 |' paper_figures/coverage.md; then
-  echo "ok    paper/all.lua short=true: 10 scenarios, $(ls paper_figures/*.png | wc -l) figures"
+   grep -q '| 0.10 |' paper_figures/coverage.md && grep -q '| 0.5 | snapshot |' paper_figures/glued_grid.md &&
+   [ -s paper_figures/mixing_after.png ] && [ -s paper_figures/correlation.png ] &&
+   grep -q '| 0.5 | lh |' paper_figures/first_collision_fits.md; then
+  echo "ok    paper/all.lua short=true: 13 scenarios, $(ls paper_figures/*.png | wc -l) figures"
 else
   echo "FAIL  paper/all.lua short=true: $(printf '%s' "$out" | tail -5)"; fails=$((fails + 1))
 fi
