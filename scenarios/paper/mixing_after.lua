@@ -30,7 +30,9 @@ local function untouched(mu)
 end
 local points = {cycle(0.5, false, hold), cycle(0.5, true, hold_other), cycle(0, false, hold_other),
                 untouched(0.5), untouched(0)}
-local function label(p)
+local label
+function label(p, s)
+  if s and s.partial then return label(p) .. " (unfinished: 0.5 s frames)" end
   if p.gamma1 == p.gamma0 then return string.format("untouched, mu = %g", p.mu) end
   return string.format("2 -> 3.5 -> 2 %s, mu = %g", p.drop and "(drop at once)" or "(ramp back)", p.mu)
 end
@@ -39,11 +41,55 @@ local function stem(p)
 end
 local results
 local sub = dir .. "/mixing_after"
+-- A run that did not finish (report=true): the counts from the particle frames its HDF5 file
+-- holds (every 0.5 s), through `bilayer export`; no windows of F and T_g.
+local R = bilayer.paper.radius
+local function from_frames(p)
+  local h5, dump = sub .. "/" .. stem(p) .. ".h5", sub .. "/" .. stem(p) .. ".partial.dump"
+  bilayer.spawn({"export", h5, dump, "--overwrite"}, {log = sub .. "/" .. stem(p) .. ".export.log"})
+  local _, status = bilayer.wait()
+  local f = status == 0 and io.open(dump)
+  if not f then return nil end
+  local t_ret = p.hold0 + p.ramp + p.hold1 + (p.drop and 1 / 50 or p.ramp)
+  local s = {track = {time = {}, light_in = {}, heavy_above = {}}, windows = {}, t_return = t_ret,
+             partial = true}
+  local function frame(t, zs)
+    local zh, nh = 0, 0
+    for _, a in ipairs(zs) do if a[1] == 1 then zh, nh = zh + a[2], nh + 1 end end
+    zh = zh / nh
+    local n_in, n_above = 0, 0
+    for _, a in ipairs(zs) do
+      if a[1] == 2 and a[2] < zh + R then n_in = n_in + 1 end
+      if a[1] == 1 and a[2] > zh + R then n_above = n_above + 1 end
+    end
+    local k = #s.track.time + 1
+    s.track.time[k], s.track.light_in[k], s.track.heavy_above[k] = t, n_in, n_above
+  end
+  local t, zs, mode = nil, {}, nil
+  for line in f:lines() do
+    if line:find("^ITEM: TIMESTEP") then
+      if t and #zs > 0 then frame(t, zs) end
+      zs, mode = {}, "step"
+    elseif line:find("^ITEM: ATOMS") then mode = "atoms"
+    elseif line:find("^ITEM") then mode = nil
+    elseif mode == "step" then t, mode = tonumber(line) * bilayer.paper.dt, nil
+    elseif mode == "atoms" then
+      local _, ty, _, _, z = line:match("^(%S+) (%S+) (%S+) (%S+) (%S+)")
+      zs[#zs + 1] = {tonumber(ty), tonumber(z)}
+    end
+  end
+  if t and #zs > 0 then frame(t, zs) end
+  f:close()
+  os.remove(dump)
+  return s
+end
+
 if report then
   results = {}
   for k, p in ipairs(points) do
     local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".lua")
-    results[k] = {point = p, summary = ok and s or nil, status = ok and 0 or "no summary"}
+    if not ok then s = from_frames(p) end
+    results[k] = {point = p, summary = s, status = s and 0 or "no summary"}
   end
 else
   local t0 = bilayer.clock()
@@ -61,7 +107,8 @@ local function window_mean(s, key, a, b)
     local t = s.track.time[k] - s.t_return
     if t >= a and t < b then v[#v + 1] = s.track[key][k] end
   end
-  local nb, means = 10, {}
+  local nb, means = math.min(10, #v), {}
+  if nb < 2 then return #v == 1 and v[1] or 0 / 0, 0 / 0 end
   local per = #v // nb
   if per < 1 then return 0 / 0, 0 / 0 end
   local sum = 0
@@ -90,12 +137,17 @@ local p_in, p_up = {}, {}
 for k, r in ipairs(results) do
   local s = r.summary
   if s then
-    for _, w in ipairs(s.windows) do
+    local ws = s.windows
+    if #ws == 0 then -- an unfinished run: the counts over windows of its frames
+      local t_last = s.track.time[#s.track.time] - s.t_return
+      for a = 0, t_last - window, window do ws[#ws + 1] = {a, a + window} end
+    end
+    for _, w in ipairs(ws) do
       local a, b = w[1], w[2]
       local ni, ni_e = window_mean(s, "light_in", a, b)
       local nh, nh_e = window_mean(s, "heavy_above", a, b)
-      lines[#lines + 1] = string.format("| %s | %.0f-%.0f | %s | %.4g +- %.2g | %.1f +- %.1f | %.1f +- %.1f |",
-        label(r.point), a, b, F(w[3], w[4]), w[5], w[6], ni, ni_e, nh, nh_e)
+      lines[#lines + 1] = string.format("| %s | %.1f-%.1f | %s | %.4g +- %.2g | %.1f +- %.1f | %.1f +- %.1f |",
+        label(r.point, s), a, b, F(w[3], w[4]), w[5] or 0 / 0, w[6] or 0 / 0, ni, ni_e, nh, nh_e)
     end
     local rows_i, rows_h = {}, {}
     for i = 1, #s.track.time do
@@ -106,8 +158,8 @@ for k, r in ipairs(results) do
       end
     end
     script[#script + 1] = bilayer.gnuplot_data("I" .. k, rows_i) .. bilayer.gnuplot_data("H" .. k, rows_h)
-    p_in[#p_in + 1] = string.format("$I%d u 1:2 w l t '%s'", k, label(r.point))
-    p_up[#p_up + 1] = string.format("$H%d u 1:2 w l t '%s'", k, label(r.point))
+    p_in[#p_in + 1] = string.format("$I%d u 1:2 w l t '%s'", k, label(r.point, s))
+    p_up[#p_up + 1] = string.format("$H%d u 1:2 w l t '%s'", k, label(r.point, s))
   else
     lines[#lines + 1] = string.format("| %s | failed (%s) | | | | |", label(r.point), tostring(r.status))
   end
