@@ -16,6 +16,10 @@ add_test(NAME runner.bilayer_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runner/run
 # the baseline's light-layer F and T_g pinned to the long run of docs/reproduction.md
 add_test(NAME regression.baseline_light COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/regression/baseline_pin.lua)
 set_tests_properties(regression.baseline_light PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+if(NOT BILAYER_SANITIZE) # claim 4's glued-lattice F at mu = 0 and 0.5 (4.6 s simulated)
+add_test(NAME regression.glued_light COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/regression/glued_pin.lua)
+set_tests_properties(regression.glued_light PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
+endif()
 
 # the stress suite's short version (tests/stress/run_full.sh runs it all: docs/stability.md)
 add_test(NAME stress.short COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress.lua short=true)
