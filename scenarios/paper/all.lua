@@ -22,8 +22,8 @@ local short_args = {
   mixing_onset = {"time=0.1", "gammas=2.2,3", "frequencies=50"},
   finite_size = {"time=0.1", "transient=0.05", "sizes=20,30"},
   glued_grid = {"mus=0,0.5", "seeds=1", "transient=0.03", "free=0.05", "settle=0.02", "glued=0.05"},
-  mixing_after = {"hold=0.1", "hold_other=0.05", "window=0.05", "ramp=0.03", "hold0=0.02",
-                  "hold1=0.02"},
+  mixing_after = {"hold=0.1", "hold_other=0.05", "hold_untouched=0.05", "window=0.05", "ramp=0.03",
+                  "hold0=0.02", "hold1=0.02"},
   reread = {"time=0.1", "transient=0.03", "draws=20000"},
 }
 local lines = {"| scenario | command | wall time (s) | status |", "| --- | --- | --- | --- |"}
