@@ -4,7 +4,8 @@
 -- settled free layer glued (config=snapshot, whose run also measures the free layer first), by
 -- paper/glue_point.lua. Writes FIGURES/glued_grid.md: F_free, F_glued and Delta F = F_glued -
 -- F_free per point and averaged over the seeds. report=true rebuilds it from an earlier run.
---   bilayer scenario paper/glued_grid.lua [mus=0,0.1,0.25,0.5] [seeds=1,2] [transient=0.5]
+--   bilayer scenario paper/glued_grid.lua [mus=0,0.1,0.25,0.5] [seeds=1,2]
+--     [configs=snapshot,lattice] [transient=0.5]
 --     [free=2] [settle=0.3] [glued=3] [jobs=2] [dir=results/paper] [figures=docs/reproduction]
 --     [report=false] [resume=false]
 local dir = param("dir", "results/paper")
@@ -12,6 +13,8 @@ local figures = param("figures", "docs/reproduction")
 local jobs = param("jobs", 2)
 local mus = bilayer.numbers(param("mus", "0,0.1,0.25,0.5"))
 local seeds = bilayer.numbers(param("seeds", "1,2"))
+local configs = {}
+for c in tostring(param("configs", "snapshot,lattice")):gmatch("[^,]+") do configs[#configs + 1] = c end
 local times = {transient = param("transient", 0.5), free = param("free", 2),
                settle = param("settle", 0.3), glued = param("glued", 3)}
 local report = param("report", false)
@@ -20,7 +23,7 @@ bilayer.mkdir(figures)
 local points = {}
 for _, mu in ipairs(mus) do
   for _, seed in ipairs(seeds) do
-    for _, config in ipairs{"snapshot", "lattice"} do
+    for _, config in ipairs(configs) do
       local p = {config = config, mu = mu, seed = seed}
       for k, v in pairs(times) do p[k] = v end
       points[#points + 1] = p
