@@ -100,7 +100,7 @@ for k, res in ipairs(results) do
     script[#script + 1] = bilayer.gnuplot_data("I" .. k, rows)
     plots[#plots + 1] = string.format("$I%d u 1:2:3 w yerrorbars pt 7 ps 0.5 t 'mu = %g, instantaneous, d/4 bins'", k, mu)
     for b = 1, #c.r do
-      if c.pairs[b] >= 100 then -- the report's reading: the first bin with pairs enough
+      if c.r[b] > d then -- the report's reading: the first bin beyond contact (r > d)
         local w = c.r[2] - c.r[1]
         lines[#lines + 1] = string.format("| %g | instantaneous (the report's bins) | %.2f-%.2f | %.4f +- %.4f | %.4f +- %.4f | %.4f +- %.4f | %d |",
           mu, 1e3 * (c.r[b] - w / 2), 1e3 * (c.r[b] + w / 2), c.C_par[b], c.C_par_err[b],
