@@ -66,43 +66,51 @@ end
 local F = bilayer.fmt_value
 local lines = {"| mu | seed | configuration glued | F free | F glued | Delta F = F glued - F free | " ..
                "light T_g glued (J) |", "| --- | --- | --- | --- | --- | --- | --- |"}
-local mean = {}
+-- per (mu, configuration): the mean glued F over the seeds that ran; per mu: the mean free F;
+-- Delta F = their difference (the seeds of the two need not be the same)
+local glued_by, free_by, keys = {}, {}, {}
+local function add(t, key, v, e)
+  t[key] = t[key] or {n = 0, v = 0, e2 = 0}
+  t[key].n, t[key].v, t[key].e2 = t[key].n + 1, t[key].v + v, t[key].e2 + e^2
+end
+local function mean(t) return t.v / t.n, math.sqrt(t.e2) / t.n end
 for _, r in ipairs(results) do
   local p, s = r.point, r.summary
   local f = free[p.mu .. "/" .. p.seed]
+  if s then
+    local key = p.mu .. "/" .. p.config
+    if not glued_by[key] then keys[#keys + 1] = {mu = p.mu, config = p.config, key = key} end
+    add(glued_by, key, s.glued.F, s.glued.F_err)
+    if s.free then add(free_by, p.mu, s.free.F, s.free.F_err) end
+  end
   if s and f then
     local g = s.glued
     local d, de = g.F - f.F, math.sqrt(g.F_err^2 + f.F_err^2)
     lines[#lines + 1] = string.format("| %g | %d | %s | %s | %s | %s | %.4g |", p.mu, p.seed, p.config,
                                       F(f.F, f.F_err), F(g.F, g.F_err), F(d, de), g.T)
-    local key = p.mu .. "/" .. p.config
-    mean[key] = mean[key] or {mu = p.mu, config = p.config, n = 0, F = 0, F_e2 = 0, d = 0, d_e2 = 0,
-                              free = 0, free_e2 = 0}
-    local m = mean[key]
-    m.n, m.F, m.F_e2, m.d, m.d_e2 = m.n + 1, m.F + g.F, m.F_e2 + g.F_err^2, m.d + d, m.d_e2 + de^2
-    m.free, m.free_e2 = m.free + f.F, m.free_e2 + f.F_err^2
+  elseif s then
+    lines[#lines + 1] = string.format("| %g | %d | %s | - | %s | - | %.4g |", p.mu, p.seed, p.config,
+                                      F(s.glued.F, s.glued.F_err), s.glued.T)
   else
-    lines[#lines + 1] = string.format("| %g | %d | %s | failed (%s) | | | |", p.mu, p.seed, p.config,
+    lines[#lines + 1] = string.format("| %g | %d | %s | not run (%s) | | | |", p.mu, p.seed, p.config,
                                       tostring(r.status))
   end
 end
 lines[#lines + 1] = ""
-lines[#lines + 1] = "Averaged over the seeds (errors combined from each seed's block error):"
+lines[#lines + 1] = "Averaged over the seeds that ran (errors combined from each run's block error):"
 lines[#lines + 1] = ""
-lines[#lines + 1] = "| mu | configuration glued | F free | F glued | Delta F | F glued - 2.9 |"
+lines[#lines + 1] = "| mu | configuration glued | F free (seeds) | F glued (seeds) | Delta F | F glued - 2.9 |"
 lines[#lines + 1] = "| --- | --- | --- | --- | --- | --- |"
-local keys = {}
-for k in pairs(mean) do keys[#keys + 1] = k end
 table.sort(keys, function(a, b)
-  local ma, mb = mean[a], mean[b]
-  if ma.mu ~= mb.mu then return ma.mu < mb.mu end
-  return ma.config < mb.config
+  if a.mu ~= b.mu then return a.mu < b.mu end
+  return a.config < b.config
 end)
 for _, k in ipairs(keys) do
-  local m = mean[k]
-  local fg, fge = m.F / m.n, math.sqrt(m.F_e2) / m.n
-  lines[#lines + 1] = string.format("| %g | %s | %s | %s | %s | %s |", m.mu, m.config,
-    F(m.free / m.n, math.sqrt(m.free_e2) / m.n), F(fg, fge), F(m.d / m.n, math.sqrt(m.d_e2) / m.n),
-    F(fg - 2.9, fge))
+  local g, fr = glued_by[k.key], free_by[k.mu]
+  local fg, fge = mean(g)
+  local ff, ffe = 0 / 0, 0 / 0
+  if fr then ff, ffe = mean(fr) end
+  lines[#lines + 1] = string.format("| %g | %s | %s (%d) | %s (%d) | %s | %s |", k.mu, k.config,
+    F(ff, ffe), fr and fr.n or 0, F(fg, fge), g.n, F(fg - ff, math.sqrt(fge^2 + ffe^2)), F(fg - 2.9, fge))
 end
 bilayer.write_text(figures .. "/glued_grid.md", table.concat(lines, "\n") .. "\n")
