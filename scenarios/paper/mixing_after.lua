@@ -47,8 +47,20 @@ local sub = dir .. "/mixing_after"
 local R = bilayer.paper.radius
 local function from_frames(p)
   local h5, dump = sub .. "/" .. stem(p) .. ".h5", sub .. "/" .. stem(p) .. ".partial.dump"
-  bilayer.spawn({"export", h5, dump, "--overwrite"}, {log = sub .. "/" .. stem(p) .. ".export.log"})
+  -- a copy: a file still being written does not open in place (HDF5's lock)
+  local copy = sub .. "/" .. stem(p) .. ".partial.h5"
+  local src, dst = io.open(h5, "rb"), io.open(copy, "wb")
+  if not (src and dst) then return nil end
+  while true do
+    local block = src:read(1 << 20)
+    if not block then break end
+    dst:write(block)
+  end
+  src:close()
+  dst:close()
+  bilayer.spawn({"export", copy, dump, "--overwrite"}, {log = sub .. "/" .. stem(p) .. ".export.log"})
   local _, status = bilayer.wait()
+  os.remove(copy)
   local f = status == 0 and io.open(dump)
   if not f then return nil end
   local t_ret = p.hold0 + p.ramp + p.hold1 + (p.drop and 1 / 50 or p.ramp)
