@@ -35,7 +35,7 @@ local label
 function label(p, s)
   if s and s.partial then return label(p) .. " (unfinished: 0.5 s frames)" end
   if p.gamma1 == p.gamma0 then return string.format("untouched, mu = %g", p.mu) end
-  return string.format("2 -> 3.5 -> 2 %s, mu = %g", p.drop and "(drop at once)" or "(ramp back)", p.mu)
+  return string.format("2 -> 3.5 -> 2 %s, mu = %g", p.drop and "(drop within one period)" or "(ramp back)", p.mu)
 end
 local function stem(p)
   return (p.gamma1 == p.gamma0 and "untouched" or (p.drop and "drop" or "ramp")) .. "_mu" .. p.mu
@@ -159,8 +159,9 @@ for k, r in ipairs(results) do
       local a, b = w[1], w[2]
       local ni, ni_e = window_mean(s, "light_in", a, b)
       local nh, nh_e = window_mean(s, "heavy_above", a, b)
-      lines[#lines + 1] = string.format("| %s | %.1f-%.1f | %s | %.4g +- %.2g | %.1f +- %.1f | %.1f +- %.1f |",
-        label(r.point, s), a, b, F(w[3], w[4]), w[5] or 0 / 0, w[6] or 0 / 0, ni, ni_e, nh, nh_e)
+      local T = w[5] and string.format("%.4g +- %.2g", w[5], w[6]) or "-"
+      lines[#lines + 1] = string.format("| %s | %.1f-%.1f | %s | %s | %.1f +- %.1f | %.1f +- %.1f |",
+        label(r.point, s), a, b, F(w[3], w[4]), T, ni, ni_e, nh, nh_e)
     end
     local rows_i, rows_h = {}, {}
     for i = 1, #s.track.time do
