@@ -92,6 +92,46 @@ static inline double cap_restart(const bl_law *law, double fn, double xi, double
   return (before > 0) != (fn > 0) ? dt * fn / (fn - before) : -1;
 }
 
+/* The slip velocity of a pair's contact point over the step that the drift just made: with the
+ * half-step velocities (v_rel = v_i - v_j, and w = a_i w_i + a_j w_j at unit lever arms), taken
+ * at the mid-step line of centres d - v_rel dt / 2 ... (d from i to j at the sample), where the
+ * drift's displacement is tangential to second order. The end-of-step normal would let the
+ * normal rate leak into the spring (xi' times the normal's turn in half a step, every step: an
+ * O(dt) spring over a contact). Returned in the tangent plane of nrm, the sample's normal. */
+static inline vec3 pair_slip(vec3 d, vec3 vrel, vec3 wi, vec3 wj, double ri, double rj, double dt,
+                             vec3 nrm) {
+  const vec3 dm = add(d, scale(vrel, 0.5 * dt));
+  const double rm = sqrt(dot(dm, dm)), s = ri + rj;
+  const vec3 nm = scale(dm, 1.0 / rm);
+  const vec3 w = add(scale(wi, ri * rm / s), scale(wj, rj * rm / s));
+  vec3 vc = add(vrel, cross(w, nm));
+  vc = sub(vc, scale(nm, dot(vc, nm)));
+  return spring_rotate(vc, nrm);
+}
+
+/* The tangential force's drop to zero at separation, in the middle of a step, is a jump (the
+ * cap mu |F_n| is mu gamma |xi'| there, not zero, for a damped law): the last in-contact
+ * sample's window of one step covers it up to half a step too early or late, an O(dt) impulse
+ * error whose sign depends on the phase. As edge_force does for the normal force, this adds
+ * the missing (or removes the extra) part F_t(t_e) u (u = inside / dt - 1/2, inside the time
+ * from the last in-contact sample to the crossing), with F_t(t_e) the law's tangential force
+ * at the crossing: the spring grown by the slip over `inside` (restarted where the unclamped
+ * F_n changed sign on the way) and capped at mu |F_n(xi = 0, xi')|. Where the cap is zero at
+ * the crossing (e_n = 1, clamped, or a law whose k_t vanishes there, like Hertz-Mindlin) the
+ * force is continuous and nothing is added. xi < 0 is the overlap now, vh and vn the
+ * half-step and estimated overlap rates; returns the force on the first body. */
+static inline vec3 release_force(const bl_law *law, vec3 zeta, vec3 slip, double xi, double vh,
+                                 double vn, double dt, int linear) {
+  if (law->clamp || !(linear || law->linear) || !(vn < 0)) return v3(0, 0, 0);
+  double inside = dt - xi / vn;
+  inside = inside < 0 ? 0 : (inside > dt ? dt : inside);
+  const double fe = bl_linear_normal(law, 0, vn), before = bl_linear_previous(law, xi, vh, vn, dt);
+  double tau = inside;
+  if ((before > 0) != (fe > 0)) zeta = v3(0, 0, 0), tau = inside * fe / (fe - before);
+  const vec3 ft = spring_force(&zeta, scale(slip, tau), law->kt, law->mu, fe);
+  return scale(ft, inside / dt - 0.5);
+}
+
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
  * otherwise alias everything and force reloads. It is made twice (below): with linear = 1 for
@@ -134,10 +174,26 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
       const double vn = (ex[i] - ex[j]) * nrm.x + (ey[i] - ey[j]) * nrm.y +
                         (ez[i] - ez[j]) * nrm.z; /* the overlap rate xi' */
       if (r2 >= s * s) {                         /* the contact just ended */
-        touch[k] = 0, zx[k] = zy[k] = zz[k] = 0;
+        touch[k] = 0;
         if (events) bl_event_push(sim, 0, i, j);
-        if (law->clamp || vn >= 0) continue; /* the clamped force ends at zero: no jump */
-        const vec3 f = scale(nrm, -edge_force(law, vn, dt + (r - s) / vn, dt, linear));
+        if (law->clamp || vn >= 0) { /* the clamped force ends at zero: no jump */
+          zx[k] = zy[k] = zz[k] = 0;
+          continue;
+        }
+        vec3 f = scale(nrm, -edge_force(law, vn, dt + (r - s) / vn, dt, linear));
+        if (law->mu > 0 && law->kt > 0) {
+          const vec3 vrel = v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]);
+          const vec3 slip = pair_slip(v3(dx, dy, dz), vrel, v3(wx[i], wy[i], wz[i]),
+                                      v3(wx[j], wy[j], wz[j]), ri, rad[j], dt, nrm);
+          const vec3 ft = release_force(law, spring_rotate(v3(zx[k], zy[k], zz[k]), nrm), slip,
+                                        s - r, dot(vrel, nrm), vn, dt, linear);
+          const vec3 arm = cross(nrm, ft);
+          const double ai = ri * r / s, aj = rad[j] * r / s;
+          ti = add(ti, scale(arm, ai));
+          tx[j] += aj * arm.x, ty[j] += aj * arm.y, tz[j] += aj * arm.z;
+          f = add(f, ft);
+        }
+        zx[k] = zy[k] = zz[k] = 0;
         fi = add(fi, f);
         fx[j] -= f.x, fy[j] -= f.y, fz[j] -= f.z;
         continue;
@@ -154,10 +210,10 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
       if (law->mu > 0 && law->kt > 0) {
         /* lever arms that split the centre distance, so angular momentum is conserved */
         const double ai = ri * r / s, aj = rad[j] * r / s;
-        const vec3 w = add(scale(v3(wx[i], wy[i], wz[i]), ai), scale(v3(wx[j], wy[j], wz[j]), aj));
-        vec3 vc = add(v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]), cross(w, nrm));
-        const double vh = dot(vc, nrm); /* the half-step overlap rate (w x n has none) */
-        vc = sub(vc, scale(nrm, vh));
+        const vec3 vrel = v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]);
+        const double vh = dot(vrel, nrm); /* the half-step overlap rate */
+        const vec3 vc = pair_slip(v3(dx, dy, dz), vrel, v3(wx[i], wy[i], wz[i]),
+                                  v3(wx[j], wy[j], wz[j]), ri, rad[j], dt, nrm);
         vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0);
         double tau = dt;
         if (!touch[k])
@@ -270,11 +326,22 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
       const double h = p->z[i] - zp, xi = p->radius[i] - h;
       if (xi <= 0) {
         if (!p->plate_touch[i]) continue;
-        p->plate_touch[i] = 0, p->px[i] = p->py[i] = 0;
+        p->plate_touch[i] = 0;
         if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
         const bl_law *law = &sim->laws[p->species[i] * dim + plate];
         const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
-        if (!law->clamp && vn < 0) p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
+        if (!law->clamp && vn < 0) {
+          p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
+          if (law->mu > 0 && law->kt > 0) {
+            const double hm = h + 0.5 * dt * (vp - p->vz[i]); /* the height at mid-step */
+            const vec3 slip = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
+            const vec3 ft =
+                release_force(law, v3(p->px[i], p->py[i], 0), slip, xi, vp - p->vz[i], vn, dt, 0);
+            p->fx[i] += ft.x, p->fy[i] += ft.y;
+            p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
+          }
+        }
+        p->px[i] = p->py[i] = 0;
         continue;
       }
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
@@ -288,8 +355,9 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
       }
       p->fz[i] += fn;
       if (law->mu > 0 && law->kt > 0) {
-        /* contact point velocity: v + w x (h n), n = -z */
-        const vec3 vc = v3(p->vx[i] - h * p->wy[i], p->vy[i] + h * p->wx[i], 0);
+        /* contact point velocity: v + w x (h n), n = -z, at the mid-step height */
+        const double hm = h + 0.5 * dt * (vp - p->vz[i]);
+        const vec3 vc = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
         vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0);
         double tau = dt;
         if (!p->plate_touch[i])
