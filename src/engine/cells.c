@@ -174,7 +174,7 @@ static void carry_history(bl_nlist *nl, size_t n, size_t old_n, int had_old) {
       if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i);
       if (s == SIZE_MAX) continue;
       nl->zx[k] = nl->ozx[s], nl->zy[k] = nl->ozy[s], nl->zz[k] = nl->ozz[s];
-      nl->touch[k] = 1;
+      nl->touch[k] = nl->otouch[s]; /* touching, and sticking or slipping (contact.c) */
     }
 }
 

@@ -80,16 +80,86 @@ static inline double start_time(double xi, double vn, double dt) {
   return vn > 0 && xi < vn * dt ? xi / vn : dt;
 }
 
-/* Where the unclamped F_n changes sign (the dashpot's pull near a contact's end) the cap
- * mu |F_n| touches zero: the spring is truncated to nothing there and starts again, as a new
- * one, from that instant. Returns how long ago the sign changed (the fraction of the step
- * from a linear interpolation between this sample and the previous one), or -1 if it did not
- * in this step. Only the linear law is rebuilt at the previous sample; other laws go on. */
-static inline double cap_restart(const bl_law *law, double fn, double xi, double vh, double vn,
-                                 double dt, int linear) {
-  if (law->clamp || !(linear || law->linear)) return -1;
-  const double before = bl_linear_previous(law, xi, vh, vn, dt);
-  return (before > 0) != (fn > 0) ? dt * fn / (fn - before) : -1;
+/* A contact's touch flag: 0 apart; while touching, whether its spring was within the cap
+ * (sticking) or on it (slipping) at the last sample, which the cap's kinks below need. */
+enum { APART = 0, STICKING = 1, SLIPPING = 2 };
+
+/* Verlet's force samples integrate a force with a kink (its rate jumping by db at a time
+ * sigma before a sample) with an impulse error db (sigma - dt/2)^2 / 2, whatever the window
+ * the kink falls in (the normal edge's k |xi'| dt u^2 / 2 is one): O(dt^2), but with a large
+ * constant where the rate jumps a lot, as when mu |F_n| closes on a sticking spring with a
+ * large mu. Returns the force that adds it at this sample. */
+static inline vec3 kink(vec3 db, double sigma, double dt) {
+  const double u = sigma / dt - 0.5;
+  return scale(db, 0.5 * dt * u * u);
+}
+
+static inline vec3 unit(vec3 a) {
+  const double l = sqrt(dot(a, a));
+  return l > 0 ? scale(a, 1.0 / l) : a;
+}
+
+/* The rate of the force -k_t zeta while slipping: on the cap (of rate cdot) along zeta's
+ * direction zh, turning with the slip's part across zh. */
+static inline vec3 slip_rate(vec3 zh, double cdot, vec3 vc, double kt) {
+  return sub(scale(zh, -cdot), scale(sub(vc, scale(zh, dot(vc, zh))), kt));
+}
+
+/* The tangential force at a sample: the Cundall-Strack spring zeta (the last sample's, in this
+ * tangent plane; zero for a new contact) grown by the slip vc over the step and capped at
+ * mu |F_n|, and in *corr the impulse its kinks within the step miss (a force for this step).
+ * For the linear law, with F_n at the last sample rebuilt (bl_linear_previous):
+ *  - a new spring starts from the crossing (start_time), a kink;
+ *  - where the unclamped F_n changes sign within the step the cap touches zero: the spring is
+ *    truncated to nothing at that instant (located by linear interpolation) and starts again,
+ *    a kink; a spring that was sticking met the closing cap a little before, another;
+ *  - a spring that was sticking and is now on the cap met it within the step, a kink (leaving
+ *    the cap is smooth: the spring's rate equals the cap's there).
+ * Other laws (and clamped ones) keep the spring and the cap alone, their kinks left O(dt^2).
+ * Returns F_t; *state becomes STICKING or SLIPPING. */
+static inline vec3 tangential(const bl_law *law, vec3 *zeta, unsigned char *state, vec3 vc,
+                              double kt, double fn, double xi, double vh, double vn, double dt,
+                              int linear, vec3 *corr) {
+  const int kinks = (linear || law->linear) && !law->clamp;
+  const double before = kinks ? bl_linear_previous(law, xi, vh, vn, dt) : 0;
+  const vec3 zp = *zeta;
+  double tau = dt;
+  int restart = 0;
+  if (*state == APART)
+    tau = start_time(xi, vn, dt);
+  else if (kinks && (before > 0) != (fn > 0))
+    tau = dt * fn / (fn - before), restart = 1, *zeta = v3(0, 0, 0);
+  const vec3 trial = add(*zeta, scale(vc, tau));
+  const vec3 ft = spring_force(zeta, scale(vc, tau), kt, law->mu, fn);
+  const int capped = dot(*zeta, *zeta) < dot(trial, trial);
+  const unsigned char was = *state;
+  *state = capped ? SLIPPING : STICKING;
+  *corr = v3(0, 0, 0);
+  if (!kinks) return ft;
+  const double fdot = (fn - before) / dt, mu = law->mu;
+  const double cdot = mu * (fn >= 0 ? fdot : -fdot); /* the cap's rate now */
+  const vec3 rate = capped ? slip_rate(unit(*zeta), cdot, vc, kt) : scale(vc, -kt);
+  if (was == APART) {
+    *corr = kink(rate, tau, dt);
+  } else if (restart) {
+    /* up to the cap's zero the spring was on the closing cap (rate cb < 0) */
+    const double cb = mu * (before >= 0 ? fdot : -fdot);
+    const vec3 z0 = add(zp, scale(vc, dt - tau));
+    *corr = kink(sub(rate, slip_rate(unit(z0), cb, vc, kt)), tau, dt);
+    const double gp = kt * sqrt(dot(zp, zp)) - mu * fabs(before), g0 = kt * sqrt(dot(z0, z0));
+    if (was == STICKING && gp < 0 && g0 > 0) { /* it met the cap at sigma before now */
+      const double sigma = tau + (dt - tau) * g0 / (g0 - gp);
+      const vec3 zh = unit(add(zp, scale(vc, dt - sigma)));
+      *corr = add(*corr, kink(scale(zh, kt * dot(vc, zh) - cb), sigma, dt));
+    }
+  } else if (was == STICKING && capped) {
+    const double gp = kt * sqrt(dot(zp, zp)) - mu * fabs(before);
+    const double gk = kt * sqrt(dot(trial, trial)) - mu * fabs(fn);
+    const double sigma = gp < 0 ? dt * gk / (gk - gp) : dt;
+    const vec3 zh = unit(add(zp, scale(vc, dt - sigma)));
+    *corr = kink(scale(zh, kt * dot(vc, zh) - cdot), sigma, dt);
+  }
+  return ft;
 }
 
 /* The slip velocity of a pair's contact point over the step that the drift just made: with the
@@ -120,16 +190,43 @@ static inline vec3 pair_slip(vec3 d, vec3 vrel, vec3 wi, vec3 wj, double ri, dou
  * the crossing (e_n = 1, clamped, or a law whose k_t vanishes there, like Hertz-Mindlin) the
  * force is continuous and nothing is added. xi < 0 is the overlap now, vh and vn the
  * half-step and estimated overlap rates; returns the force on the first body. */
-static inline vec3 release_force(const bl_law *law, vec3 zeta, vec3 slip, double xi, double vh,
-                                 double vn, double dt, int linear) {
+static inline vec3 release_force(const bl_law *law, vec3 zeta, unsigned char state, vec3 slip,
+                                 double xi, double vh, double vn, double dt, int linear) {
   if (law->clamp || !(linear || law->linear) || !(vn < 0)) return v3(0, 0, 0);
+  const double kt = law->kt, mu = law->mu;
   double inside = dt - xi / vn;
   inside = inside < 0 ? 0 : (inside > dt ? dt : inside);
   const double fe = bl_linear_normal(law, 0, vn), before = bl_linear_previous(law, xi, vh, vn, dt);
-  double tau = inside;
-  if ((before > 0) != (fe > 0)) zeta = v3(0, 0, 0), tau = inside * fe / (fe - before);
-  const vec3 ft = spring_force(&zeta, scale(slip, tau), law->kt, law->mu, fe);
-  return scale(ft, inside / dt - 0.5);
+  const vec3 fk = scale(zeta, -kt);
+  /* the window's first half, with F_t's rate at the last sample: the spring's, or the cap's
+   * (F_n's rate from the last sample to the law's linear extension now) */
+  const double fdot = (bl_linear_normal(law, xi, vn) - before) / dt;
+  const double ck = mu * (before >= 0 ? fdot : -fdot);
+  const vec3 bk = state == SLIPPING ? slip_rate(unit(zeta), ck, slip, kt) : scale(slip, -kt);
+  vec3 impulse = sub(scale(fk, 0.5 * dt), scale(bk, dt * dt / 8));
+  /* then F_t as a polyline from the last sample to the crossing through its events */
+  const int restart = fe != 0 && (before > 0) != (fe > 0);
+  const double t0 = restart ? inside * before / (before - fe) : inside; /* the cap's zero */
+  double at = 0;
+  vec3 f = fk;
+  if (state == STICKING) { /* the spring may meet the closing cap before t0 */
+    const vec3 z0 = add(zeta, scale(slip, t0));
+    const double g = kt * sqrt(dot(zeta, zeta)) - mu * fabs(before);
+    const double g0 = kt * sqrt(dot(z0, z0)) - (restart ? 0 : mu * fabs(fe));
+    if (g < 0 && g0 > 0) {
+      const double t1 = t0 * -g / (g0 - g);
+      const vec3 f1 = scale(add(zeta, scale(slip, t1)), -kt);
+      impulse = add(impulse, scale(add(f, f1), 0.5 * t1));
+      at = t1, f = f1;
+    }
+  }
+  if (restart) {
+    impulse = add(impulse, scale(f, 0.5 * (t0 - at)));
+    at = t0, f = v3(0, 0, 0), zeta = v3(0, 0, 0);
+  }
+  const vec3 fe_t = spring_force(&zeta, scale(slip, inside - at), kt, mu, fe); /* F_t(t_e) */
+  impulse = add(impulse, scale(add(f, fe_t), 0.5 * (inside - at)));
+  return scale(sub(impulse, scale(fk, dt)), 1.0 / dt);
 }
 
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
@@ -174,7 +271,8 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
       const double vn = (ex[i] - ex[j]) * nrm.x + (ey[i] - ey[j]) * nrm.y +
                         (ez[i] - ez[j]) * nrm.z; /* the overlap rate xi' */
       if (r2 >= s * s) {                         /* the contact just ended */
-        touch[k] = 0;
+        const unsigned char state = touch[k];
+        touch[k] = APART;
         if (events) bl_event_push(sim, 0, i, j);
         if (law->clamp || vn >= 0) { /* the clamped force ends at zero: no jump */
           zx[k] = zy[k] = zz[k] = 0;
@@ -185,8 +283,8 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
           const vec3 vrel = v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]);
           const vec3 slip = pair_slip(v3(dx, dy, dz), vrel, v3(wx[i], wy[i], wz[i]),
                                       v3(wx[j], wy[j], wz[j]), ri, rad[j], dt, nrm);
-          const vec3 ft = release_force(law, spring_rotate(v3(zx[k], zy[k], zz[k]), nrm), slip,
-                                        s - r, dot(vrel, nrm), vn, dt, linear);
+          const vec3 ft = release_force(law, spring_rotate(v3(zx[k], zy[k], zz[k]), nrm), state,
+                                        slip, s - r, dot(vrel, nrm), vn, dt, linear);
           const vec3 arm = cross(nrm, ft);
           const double ai = ri * r / s, aj = rad[j] * r / s;
           ti = add(ti, scale(arm, ai));
@@ -214,22 +312,19 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
         const double vh = dot(vrel, nrm); /* the half-step overlap rate */
         const vec3 vc = pair_slip(v3(dx, dy, dz), vrel, v3(wx[i], wy[i], wz[i]),
                                   v3(wx[j], wy[j], wz[j]), ri, rad[j], dt, nrm);
-        vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0);
-        double tau = dt;
-        if (!touch[k])
-          tau = start_time(xi, vn, dt);
-        else if ((tau = cap_restart(law, fn, xi, vh, vn, dt, linear)) >= 0)
-          zeta = v3(0, 0, 0);
-        else
-          tau = dt;
-        const vec3 ft = spring_force(&zeta, scale(vc, tau), kt, law->mu, fn);
+        vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0), corr;
+        unsigned char state = touch[k];
+        vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vh, vn, dt, linear, &corr);
         zx[k] = zeta.x, zy[k] = zeta.y, zz[k] = zeta.z;
+        touch[k] = state;
+        ft = add(ft, corr);
         const vec3 arm = cross(nrm, ft);
         ti = add(ti, scale(arm, ai));
         tx[j] += aj * arm.x, ty[j] += aj * arm.y, tz[j] += aj * arm.z;
         f = add(f, ft);
+      } else {
+        touch[k] = STICKING;
       }
-      touch[k] = 1;
       fi = add(fi, f);
       fx[j] -= f.x, fy[j] -= f.y, fz[j] -= f.z;
     }
@@ -326,7 +421,8 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
       const double h = p->z[i] - zp, xi = p->radius[i] - h;
       if (xi <= 0) {
         if (!p->plate_touch[i]) continue;
-        p->plate_touch[i] = 0;
+        const unsigned char state = p->plate_touch[i];
+        p->plate_touch[i] = APART;
         if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
         const bl_law *law = &sim->laws[p->species[i] * dim + plate];
         const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
@@ -335,8 +431,8 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
           if (law->mu > 0 && law->kt > 0) {
             const double hm = h + 0.5 * dt * (vp - p->vz[i]); /* the height at mid-step */
             const vec3 slip = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
-            const vec3 ft =
-                release_force(law, v3(p->px[i], p->py[i], 0), slip, xi, vp - p->vz[i], vn, dt, 0);
+            const vec3 ft = release_force(law, v3(p->px[i], p->py[i], 0), state, slip, xi,
+                                          vp - p->vz[i], vn, dt, 0);
             p->fx[i] += ft.x, p->fy[i] += ft.y;
             p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
           }
@@ -358,20 +454,17 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
         /* contact point velocity: v + w x (h n), n = -z, at the mid-step height */
         const double hm = h + 0.5 * dt * (vp - p->vz[i]);
         const vec3 vc = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
-        vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0);
-        double tau = dt;
-        if (!p->plate_touch[i])
-          tau = start_time(xi, vn, dt);
-        else if ((tau = cap_restart(law, fn, xi, vp - p->vz[i], vn, dt, 0)) >= 0)
-          zeta = v3(0, 0, 0);
-        else
-          tau = dt;
-        const vec3 ft = spring_force(&zeta, scale(vc, tau), kt, law->mu, fn);
+        vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0), corr;
+        unsigned char state = p->plate_touch[i];
+        vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vp - p->vz[i], vn, dt, 0, &corr);
+        ft = add(ft, corr);
         p->px[i] = zeta.x, p->py[i] = zeta.y;
+        p->plate_touch[i] = state;
         p->fx[i] += ft.x, p->fy[i] += ft.y;
         p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
+      } else {
+        p->plate_touch[i] = STICKING;
       }
-      p->plate_touch[i] = 1;
     }
 }
 
