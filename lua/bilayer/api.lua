@@ -62,9 +62,9 @@ bilayer.api = {
   }},
   {type = "bilayer.sim", title = "a simulation (`sim`)", entries = entries{
     {"species", "method", "sim:species{name=, mass=, radius=}", "Adds a species and returns it."},
-    {"contact", "method", "sim:contact(a, b, {e=, tn=, mu=0.5, kt_kn=2/7, clamp=false} or {kn=, gamma=, kt=, mu=} or {model=\"hertz\", E=, nu=, e=, mu=0.5, clamp=false})",
-     "Sets the contact law of a pair of species; b may be \"plate\"; species may be given by name; model = \"linear\" (default) or \"hertz\" (Hertz-Mindlin, docs/contact_laws.md)."},
-    {"law", "method", "sim:law(a, b [, v])", "The contact law in use: {model=, its fields (linear: kn, gamma, kt, mu, clamp; hertz: E, nu, e, mu, clamp), tn=, e_n=}, tn and e_n those of a head-on collision at impact speed v (default 1 m/s)."},
+    {"contact", "method", "sim:contact(a, b, {e=, tn=, mu=0.5, kt_kn=2/7, clamp=false, match_dt=true} or {kn=, gamma=, kt=, mu=} or {model=\"hertz\", E=, nu=, e=, mu=0.5, clamp=false})",
+     "Sets the contact law of a pair of species; b may be \"plate\"; species may be given by name; model = \"linear\" (default) or \"hertz\" (Hertz-Mindlin, docs/contact_laws.md). The linear law's match_dt = true (default) integrates it with k_n and gamma_n chosen for the step so that a collision's restitution and duration are the stated ones (docs/accuracy.md); false uses them as given."},
+    {"law", "method", "sim:law(a, b [, v])", "The contact law in use: {model=, its fields (linear: kn, gamma, kt, mu, clamp, match_dt; hertz: E, nu, e, mu, clamp), tn=, e_n=}, tn and e_n those of a head-on collision at impact speed v (default 1 m/s)."},
     {"plate", "method", "sim:plate{gamma=, frequency=} or {amplitude=, frequency=} or {motion=function(t)} or {}",
      "Sets the plate's motion and returns the plate."},
     {"lattice", "method", "sim:lattice(species, {nx=, ny=, packing=0.9})",

@@ -180,16 +180,17 @@ static inline vec3 pair_slip(vec3 d, vec3 vrel, vec3 wi, vec3 wj, double ri, dou
 }
 
 /* The tangential force's drop to zero at separation, in the middle of a step, is a jump (the
- * cap mu |F_n| is mu gamma |xi'| there, not zero, for a damped law): the last in-contact
- * sample's window of one step covers it up to half a step too early or late, an O(dt) impulse
- * error whose sign depends on the phase. As edge_force does for the normal force, this adds
- * the missing (or removes the extra) part F_t(t_e) u (u = inside / dt - 1/2, inside the time
- * from the last in-contact sample to the crossing), with F_t(t_e) the law's tangential force
- * at the crossing: the spring grown by the slip over `inside` (restarted where the unclamped
- * F_n changed sign on the way) and capped at mu |F_n(xi = 0, xi')|. Where the cap is zero at
- * the crossing (e_n = 1, clamped, or a law whose k_t vanishes there, like Hertz-Mindlin) the
- * force is continuous and nothing is added. xi < 0 is the overlap now, vh and vn the
- * half-step and estimated overlap rates; returns the force on the first body. */
+ * cap mu |F_n| is mu gamma |xi'| there, not zero, for a damped law), or a steep fall where a
+ * sticking spring meets the cap closing on it in the last partial step (e_n = 1, large mu):
+ * the last in-contact sample's window of one step covers it up to half a step too early or
+ * late, an O(dt) impulse error whose sign depends on the phase. As edge_force does for the
+ * normal force, this adds the missing (or removes the extra) impulse, with F_t from the last
+ * sample to the crossing (`inside` later) as a polyline through its events: where the spring
+ * meets the cap, where the unclamped F_n changes sign (the cap's zero, the spring restarting),
+ * and F_t at the crossing, the spring capped at mu |F_n(xi = 0, xi')|. For the linear law;
+ * Hertz-Mindlin's k_t vanishes at the crossing (no jump), and a clamped F_n ends at zero.
+ * xi < 0 is the overlap now, vh and vn the half-step and estimated overlap rates, zeta and
+ * state the last sample's; returns the force on the first body, for this step. */
 static inline vec3 release_force(const bl_law *law, vec3 zeta, unsigned char state, vec3 slip,
                                  double xi, double vh, double vn, double dt, int linear) {
   if (law->clamp || !(linear || law->linear) || !(vn < 0)) return v3(0, 0, 0);

@@ -88,7 +88,7 @@ static void pair_reduced(const bl_sim *sim, int a, int b, double *m, double *r) 
 
 bl_status bl_law_install(bl_sim *sim, int a, int b, const bl_law_type *t, const double *field) {
   if (!valid_pair(sim, a, b)) return bl_fail(sim, BL_EINVAL, "contact: unknown species");
-  bl_law l = {.type = t, .set = 1};
+  bl_law l = {.type = t, .set = 1, .dt = sim->cfg.dt};
   pair_reduced(sim, a, b, &l.m_eff, &l.r_eff);
   memcpy(l.field, field, sizeof l.field);
   char err[BL_ERR_MAX];
@@ -125,7 +125,7 @@ const char *const *bl_contact_model_options(const char *model) {
 }
 
 bl_status bl_contact_set(bl_sim *sim, int a, int b, const bl_contact_law *law) {
-  double f[BL_LAW_FIELDS] = {law->kn, law->gamma_n, law->kt, law->mu, law->clamp != 0};
+  double f[BL_LAW_FIELDS] = {law->kn, law->gamma_n, law->kt, law->mu, law->clamp != 0, 1};
   return bl_law_install(sim, a, b, &bl_law_linear, f);
 }
 
@@ -147,7 +147,8 @@ static const bl_law *law_get(const bl_sim *sim, int a, int b) {
 int bl_contact_get(const bl_sim *sim, int a, int b, bl_contact_law *law) {
   const bl_law *l = law_get(sim, a, b);
   if (!l || !l->linear) return 0;
-  if (law) *law = (bl_contact_law){l->kn, l->gamma_n, l->kt, l->mu, l->clamp};
+  /* the stated coefficients (the linear law's fields kn, gamma, kt), not the kernel's */
+  if (law) *law = (bl_contact_law){l->field[0], l->field[1], l->field[2], l->mu, l->clamp};
   return 1;
 }
 

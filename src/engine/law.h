@@ -20,6 +20,7 @@ typedef struct {
   int linear; /* the inlined linear law: the kernels skip the type's calls */
   const bl_law_type *type;
   double m_eff, r_eff;         /* the pair's reduced mass and radius (the plate: the particle's) */
+  double dt;                   /* the simulation's step, which a law may build for */
   double field[BL_LAW_FIELDS]; /* the stored parameters, named by type->fields */
   double aux[4];               /* what the law derives once (build) for its own use */
 } bl_law;

@@ -12,7 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CHECKPOINT_FORMAT 3 /* 3: contact laws by model and field name; 2: by position */
+/* 4: the linear law's match_dt field, and the touch flags say sticking (1) or slipping (2);
+ * 3: contact laws by model and field name (read too: the fields it lacks are 0, the law it
+ * was written with); 2: by position */
+#define CHECKPOINT_FORMAT 4
 
 static int put(hid_t g, const char *name, hid_t type, const void *data, hsize_t n) {
   hsize_t dims = n ? n : 1;
@@ -126,7 +129,8 @@ static int write_laws(hid_t g, const bl_sim *sim) {
 }
 
 /* Entry k's law: its model's fields looked up by name, then built (0: the sim's error says). */
-static int read_law(bl_sim *sim, size_t k, char *model, char *names, const double *values) {
+static int read_law(bl_sim *sim, size_t k, char *model, char *names, const double *values,
+                    int format) {
   model[BL_NAME_MAX - 1] = 0;
   if (!*model) return 1; /* unset */
   const bl_law_type *t = bl_law_type_find(model);
@@ -139,7 +143,7 @@ static int read_law(bl_sim *sim, size_t k, char *model, char *names, const doubl
       name[BL_NAME_MAX - 1] = 0;
       if (strcmp(name, t->fields[f]) == 0) field[f] = values[s], found = 1;
     }
-    if (!found)
+    if (!found && format >= 4)
       return bl_fail(sim, BL_EIO, "model '%s' without field '%s'", model, t->fields[f]), 0;
   }
   int a, b;
@@ -147,7 +151,7 @@ static int read_law(bl_sim *sim, size_t k, char *model, char *names, const doubl
   return bl_law_install(sim, a, b, t, field) == BL_OK;
 }
 
-static int read_laws(hid_t g, bl_sim *sim) {
+static int read_laws(hid_t g, bl_sim *sim, int format) {
   size_t nl = (size_t)sim->laws_dim * sim->laws_dim, nf = BL_LAW_FIELDS;
   char *models = malloc(nl * BL_NAME_MAX), *fields = malloc(nl * nf * BL_NAME_MAX);
   double *values = malloc(nl * nf * sizeof *values);
@@ -157,7 +161,8 @@ static int read_laws(hid_t g, bl_sim *sim) {
            get(g, "law_values", H5T_NATIVE_DOUBLE, values, nl * nf);
   if (!ok) bl_fail(sim, BL_EIO, "its law tables are missing or of the wrong size");
   for (size_t k = 0; ok && k < nl; k++)
-    ok = read_law(sim, k, models + k * BL_NAME_MAX, fields + k * nf * BL_NAME_MAX, values + k * nf);
+    ok = read_law(sim, k, models + k * BL_NAME_MAX, fields + k * nf * BL_NAME_MAX, values + k * nf,
+                  format);
   free(models), free(fields), free(values);
   return ok;
 }
@@ -229,12 +234,13 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   int format = 0, custom = 0, ns = 0;
   double cfg[8], plate[9];
   unsigned long long step;
-  if (g >= 0 && get(g, "format", H5T_NATIVE_INT, &format, 1) && format != CHECKPOINT_FORMAT) {
+  if (g >= 0 && get(g, "format", H5T_NATIVE_INT, &format, 1) && format != CHECKPOINT_FORMAT &&
+      format != 3) {
     H5Gclose(g);
     return snprintf(err, errlen,
-                    "checkpoint format %d is not readable by this bilayer (it reads format %d, "
-                    "which stores contact laws by model and field name): rerun the scenario "
-                    "to write a new checkpoint",
+                    "checkpoint format %d is not readable by this bilayer (it reads formats 3 "
+                    "and %d, which store contact laws by model and field name): rerun the "
+                    "scenario to write a new checkpoint",
                     format, CHECKPOINT_FORMAT),
            BL_EIO;
   }
@@ -264,7 +270,7 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
     ok = bl_species_add(sim, names + s * BL_NAME_MAX, sp[2 * s], sp[2 * s + 1], NULL) == BL_OK;
   }
   free(sp), free(names);
-  if (ok && !read_laws(g, sim)) {
+  if (ok && !read_laws(g, sim, format)) {
     H5Gclose(g);
     snprintf(err, errlen, "the checkpoint's contact laws are damaged: %s", bl_sim_error(sim));
     bl_sim_free(sim), *out = NULL;

@@ -289,8 +289,8 @@ static int lsim_law(lua_State *L) {
   lua_pushstring(L, model);
   lua_setfield(L, -2, "model");
   for (int k = 0; k < n && k < BL_LAW_OPTIONS_MAX; k++) {
-    if (strcmp(names[k], "clamp") == 0)
-      lua_pushboolean(L, values[k] != 0); /* the one flag */
+    if (strcmp(names[k], "clamp") == 0 || strcmp(names[k], "match_dt") == 0)
+      lua_pushboolean(L, values[k] != 0); /* the flags */
     else
       lua_pushnumber(L, values[k]);
     lua_setfield(L, -2, names[k]);
