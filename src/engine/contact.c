@@ -46,12 +46,13 @@ static inline vec3 spring_rotate(vec3 zeta, vec3 n) {
 }
 
 /* Adds the tangential displacement du, then caps |F_t| = k_t |zeta| at mu |F_n| by truncating
- * the spring (Coulomb slip). Returns F_t. */
-static inline vec3 spring_force(vec3 *zeta, vec3 du, double kt, double mu, double fn) {
+ * the spring (Coulomb slip). Returns F_t; *capped says whether it was truncated. */
+static inline vec3 spring_force(vec3 *zeta, vec3 du, double kt, double mu, double fn, int *capped) {
   *zeta = add(*zeta, du);
   vec3 ft = scale(*zeta, -kt);
   double fmax = mu * fabs(fn), f2 = dot(ft, ft);
-  if (f2 > fmax * fmax) {
+  *capped = f2 > fmax * fmax;
+  if (*capped) {
     ft = scale(ft, fmax / sqrt(f2));
     *zeta = scale(ft, -1.0 / kt);
   }
@@ -117,9 +118,9 @@ static inline vec3 slip_rate(vec3 zh, double cdot, vec3 vc, double kt) {
  *    the cap is smooth: the spring's rate equals the cap's there).
  * Other laws (and clamped ones) keep the spring and the cap alone, their kinks left O(dt^2).
  * Returns F_t; *state becomes STICKING or SLIPPING. */
-static inline vec3 tangential(const bl_law *law, vec3 *zeta, unsigned char *state, vec3 vc,
-                              double kt, double fn, double xi, double vh, double vn, double dt,
-                              int linear, vec3 *corr) {
+static inline __attribute__((always_inline)) vec3
+tangential(const bl_law *law, vec3 *zeta, unsigned char *state, vec3 vc, double kt, double fn,
+           double xi, double vh, double vn, double dt, int linear, vec3 *corr) {
   const int kinks = (linear || law->linear) && !law->clamp;
   const double before = kinks ? bl_linear_previous(law, xi, vh, vn, dt) : 0;
   const vec3 zp = *zeta;
@@ -130,12 +131,12 @@ static inline vec3 tangential(const bl_law *law, vec3 *zeta, unsigned char *stat
   else if (kinks && (before > 0) != (fn > 0))
     tau = dt * fn / (fn - before), restart = 1, *zeta = v3(0, 0, 0);
   const vec3 trial = add(*zeta, scale(vc, tau));
-  const vec3 ft = spring_force(zeta, scale(vc, tau), kt, law->mu, fn);
-  const int capped = dot(*zeta, *zeta) < dot(trial, trial);
+  int capped;
+  const vec3 ft = spring_force(zeta, scale(vc, tau), kt, law->mu, fn, &capped);
   const unsigned char was = *state;
   *state = capped ? SLIPPING : STICKING;
   *corr = v3(0, 0, 0);
-  if (!kinks) return ft;
+  if (!kinks || !(was == APART || restart || (was == STICKING && capped))) return ft;
   const double fdot = (fn - before) / dt, mu = law->mu;
   const double cdot = mu * (fn >= 0 ? fdot : -fdot); /* the cap's rate now */
   const vec3 rate = capped ? slip_rate(unit(*zeta), cdot, vc, kt) : scale(vc, -kt);
@@ -163,20 +164,21 @@ static inline vec3 tangential(const bl_law *law, vec3 *zeta, unsigned char *stat
 }
 
 /* The slip velocity of a pair's contact point over the step that the drift just made: with the
- * half-step velocities (v_rel = v_i - v_j, and w = a_i w_i + a_j w_j at unit lever arms), taken
- * at the mid-step line of centres d - v_rel dt / 2 ... (d from i to j at the sample), where the
- * drift's displacement is tangential to second order. The end-of-step normal would let the
+ * half-step velocities (v_rel = v_i - v_j, its normal part vh, and the spins), taken on the
+ * mid-step line of centres d + v_rel dt / 2 (d from i to j at the sample, of length r), where
+ * the drift's displacement is tangential to second order. The end-of-step normal would let the
  * normal rate leak into the spring (xi' times the normal's turn in half a step, every step: an
- * O(dt) spring over a contact). Returned in the tangent plane of nrm, the sample's normal. */
-static inline vec3 pair_slip(vec3 d, vec3 vrel, vec3 wi, vec3 wj, double ri, double rj, double dt,
-                             vec3 nrm) {
-  const vec3 dm = add(d, scale(vrel, 0.5 * dt));
-  const double rm = sqrt(dot(dm, dm)), s = ri + rj;
-  const vec3 nm = scale(dm, 1.0 / rm);
-  const vec3 w = add(scale(wi, ri * rm / s), scale(wj, rj * rm / s));
+ * O(dt) spring over a contact). The mid-step normal n + v_rel,t dt / (2 r) and lever arms
+ * (r + vh dt / 2) R / (R_i + R_j) are first order in dt, which is enough: their error gives
+ * the step's displacement an O(dt^3) error. Returned in the tangent plane of nrm. */
+static inline vec3 pair_slip(vec3 nrm, double r, vec3 vrel, double vh, vec3 wi, vec3 wj, double ri,
+                             double rj, double dt) {
+  const double h = 0.5 * dt, rm = (r + vh * h) / (ri + rj);
+  const vec3 nm = add(nrm, scale(sub(vrel, scale(nrm, vh)), h / r));
+  const vec3 w = add(scale(wi, ri * rm), scale(wj, rj * rm));
   vec3 vc = add(vrel, cross(w, nm));
   vc = sub(vc, scale(nm, dot(vc, nm)));
-  return spring_rotate(vc, nrm);
+  return sub(vc, scale(nrm, dot(vc, nrm)));
 }
 
 /* The tangential force's drop to zero at separation, in the middle of a step, is a jump (the
@@ -225,7 +227,9 @@ static inline vec3 release_force(const bl_law *law, vec3 zeta, unsigned char sta
     impulse = add(impulse, scale(f, 0.5 * (t0 - at)));
     at = t0, f = v3(0, 0, 0), zeta = v3(0, 0, 0);
   }
-  const vec3 fe_t = spring_force(&zeta, scale(slip, inside - at), kt, mu, fe); /* F_t(t_e) */
+  int capped;
+  const vec3 fe_t =
+      spring_force(&zeta, scale(slip, inside - at), kt, mu, fe, &capped); /* F_t(t_e) */
   impulse = add(impulse, scale(add(f, fe_t), 0.5 * (inside - at)));
   return scale(sub(impulse, scale(fk, dt)), 1.0 / dt);
 }
@@ -282,8 +286,8 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
         vec3 f = scale(nrm, -edge_force(law, vn, dt + (r - s) / vn, dt, linear));
         if (law->mu > 0 && law->kt > 0) {
           const vec3 vrel = v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]);
-          const vec3 slip = pair_slip(v3(dx, dy, dz), vrel, v3(wx[i], wy[i], wz[i]),
-                                      v3(wx[j], wy[j], wz[j]), ri, rad[j], dt, nrm);
+          const vec3 slip = pair_slip(nrm, r, vrel, dot(vrel, nrm), v3(wx[i], wy[i], wz[i]),
+                                      v3(wx[j], wy[j], wz[j]), ri, rad[j], dt);
           const vec3 ft = release_force(law, spring_rotate(v3(zx[k], zy[k], zz[k]), nrm), state,
                                         slip, s - r, dot(vrel, nrm), vn, dt, linear);
           const vec3 arm = cross(nrm, ft);
@@ -311,8 +315,8 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
         const double ai = ri * r / s, aj = rad[j] * r / s;
         const vec3 vrel = v3(vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]);
         const double vh = dot(vrel, nrm); /* the half-step overlap rate */
-        const vec3 vc = pair_slip(v3(dx, dy, dz), vrel, v3(wx[i], wy[i], wz[i]),
-                                  v3(wx[j], wy[j], wz[j]), ri, rad[j], dt, nrm);
+        const vec3 vc = pair_slip(nrm, r, vrel, vh, v3(wx[i], wy[i], wz[i]),
+                                  v3(wx[j], wy[j], wz[j]), ri, rad[j], dt);
         vec3 zeta = touch[k] ? spring_rotate(v3(zx[k], zy[k], zz[k]), nrm) : v3(0, 0, 0), corr;
         unsigned char state = touch[k];
         vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vh, vn, dt, linear, &corr);

@@ -44,53 +44,63 @@ static int linear_from_user(bl_law *law, const bl_law_option *o, int n, char *er
 
 /* The kernel's normal oscillator over one step h (per unit mass, K = k_n / m, G = gamma / m):
  * velocity Verlet with the dashpot's estimate e = v + a h (contact.c), a linear map of
- * (xi, xi', a) whose characteristic polynomial is evaluated here at z. Its complex pair of
- * roots sets the integrated contact: duration pi h / arg z, restitution |z|^(pi / arg z) (the
- * third root, about -G h / 2, is the estimate's own transient). */
-static double complex verlet_charpoly(double K, double G, double h, double complex z) {
+ * (xi, xi', a). Its characteristic polynomial z^3 - c[0] z^2 + c[1] z - c[2] has a complex
+ * pair of roots that sets the integrated contact: duration pi h / arg z and restitution
+ * |z|^(pi / arg z) (the third root, about -G h / 2, is the estimate's own transient). */
+static void verlet_poly(double K, double G, double h, double c[3]) {
   double m[3][3];
-  for (int c = 0; c < 3; c++) {
-    const double x = c == 0, v = c == 1, a = c == 2;
+  for (int col = 0; col < 3; col++) {
+    const double x = col == 0, v = col == 1, a = col == 2;
     const double vh = v + 0.5 * h * a, x1 = x + h * vh, e = vh + 0.5 * h * a;
     const double a1 = -K * x1 - G * e;
-    m[0][c] = x1, m[1][c] = vh + 0.5 * h * a1, m[2][c] = a1;
+    m[0][col] = x1, m[1][col] = vh + 0.5 * h * a1, m[2][col] = a1;
   }
-  const double tr = m[0][0] + m[1][1] + m[2][2];
-  const double minors = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] -
-                        m[0][2] * m[2][0] + m[1][1] * m[2][2] - m[1][2] * m[2][1];
-  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  return ((z - tr) * z + minors) * z - det;
+  c[0] = m[0][0] + m[1][1] + m[2][2];
+  c[1] = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] - m[0][2] * m[2][0] +
+         m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  c[2] = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-/* The (K, G) whose integrated contact at step h has the exact oscillator's complex pair
- * exp((-G0 / 2 +- i w_d) h): its restitution and duration are then the stated ones at any
- * step, not up to O(h^2) (docs/accuracy.md). Newton from (K0, G0), which is O(h^2) away.
- * Returns 0 where it does not converge (the stated coefficients are kept). */
-static int match_dt(double K0, double G0, double h, double *K, double *G) {
-  const double w2 = K0 - 0.25 * G0 * G0;
-  if (!(w2 > 0) || !(h > 0)) return 0;
-  if (G0 == 0) { /* undamped: Verlet's pair is on the unit circle, at cos(arg z) = 1 - K h^2 / 2 */
-    *K = 2 * (1 - cos(sqrt(K0) * h)) / (h * h), *G = 0;
-    return *K > 0;
+/* The restitution of the integrated contact: its complex root, by Newton from z (the exact
+ * oscillator's exp((-G / 2 + i w_d) h), O(h^3) away); 0 if that fails. */
+static double verlet_restitution(double K, double G, double h, double complex z) {
+  double c[3];
+  verlet_poly(K, G, h, c);
+  for (int it = 0; it < 50; it++) {
+    const double complex p = ((z - c[0]) * z + c[1]) * z - c[2];
+    const double complex dp = (3 * z - 2 * c[0]) * z + c[1];
+    if (dp == 0) return 0;
+    const double complex step = p / dp;
+    z -= step;
+    if (cabs(step) < 1e-15) break;
   }
+  const double arg = carg(z);
+  return arg > 0 ? pow(cabs(z), M_PI / arg) : 0;
+}
+
+/* The dashpot G whose integrated contact at step h restitutes exactly as the stated law's
+ * oscillator (e = exp(-pi G0 / (2 w_d))), the spring K0 kept (so are the static overlap and
+ * the elastic energy): the restitution is then the stated one at any step, not up to O(h^2)
+ * (docs/accuracy.md). A secant from G0, which is O(h^2) away; 0 where it does not converge
+ * (the stated coefficients are kept), as for an undamped or overdamped law. */
+static int match_dt(double K0, double G0, double h, double *G) {
+  const double w2 = K0 - 0.25 * G0 * G0;
+  if (!(w2 > 0) || !(h > 0) || !(G0 > 0)) return 0;
   const double complex z = cexp((-0.5 * G0 + I * sqrt(w2)) * h);
-  double k = K0, g = G0;
-  const double dk = 1e-7 * K0, dg = 1e-7 * sqrt(K0);
-  for (int it = 0; it < 30; it++) {
-    const double complex r = verlet_charpoly(k, g, h, z);
-    if (cabs(r) < 1e-15) {
-      *K = k, *G = g;
-      return isfinite(k) && isfinite(g) && k > 0 && g >= 0;
+  const double target = -M_PI * 0.5 * G0 / sqrt(w2); /* log e */
+  double g0 = G0, g1 = G0 * (1 - 1e-3);
+  double f0 = log(verlet_restitution(K0, g0, h, z)) - target;
+  double f1 = log(verlet_restitution(K0, g1, h, z)) - target;
+  for (int it = 0; it < 50 && isfinite(f1) && f1 != f0; it++) {
+    const double g2 = g1 - f1 * (g1 - g0) / (f1 - f0);
+    g0 = g1, f0 = f1, g1 = g2;
+    f1 = log(verlet_restitution(K0, g1, h, z)) - target;
+    if (fabs(f1) < 1e-14 || fabs(g1 - g0) <= 1e-13 * g1) {
+      *G = g1;
+      return isfinite(g1) && g1 > 0;
     }
-    const double complex rk = (verlet_charpoly(k + dk, g, h, z) - r) / dk;
-    const double complex rg = (verlet_charpoly(k, g + dg, h, z) - r) / dg;
-    const double a = creal(rk), b = creal(rg), c = cimag(rk), d = cimag(rg);
-    const double det = a * d - b * c;
-    if (!(det != 0)) return 0;
-    k -= (d * creal(r) - b * cimag(r)) / det;
-    g -= (a * cimag(r) - c * creal(r)) / det;
   }
   return 0;
 }
@@ -106,9 +116,9 @@ static int linear_build(bl_law *law, char *err, size_t len) {
   if (!(f[MU] >= 0) || !isfinite(f[MU]))
     return snprintf(err, len, "contact: mu must be >= 0 (got %g)", f[MU]), 0;
   law->kn = f[KN], law->gamma_n = f[GAMMA], law->kt = f[KT], law->mu = f[MU];
-  double K, G, m = law->m_eff;
-  if (f[MATCH] != 0 && m > 0 && match_dt(f[KN] / m, f[GAMMA] / m, law->dt, &K, &G))
-    law->kn = K * m, law->gamma_n = G * m; /* the kernel's; the stated ones stay in field */
+  double G, m = law->m_eff;
+  if (f[MATCH] != 0 && m > 0 && match_dt(f[KN] / m, f[GAMMA] / m, law->dt, &G))
+    law->gamma_n = G * m; /* the kernel's; the stated one stays in field */
   law->clamp = f[CLAMP] != 0;
   law->linear = 1;
   return 1;

@@ -1,5 +1,8 @@
--- Head-on binary collisions of the five baseline types: restitution e_n and duration t_n within
--- 1e-3 relative at dt = t_n/100, converging at second order in dt; the clamped variant too.
+-- Head-on binary collisions of the five baseline types: restitution e_n within 1e-4 and
+-- duration t_n within 1e-3 relative at dt = t_n/100, converging at second order in dt; the
+-- clamped variant too. (The order is measured from t_n/100 to t_n/400: with the dashpot matched
+-- to dt (docs/accuracy.md) the restitution error at t_n/50 is 2e-5 and not yet asymptotic, its
+-- sign changing near t_n/30 for the plate.)
 local C = require "bilayer.test"
 local collide = require "collide"
 local tn = 1e-3
@@ -9,11 +12,11 @@ for _, ty in ipairs(collide.types) do
   local law = {e = e, tn = tn, mu = 0.5, kt_kn = 2 / 7}
   print(string.format("%s-%s, e_n = %.1f", a, b, e))
   local err = {}
-  for k, div in ipairs{50, 100, 200} do
+  for k, div in ipairs{100, 200, 400} do
     local got_e, got_t = collide.head_on(a, b, law, tn / div, 0.5)
     err[k] = {math.abs(got_e - e) / e, math.abs(got_t - tn) / tn}
-    if div == 100 then
-      C.close(got_e, e, 1e-3, "  restitution at dt = tn/100")
+    if div == 100 then -- the first
+      C.close(got_e, e, 1e-4, "  restitution at dt = tn/100")
       C.close(got_t, tn, 1e-3, "  contact duration at dt = tn/100")
     end
   end
