@@ -82,8 +82,11 @@ static inline double start_time(double xi, double vn, double dt) {
 }
 
 /* A contact's touch flag: 0 apart; while touching, whether its spring was within the cap
- * (sticking) or on it (slipping) at the last sample, which the cap's kinks below need. */
-enum { APART = 0, STICKING = 1, SLIPPING = 2 };
+ * (sticking) or on it (slipping) at the last sample, which the cap's kinks below need, and
+ * (PULLING) whether the unclamped F_n was <= 0 there: the cap's zero is where that changes.
+ * (F_n rebuilt at the last sample differs from the one used then by O(dt^2): deciding from it
+ * would restart the spring twice where F_n is near zero at a sample.) */
+enum { APART = 0, STICKING = 1, SLIPPING = 2, SLIP_MASK = 3, PULLING = 4 };
 
 /* Verlet's force samples integrate a force with a kink (its rate jumping by db at a time
  * sigma before a sample) with an impulse error db (sigma - dt/2)^2 / 2, whatever the window
@@ -117,7 +120,7 @@ static inline vec3 slip_rate(vec3 zh, double cdot, vec3 vc, double kt) {
  *  - a spring that was sticking and is now on the cap met it within the step, a kink (leaving
  *    the cap is smooth: the spring's rate equals the cap's there).
  * Other laws (and clamped ones) keep the spring and the cap alone, their kinks left O(dt^2).
- * Returns F_t; *state becomes STICKING or SLIPPING. */
+ * Returns F_t; *state becomes STICKING or SLIPPING, and PULLING where F_n <= 0. */
 static inline __attribute__((always_inline)) vec3
 tangential(const bl_law *law, vec3 *zeta, unsigned char *state, vec3 vc, double kt, double fn,
            double xi, double vh, double vn, double dt, int linear, vec3 *corr) {
@@ -126,15 +129,17 @@ tangential(const bl_law *law, vec3 *zeta, unsigned char *state, vec3 vc, double 
   const vec3 zp = *zeta;
   double tau = dt;
   int restart = 0;
-  if (*state == APART)
+  if (*state == APART) {
     tau = start_time(xi, vn, dt);
-  else if (kinks && (before > 0) != (fn > 0))
-    tau = dt * fn / (fn - before), restart = 1, *zeta = v3(0, 0, 0);
+  } else if (kinks && !(*state & PULLING) != (fn > 0)) {
+    const double f = fn != before ? fn / (fn - before) : 0;
+    tau = dt * (f < 0 ? 0 : (f > 1 ? 1 : f)), restart = 1, *zeta = v3(0, 0, 0);
+  }
   const vec3 trial = add(*zeta, scale(vc, tau));
   int capped;
   const vec3 ft = spring_force(zeta, scale(vc, tau), kt, law->mu, fn, &capped);
-  const unsigned char was = *state;
-  *state = capped ? SLIPPING : STICKING;
+  const unsigned char was = *state & SLIP_MASK;
+  *state = (capped ? SLIPPING : STICKING) | (fn > 0 ? 0 : PULLING);
   *corr = v3(0, 0, 0);
   if (!kinks || !(was == APART || restart || (was == STICKING && capped))) return ft;
   const double fdot = (fn - before) / dt, mu = law->mu;
@@ -143,12 +148,15 @@ tangential(const bl_law *law, vec3 *zeta, unsigned char *state, vec3 vc, double 
   if (was == APART) {
     *corr = kink(rate, tau, dt);
   } else if (restart) {
-    /* up to the cap's zero the spring was on the closing cap (rate cb < 0) */
+    /* up to the cap's zero the spring was on the closing cap (rate cb < 0), unless the slip
+     * took it through zero first (then it was within the cap, at the spring's rate) */
     const double cb = mu * (before >= 0 ? fdot : -fdot);
     const vec3 z0 = add(zp, scale(vc, dt - tau));
-    *corr = kink(sub(rate, slip_rate(unit(z0), cb, vc, kt)), tau, dt);
+    const int through = dot(z0, zp) <= 0;
+    const vec3 rb = through ? scale(vc, -kt) : slip_rate(unit(z0), cb, vc, kt);
+    *corr = kink(sub(rate, rb), tau, dt);
     const double gp = kt * sqrt(dot(zp, zp)) - mu * fabs(before), g0 = kt * sqrt(dot(z0, z0));
-    if (was == STICKING && gp < 0 && g0 > 0) { /* it met the cap at sigma before now */
+    if (was == STICKING && !through && gp < 0 && g0 > 0) { /* it met the cap sigma ago */
       const double sigma = tau + (dt - tau) * g0 / (g0 - gp);
       const vec3 zh = unit(add(zp, scale(vc, dt - sigma)));
       *corr = add(*corr, kink(scale(zh, kt * dot(vc, zh) - cb), sigma, dt));
@@ -205,14 +213,16 @@ static inline vec3 release_force(const bl_law *law, vec3 zeta, unsigned char sta
    * (F_n's rate from the last sample to the law's linear extension now) */
   const double fdot = (bl_linear_normal(law, xi, vn) - before) / dt;
   const double ck = mu * (before >= 0 ? fdot : -fdot);
-  const vec3 bk = state == SLIPPING ? slip_rate(unit(zeta), ck, slip, kt) : scale(slip, -kt);
+  const vec3 bk =
+      (state & SLIP_MASK) == SLIPPING ? slip_rate(unit(zeta), ck, slip, kt) : scale(slip, -kt);
   vec3 impulse = sub(scale(fk, 0.5 * dt), scale(bk, dt * dt / 8));
   /* then F_t as a polyline from the last sample to the crossing through its events */
-  const int restart = fe != 0 && (before > 0) != (fe > 0);
-  const double t0 = restart ? inside * before / (before - fe) : inside; /* the cap's zero */
+  const int restart = fe != 0 && !(state & PULLING) != (fe > 0);
+  const double f0 = before != fe ? before / (before - fe) : 1;
+  const double t0 = restart ? inside * (f0 < 0 ? 0 : (f0 > 1 ? 1 : f0)) : inside; /* cap's zero */
   double at = 0;
   vec3 f = fk;
-  if (state == STICKING) { /* the spring may meet the closing cap before t0 */
+  if ((state & SLIP_MASK) == STICKING) { /* the spring may meet the closing cap before t0 */
     const vec3 z0 = add(zeta, scale(slip, t0));
     const double g = kt * sqrt(dot(zeta, zeta)) - mu * fabs(before);
     const double g0 = kt * sqrt(dot(z0, z0)) - (restart ? 0 : mu * fabs(fe));

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* 4: the linear law's match_dt field, and the touch flags say sticking (1) or slipping (2);
+/* 4: the linear law's match_dt field, and the touch flags say sticking (1) or slipping (2), +4 where F_n <= 0;
  * 3: contact laws by model and field name (read too: the fields it lacks are 0, the law it
  * was written with); 2: by position */
 #define CHECKPOINT_FORMAT 4
