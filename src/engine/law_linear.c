@@ -4,9 +4,10 @@
  * inverse questions. Its force is inlined into the kernels from law_linear.h. */
 #include "law_linear.h"
 
+#include <complex.h>
 #include <stdio.h>
 
-enum { KN, GAMMA, KT, MU, CLAMP };
+enum { KN, GAMMA, KT, MU, CLAMP, MATCH };
 
 static int fail(char *err, size_t len, const char *msg) { return snprintf(err, len, "%s", msg), 0; }
 
@@ -37,7 +38,71 @@ static int linear_from_user(bl_law *law, const bl_law_option *o, int n, char *er
   }
   f[MU] = bl_law_option_get(o, n, "mu", 0.5);
   f[CLAMP] = bl_law_option_get(o, n, "clamp", 0) != 0;
+  f[MATCH] = bl_law_option_get(o, n, "match_dt", 1) != 0;
   return 1;
+}
+
+/* The kernel's normal oscillator over one step h (per unit mass, K = k_n / m, G = gamma / m):
+ * velocity Verlet with the dashpot's estimate e = v + a h (contact.c), a linear map of
+ * (xi, xi', a). Its characteristic polynomial z^3 - c[0] z^2 + c[1] z - c[2] has a complex
+ * pair of roots that sets the integrated contact: duration pi h / arg z and restitution
+ * |z|^(pi / arg z) (the third root, about -G h / 2, is the estimate's own transient). */
+static void verlet_poly(double K, double G, double h, double c[3]) {
+  double m[3][3];
+  for (int col = 0; col < 3; col++) {
+    const double x = col == 0, v = col == 1, a = col == 2;
+    const double vh = v + 0.5 * h * a, x1 = x + h * vh, e = vh + 0.5 * h * a;
+    const double a1 = -K * x1 - G * e;
+    m[0][col] = x1, m[1][col] = vh + 0.5 * h * a1, m[2][col] = a1;
+  }
+  c[0] = m[0][0] + m[1][1] + m[2][2];
+  c[1] = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] - m[0][2] * m[2][0] +
+         m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  c[2] = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+/* The restitution of the integrated contact: its complex root, by Newton from z (the exact
+ * oscillator's exp((-G / 2 + i w_d) h), O(h^3) away); 0 if that fails. */
+static double verlet_restitution(double K, double G, double h, double complex z) {
+  double c[3];
+  verlet_poly(K, G, h, c);
+  for (int it = 0; it < 50; it++) {
+    const double complex p = ((z - c[0]) * z + c[1]) * z - c[2];
+    const double complex dp = (3 * z - 2 * c[0]) * z + c[1];
+    if (dp == 0) return 0;
+    const double complex step = p / dp;
+    z -= step;
+    if (cabs(step) < 1e-15) break;
+  }
+  const double arg = carg(z);
+  return arg > 0 ? pow(cabs(z), M_PI / arg) : 0;
+}
+
+/* The dashpot G whose integrated contact at step h restitutes exactly as the stated law's
+ * oscillator (e = exp(-pi G0 / (2 w_d))), the spring K0 kept (so are the static overlap and
+ * the elastic energy): the restitution is then the stated one at any step, not up to O(h^2)
+ * (docs/accuracy.md). A secant from G0, which is O(h^2) away; 0 where it does not converge
+ * (the stated coefficients are kept), as for an undamped or overdamped law. */
+static int match_dt(double K0, double G0, double h, double *G) {
+  const double w2 = K0 - 0.25 * G0 * G0;
+  if (!(w2 > 0) || !(h > 0) || !(G0 > 0)) return 0;
+  const double complex z = cexp((-0.5 * G0 + I * sqrt(w2)) * h);
+  const double target = -M_PI * 0.5 * G0 / sqrt(w2); /* log e */
+  double g0 = G0, g1 = G0 * (1 - 1e-3);
+  double f0 = log(verlet_restitution(K0, g0, h, z)) - target;
+  double f1 = log(verlet_restitution(K0, g1, h, z)) - target;
+  for (int it = 0; it < 50 && isfinite(f1) && f1 != f0; it++) {
+    const double g2 = g1 - f1 * (g1 - g0) / (f1 - f0);
+    g0 = g1, f0 = f1, g1 = g2;
+    f1 = log(verlet_restitution(K0, g1, h, z)) - target;
+    if (fabs(f1) < 1e-14 || fabs(g1 - g0) <= 1e-13 * g1) {
+      *G = g1;
+      return isfinite(g1) && g1 > 0;
+    }
+  }
+  return 0;
 }
 
 static int linear_build(bl_law *law, char *err, size_t len) {
@@ -51,6 +116,9 @@ static int linear_build(bl_law *law, char *err, size_t len) {
   if (!(f[MU] >= 0) || !isfinite(f[MU]))
     return snprintf(err, len, "contact: mu must be >= 0 (got %g)", f[MU]), 0;
   law->kn = f[KN], law->gamma_n = f[GAMMA], law->kt = f[KT], law->mu = f[MU];
+  double G, m = law->m_eff;
+  if (f[MATCH] != 0 && m > 0 && match_dt(f[KN] / m, f[GAMMA] / m, law->dt, &G))
+    law->gamma_n = G * m; /* the kernel's; the stated one stays in field */
   law->clamp = f[CLAMP] != 0;
   law->linear = 1;
   return 1;
@@ -63,29 +131,29 @@ static double linear_energy(const bl_law *law, double xi, double zeta2) {
 /* The damped oscillator's half period (unclamped; independent of the speed). */
 static double linear_duration(const bl_law *law, double v) {
   (void)v;
-  double m = law->m_eff, g = law->gamma_n / (2 * m);
-  double w2 = law->kn / m - g * g;
+  double m = law->m_eff, g = law->field[GAMMA] / (2 * m);
+  double w2 = law->field[KN] / m - g * g;
   return w2 > 0 ? M_PI / sqrt(w2) : 0;
 }
 
 static double linear_restitution(const bl_law *law, double v) {
   (void)v;
-  double m = law->m_eff, g = law->gamma_n / (2 * m), w2 = law->kn / m - g * g;
+  double m = law->m_eff, g = law->field[GAMMA] / (2 * m), w2 = law->field[KN] / m - g * g;
   return w2 > 0 ? exp(-M_PI * g / sqrt(w2)) : 0;
 }
 
 /* The duration, or half the undamped period of an overdamped law. */
 static double linear_resolve(const bl_law *law, double vmax) {
-  double period = 2 * M_PI * sqrt(law->m_eff / law->kn);
+  double period = 2 * M_PI * sqrt(law->m_eff / law->field[KN]);
   double tn = linear_duration(law, vmax);
   return tn > 0 ? tn : period / 2;
 }
 
 static double linear_overlap(const bl_law *law, double force) { return force / law->kn; }
 
-static const char *const linear_options[] = {"e",     "tn", "mu",    "kt_kn", "kn",
-                                             "gamma", "kt", "clamp", NULL};
-static const char *const linear_fields[] = {"kn", "gamma", "kt", "mu", "clamp", NULL};
+static const char *const linear_options[] = {"e",     "tn", "mu",    "kt_kn",    "kn",
+                                             "gamma", "kt", "clamp", "match_dt", NULL};
+static const char *const linear_fields[] = {"kn", "gamma", "kt", "mu", "clamp", "match_dt", NULL};
 
 const bl_law_type bl_law_linear = {
     .name = "linear",
