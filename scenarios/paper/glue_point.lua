@@ -48,4 +48,5 @@ print(string.format("glue_point: %s, mu = %g, seed %d: glued F = %.3f +- %.3f%s 
                     "spread %.3g m; %.0f s of wall time)", config, mu, seed, out.glued.F, out.glued.F_err,
                     out.free and string.format(", free F = %.3f +- %.3f", out.free.F, out.free.F_err) or "",
                     out.heavy_height_spread, out.wall))
+bilayer.summary(out) -- for bilayer.sweep (the file BILAYER_SUMMARY names)
 if summary ~= "none" then bilayer.save_table(summary, out) end

@@ -36,7 +36,7 @@ local results
 if report then
   results = {}
   for k, p in ipairs(points) do
-    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".lua")
+    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua")
     results[k] = {point = p, summary = ok and s or nil, status = ok and 0 or "no summary"}
   end
 else
@@ -44,7 +44,7 @@ else
   local todo, done = {}, {}
   for k, p in ipairs(points) do
     local ok, s = false, nil
-    if resume then ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".lua") end
+    if resume then ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua") end
     if ok then done[k] = {point = p, summary = s, status = 0} else todo[#todo + 1] = p end
   end
   local ran = bilayer.sweep{scenario = "paper/glue_point.lua", dir = sub, points = todo, jobs = jobs,

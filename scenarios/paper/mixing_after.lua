@@ -100,7 +100,7 @@ end
 if report then
   results = {}
   for k, p in ipairs(points) do
-    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".lua")
+    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua")
     if not ok then s = from_frames(p) end
     results[k] = {point = p, summary = s, status = s and 0 or "no summary"}
   end

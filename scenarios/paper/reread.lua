@@ -46,6 +46,7 @@ if point then
     out[name] = {r = r.r, C = r.C, C_err = r.C_err, C_par = r.C_par, C_par_err = r.C_par_err,
                  C_perp = r.C_perp, C_perp_err = r.C_perp_err, pairs = r.pairs, v2 = r.v2}
   end
+  bilayer.summary(out) -- for bilayer.sweep (the file BILAYER_SUMMARY names)
   if summary ~= "none" then bilayer.save_table(summary, out) end
   return
 end
@@ -61,7 +62,7 @@ local results
 if report then
   results = {}
   for k, p in ipairs(points) do
-    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".lua")
+    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua")
     results[k] = {point = p, summary = ok and s or nil, status = ok and 0 or "no summary"}
   end
 else
