@@ -10,7 +10,7 @@
 
 void bl_nlist_free(bl_nlist *nl) {
   free(nl->first), free(nl->nbr), free(nl->zx), free(nl->zy), free(nl->zz), free(nl->touch);
-  free(nl->ox), free(nl->oy);
+  free(nl->own), free(nl->image), free(nl->cand);
   free(nl->cell_start), free(nl->cell_items);
   free(nl->old_first), free(nl->old_nbr), free(nl->ozx), free(nl->ozy), free(nl->ozz);
   free(nl->otouch);
@@ -27,7 +27,7 @@ static int resize(void **p, size_t n, size_t size) {
 static int pairs_reserve(bl_nlist *nl, size_t cap) {
   if (cap <= nl->cap) return 1;
   cap = cap < 2 * nl->cap ? 2 * nl->cap : cap;
-  int ok = resize((void **)&nl->nbr, cap, sizeof(size_t)) &&
+  int ok = resize((void **)&nl->nbr, cap, sizeof(uint32_t)) &&
            resize((void **)&nl->zx, cap, sizeof(double)) &&
            resize((void **)&nl->zy, cap, sizeof(double)) &&
            resize((void **)&nl->zz, cap, sizeof(double)) && resize((void **)&nl->touch, cap, 1);
@@ -53,22 +53,31 @@ static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
   return dx * dx + dy * dy + dz * dz < s * s;
 }
 
-/* Appends j to the list with the image shift that makes x[j] + ox - x[i] the minimum image. */
+/* The arrays of the current list only (not carried across a rebuild): owners, images and the
+ * force loop's candidate flags. */
+static int shift_reserve(bl_nlist *nl, size_t cap) {
+  if (cap <= nl->shift_cap) return 1;
+  if (!resize((void **)&nl->own, cap, sizeof(uint32_t)) || !resize((void **)&nl->image, cap, 1) ||
+      !resize((void **)&nl->cand, cap, 1))
+    return 0;
+  nl->shift_cap = cap;
+  return 1;
+}
+
+/* Appends j to the list with the image shift that makes x[j] + ix lx - x[i] the minimum image
+ * (positions are wrapped into the box at the build, so the shift is -1, 0 or 1 box length). */
 static int push(bl_sim *sim, size_t i, size_t j) {
   bl_nlist *nl = &sim->nl;
   if (nl->npairs == nl->cap && !pairs_reserve(nl, nl->cap ? 2 * nl->cap : 1024)) return 0;
-  if (nl->npairs >= nl->shift_cap) {
-    size_t cap = nl->cap > nl->shift_cap ? nl->cap : 2 * nl->shift_cap + 1024;
-    if (!resize((void **)&nl->ox, cap, sizeof(double)) ||
-        !resize((void **)&nl->oy, cap, sizeof(double)))
-      return 0;
-    nl->shift_cap = cap;
-  }
+  if (nl->npairs >= nl->shift_cap &&
+      !shift_reserve(nl, nl->cap > nl->shift_cap ? nl->cap : 2 * nl->shift_cap + 1024))
+    return 0;
   const bl_particles *p = &sim->p;
-  double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i];
-  nl->ox[nl->npairs] = bl_min_image(dx, sim->cfg.lx) - dx;
-  nl->oy[nl->npairs] = bl_min_image(dy, sim->cfg.ly) - dy;
-  nl->nbr[nl->npairs] = j;
+  const int ix = -(int)rint((p->x[j] - p->x[i]) / sim->cfg.lx);
+  const int iy = -(int)rint((p->y[j] - p->y[i]) / sim->cfg.ly);
+  nl->image[nl->npairs] = BL_IMAGE(ix, iy);
+  nl->own[nl->npairs] = (uint32_t)i;
+  nl->nbr[nl->npairs] = (uint32_t)j;
   nl->zx[nl->npairs] = nl->zy[nl->npairs] = nl->zz[nl->npairs] = 0;
   nl->touch[nl->npairs] = 0;
   nl->npairs++;
@@ -135,9 +144,9 @@ static void swap_old(bl_nlist *nl) {
   size_t *t = nl->old_first;
   nl->old_first = nl->first;
   nl->first = t;
-  t = nl->old_nbr;
+  uint32_t *w = nl->old_nbr;
   nl->old_nbr = nl->nbr;
-  nl->nbr = t;
+  nl->nbr = w;
   double *d = nl->ozx;
   nl->ozx = nl->zx;
   nl->zx = d;
@@ -183,6 +192,9 @@ bl_status bl_nlist_build(bl_sim *sim) {
   bl_particles *p = &sim->p;
   double lx = sim->cfg.lx, ly = sim->cfg.ly;
   nl->cutoff = 2 * bl_max_radius(sim) + sim->cfg.skin;
+  if (p->n > BL_NLIST_MAX)
+    return bl_fail(sim, BL_EINVAL, "at most %lu particles (got %zu)", (unsigned long)BL_NLIST_MAX,
+                   p->n);
   if (p->n && (lx < 2 * nl->cutoff || ly < 2 * nl->cutoff))
     return bl_fail(sim, BL_EINVAL,
                    "the box (%g x %g m) must be at least twice the interaction range %g m", lx, ly,
@@ -208,7 +220,7 @@ bl_status bl_nlist_build(bl_sim *sim) {
     nl->cw_x = lx / nl->ncx, nl->cw_y = ly / nl->ncy;
     if (!bin_particles(sim)) goto oom;
   }
-  if (!pairs_reserve(nl, 8 * p->n + 16)) goto oom;
+  if (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap)) goto oom;
   nl->npairs = 0;
   for (size_t i = 0; i < p->n; i++) {
     nl->first[i] = nl->npairs;
@@ -226,6 +238,25 @@ bl_status bl_nlist_build(bl_sim *sim) {
   return BL_OK;
 oom:
   return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+}
+
+void bl_nlist_shift(const bl_sim *sim, size_t k, double *ox, double *oy) {
+  const int c = sim->nl.image[k];
+  *ox = (c % 3 - 1) * sim->cfg.lx, *oy = (c / 3 - 1) * sim->cfg.ly;
+}
+
+int bl_nlist_adopt(bl_sim *sim, const double *ox, const double *oy) {
+  bl_nlist *nl = &sim->nl;
+  const size_t n = sim->p.n;
+  if (!shift_reserve(nl, nl->cap)) return 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) nl->own[k] = (uint32_t)i;
+  for (size_t k = 0; k < nl->npairs; k++) {
+    const double ix = rint(ox[k] / sim->cfg.lx), iy = rint(oy[k] / sim->cfg.ly);
+    if (!(fabs(ix) <= 1 && fabs(iy) <= 1)) return 0;
+    nl->image[k] = BL_IMAGE((int)ix, (int)iy);
+  }
+  return 1;
 }
 
 int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2) {

@@ -92,6 +92,39 @@ static inline double cap_restart(const bl_law *law, double fn, double xi, double
   return (before > 0) != (fn > 0) ? dt * fn / (fn - before) : -1;
 }
 
+/* The candidate test over the list entries [k0, k1): cand[k] = 1 where the pair overlaps now or
+ * touched at the last evaluation, the only pairs the kernel below works on (about one in seven
+ * of the baseline's). It runs over the flat list (own[k] is the pair's first particle), so that
+ * it vectorises (gathers); BL_SIMD = 0, the sanitizer build's, keeps it scalar. The kernel
+ * repeats the test with the same expression, so where the two roundings could differ the
+ * kernel's is the one that counts. */
+#if BL_SIMD
+#define BL_VECTOR_LOOP _Pragma("omp simd")
+#define BL_SCALAR_ONLY
+#else
+#define BL_VECTOR_LOOP
+#define BL_SCALAR_ONLY __attribute__((optimize("no-tree-vectorize")))
+#endif
+static BL_SCALAR_ONLY void candidates(bl_sim *sim, size_t k0, size_t k1) {
+  const bl_particles *p = &sim->p;
+  bl_nlist *nl = &sim->nl;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
+  const double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
+  const double *restrict rad = p->radius;
+  const uint32_t *restrict own = nl->own, *restrict nbr = nl->nbr;
+  const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
+  unsigned char *restrict cand = nl->cand;
+  BL_VECTOR_LOOP
+  for (size_t k = k0; k < k1; k++) {
+    const uint32_t i = own[k], j = nbr[k];
+    const double dx = x[j] + shx[image[k]] - x[i], dy = y[j] + shy[image[k]] - y[i];
+    const double dz = z[j] - z[i], s = rad[i] + rad[j], r2 = dx * dx + dy * dy + dz * dz;
+    cand[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+  }
+}
+
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
  * otherwise alias everything and force reloads. It is made twice (below): with linear = 1 for
@@ -111,11 +144,16 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
   const double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   const double *restrict rad = p->radius;
   const int *restrict sp = p->species;
-  const size_t *restrict first = nl->first, *restrict nbr = nl->nbr;
-  const double *restrict ox = nl->ox, *restrict oy = nl->oy;
+  const size_t *restrict first = nl->first;
+  const uint32_t *restrict nbr = nl->nbr;
+  const unsigned char *restrict image = nl->image, *restrict cand = nl->cand;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
   double *restrict zx = nl->zx, *restrict zy = nl->zy, *restrict zz = nl->zz;
   unsigned char *restrict touch = nl->touch;
   const int events = sim->want_events > 0;
+  if (i0 < i1) candidates(sim, first[i0], first[i1]);
   for (size_t i = i0; i < i1; i++) {
     const size_t end = first[i + 1];
     if (first[i] == end) continue;
@@ -123,11 +161,13 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
     const bl_law *const law_row = laws + sp[i] * dim;
     vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
     for (size_t k = first[i]; k < end; k++) {
+      if (!cand[k]) continue; /* the common case: apart, and were apart */
       const size_t j = nbr[k];
       /* the image shift was fixed at the list build: no minimum-image branches here */
-      const double dx = x[j] + ox[k] - xi0, dy = y[j] + oy[k] - yi0, dz = z[j] - zi0;
+      const double dx = x[j] + shx[image[k]] - xi0, dy = y[j] + shy[image[k]] - yi0,
+                   dz = z[j] - zi0;
       const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= s * s && !touch[k]) continue; /* the common case: apart, and were apart */
+      if (r2 >= s * s && !touch[k]) continue; /* (the candidate test's rounding differed) */
       const bl_law *law = law_row + sp[j];
       const double r = sqrt(r2);
       const vec3 nrm = scale(v3(dx, dy, dz), 1.0 / r); /* from i to j */

@@ -37,20 +37,27 @@ typedef struct {
 } bl_particles;
 
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the
- * mobile partner of lower index; zeta is the Cundall-Strack spring of that pair. */
+ * mobile partner of lower index (own[k] = i, so that the candidate test runs over the flat list
+ * and vectorises); zeta is the Cundall-Strack spring of that pair. Indices are 32-bit (the
+ * build refuses more than BL_NLIST_MAX particles) and the periodic image is one byte: the list
+ * is most of the memory of a large system. */
+#define BL_NLIST_MAX UINT32_MAX
+#define BL_IMAGE(ix, iy) ((unsigned char)((ix) + 1 + 3 * ((iy) + 1))) /* ix, iy in {-1, 0, 1} */
 typedef struct {
   size_t *first; /* n + 1 */
-  size_t *nbr;
+  uint32_t *nbr, *own;
   double *zx, *zy, *zz;
-  double *ox, *oy; /* the periodic image of nbr[k] seen from i, fixed between rebuilds */
+  unsigned char *image; /* BL_IMAGE: x[nbr[k]] + ix lx is the image of nbr[k] seen from i */
   unsigned char *touch;
+  unsigned char *cand; /* scratch of the force loop: pair k may touch (the candidate test) */
   size_t npairs, cap, first_cap, shift_cap;
   /* cell grid over xy */
   int ncx, ncy;
   double cw_x, cw_y;
   size_t *cell_start, *cell_items, cells_cap, items_cap;
   /* scratch for carrying spring history across a rebuild */
-  size_t *old_first, *old_nbr, old_cap, old_first_cap;
+  size_t *old_first, old_cap, old_first_cap;
+  uint32_t *old_nbr;
   double *ozx, *ozy, *ozz;
   unsigned char *otouch;
   double cutoff;   /* max(R_i + R_j) + skin */
@@ -139,6 +146,12 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
 void bl_nlist_free(bl_nlist *nl);
 bl_status bl_nlist_build(bl_sim *sim);
 int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2);
+/* Pair k's image shift as lengths (x[nbr[k]] + ox is the image seen from own[k]). */
+void bl_nlist_shift(const bl_sim *sim, size_t k, double *ox, double *oy);
+/* A list read back from a checkpoint (first, nbr, springs, npairs set): fills the owners and the
+ * image bytes from the shifts ox, oy; 0 when a shift is not -1, 0 or 1 box length, or memory
+ * runs out. */
+int bl_nlist_adopt(bl_sim *sim, const double *ox, const double *oy);
 
 /* guards.c */
 bl_status bl_guards_check(bl_sim *sim);

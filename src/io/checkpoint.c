@@ -83,21 +83,28 @@ static int write_particles(hid_t f, const bl_particles *p) {
   return ok;
 }
 
-static int write_list(hid_t f, const bl_nlist *nl, size_t n) {
+/* The list as its arrays, the image shifts as the lengths they add (ox, oy: the file's layout
+ * since before the shifts were stored as one byte). */
+static int write_list(hid_t f, const bl_sim *sim) {
+  const bl_nlist *nl = &sim->nl;
+  const size_t n = sim->p.n, np = nl->npairs;
+  double *shift = malloc(2 * (np + 1) * sizeof *shift);
+  if (!shift) return 0;
+  for (size_t k = 0; k < np; k++) bl_nlist_shift(sim, k, shift + k, shift + np + 1 + k);
   hid_t g = H5Gcreate2(f, "neighbours", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  unsigned long long count[2] = {nl->npairs, nl->built_n};
+  unsigned long long count[2] = {np, nl->built_n};
   double plate_z0 = nl->plate_z0;
-  int ok = put(g, "counts", H5T_NATIVE_ULLONG, count, 2) &&
-           put(g, "plate_z0", H5T_NATIVE_DOUBLE, &plate_z0, 1) &&
-           put(g, "first", H5T_NATIVE_ULLONG, nl->first, n + 1) &&
-           put(g, "nbr", H5T_NATIVE_ULLONG, nl->nbr, nl->npairs) &&
-           put(g, "ox", H5T_NATIVE_DOUBLE, nl->ox, nl->npairs) &&
-           put(g, "oy", H5T_NATIVE_DOUBLE, nl->oy, nl->npairs) &&
-           put(g, "zx", H5T_NATIVE_DOUBLE, nl->zx, nl->npairs) &&
-           put(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, nl->npairs) &&
-           put(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, nl->npairs) &&
-           put(g, "touch", H5T_NATIVE_UCHAR, nl->touch, nl->npairs);
+  int ok =
+      put(g, "counts", H5T_NATIVE_ULLONG, count, 2) &&
+      put(g, "plate_z0", H5T_NATIVE_DOUBLE, &plate_z0, 1) &&
+      put(g, "first", H5T_NATIVE_ULLONG, nl->first, n + 1) &&
+      put(g, "nbr", H5T_NATIVE_UINT32, nl->nbr, np) && put(g, "ox", H5T_NATIVE_DOUBLE, shift, np) &&
+      put(g, "oy", H5T_NATIVE_DOUBLE, shift + np + 1, np) &&
+      put(g, "zx", H5T_NATIVE_DOUBLE, nl->zx, np) && put(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, np) &&
+      put(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, np) &&
+      put(g, "touch", H5T_NATIVE_UCHAR, nl->touch, np);
   H5Gclose(g);
+  free(shift);
   return ok;
 }
 
@@ -205,8 +212,8 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
   snprintf(tmp, sizeof tmp, "%s.tmp", path); /* written aside, then renamed: never half a file */
   hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) return bl_fail(sim, BL_EIO, "checkpoint: cannot create '%s'", tmp);
-  int ok = write_setup(f, sim) && write_particles(f, &sim->p) &&
-           write_list(f, &sim->nl, sim->p.n) && write_run(f, sim);
+  int ok =
+      write_setup(f, sim) && write_particles(f, &sim->p) && write_list(f, sim) && write_run(f, sim);
   ok = H5Fclose(f) >= 0 && ok;
   if (!ok || rename(tmp, path) != 0) {
     remove(tmp);
@@ -328,14 +335,15 @@ static int read_list(hid_t f, bl_sim *sim) {
   ok = ok && held >= 0 && (unsigned long long)held == (count[0] ? count[0] : 1) &&
        count[1] <= n; /* the counts the file holds, before allocating */
   size_t np = ok ? (size_t)count[0] : 0, cap = np + 1;
-  ok = ok && (nl->first = malloc((n + 1) * sizeof *nl->first)) &&
-       (nl->nbr = malloc(cap * sizeof *nl->nbr)) && (nl->ox = malloc(cap * sizeof *nl->ox)) &&
-       (nl->oy = malloc(cap * sizeof *nl->oy)) && (nl->zx = malloc(cap * sizeof *nl->zx)) &&
+  double *shift = ok ? malloc(2 * cap * sizeof *shift) : NULL;
+  ok = ok && shift && (nl->first = malloc((n + 1) * sizeof *nl->first)) &&
+       (nl->nbr = malloc(cap * sizeof *nl->nbr)) && (nl->zx = malloc(cap * sizeof *nl->zx)) &&
        (nl->zy = malloc(cap * sizeof *nl->zy)) && (nl->zz = malloc(cap * sizeof *nl->zz)) &&
        (nl->touch = malloc(cap));
   ok = ok && get(g, "first", H5T_NATIVE_ULLONG, nl->first, n + 1) &&
-       get(g, "nbr", H5T_NATIVE_ULLONG, nl->nbr, np) &&
-       get(g, "ox", H5T_NATIVE_DOUBLE, nl->ox, np) && get(g, "oy", H5T_NATIVE_DOUBLE, nl->oy, np) &&
+       get(g, "nbr", H5T_NATIVE_UINT32, nl->nbr, np) &&
+       get(g, "ox", H5T_NATIVE_DOUBLE, shift, np) &&
+       get(g, "oy", H5T_NATIVE_DOUBLE, shift + cap, np) &&
        get(g, "zx", H5T_NATIVE_DOUBLE, nl->zx, np) && get(g, "zy", H5T_NATIVE_DOUBLE, nl->zy, np) &&
        get(g, "zz", H5T_NATIVE_DOUBLE, nl->zz, np) &&
        get(g, "touch", H5T_NATIVE_UCHAR, nl->touch, np);
@@ -343,7 +351,11 @@ static int read_list(hid_t f, bl_sim *sim) {
   ok = ok && nl->first[0] == 0 && nl->first[n] == np; /* each particle's slice of nbr */
   for (size_t i = 0; ok && i < n; i++) ok = nl->first[i] <= nl->first[i + 1];
   if (ok) {
-    nl->npairs = np, nl->cap = nl->shift_cap = cap, nl->first_cap = n + 1;
+    nl->npairs = np, nl->cap = cap, nl->first_cap = n + 1;
+    ok = bl_nlist_adopt(sim, shift, shift + cap); /* owners and image bytes; checks the shifts */
+  }
+  free(shift);
+  if (ok) {
     nl->built_n = (size_t)count[1], nl->valid = 1;
     nl->cutoff = 2 * bl_max_radius(sim) + sim->cfg.skin;
   }
