@@ -283,12 +283,25 @@ static size_t pair_out(size_t *pairs, size_t cap, size_t k, size_t i, size_t j) 
   return k + 1;
 }
 
+/* Whether list entry k is within margin, through the image stored with it (as the force loop
+ * sees it), not the minimum image: the comparison with the brute force checks the images too. */
+static int near_listed(const bl_sim *sim, size_t k, double margin) {
+  const bl_particles *p = &sim->p;
+  const size_t i = sim->nl.own[k], j = sim->nl.nbr[k];
+  double ox, oy;
+  bl_nlist_shift(sim, k, &ox, &oy);
+  double dx = p->x[j] + ox - p->x[i], dy = p->y[j] + oy - p->y[i], dz = p->z[j] - p->z[i];
+  double s = p->radius[i] + p->radius[j] + margin;
+  return dx * dx + dy * dy + dz * dz < s * s;
+}
+
 size_t bl_sim_pairs_list(bl_sim *sim, double margin, size_t *pairs, size_t cap) {
   if (bl_nlist_build(sim) != BL_OK) return 0;
   size_t k = 0;
   for (size_t i = 0; i < sim->p.n; i++)
     for (size_t s = sim->nl.first[i]; s < sim->nl.first[i + 1]; s++)
-      if (near(sim, i, sim->nl.nbr[s], margin)) k = pair_out(pairs, cap, k, i, sim->nl.nbr[s]);
+      if (sim->nl.own[s] == i && near_listed(sim, s, margin))
+        k = pair_out(pairs, cap, k, i, sim->nl.nbr[s]);
   qsort(pairs, k < cap ? k : cap, 2 * sizeof(size_t), cmp_pair);
   return k;
 }

@@ -22,6 +22,9 @@
 
 #include <math.h>
 #include <string.h>
+#if BL_SIMD && defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 typedef struct {
   double x, y, z;
@@ -93,37 +96,72 @@ static inline double cap_restart(const bl_law *law, double fn, double xi, double
 }
 
 /* The candidate test over the list entries [k0, k1): cand[k] = 1 where the pair overlaps now or
- * touched at the last evaluation, the only pairs the kernel below works on (about one in seven
+ * touched at the last evaluation, the only pairs the kernel below works on (about one in four
  * of the baseline's). It runs over the flat list (own[k] is the pair's first particle), so that
- * it vectorises (gathers); BL_SIMD = 0, the sanitizer build's, keeps it scalar. The kernel
- * repeats the test with the same expression, so where the two roundings could differ the
- * kernel's is the one that counts. */
-#if BL_SIMD
-#define BL_VECTOR_LOOP _Pragma("omp simd")
-#define BL_SCALAR_ONLY
-#else
-#define BL_VECTOR_LOOP
-#define BL_SCALAR_ONLY __attribute__((optimize("no-tree-vectorize")))
-#endif
-static BL_SCALAR_ONLY void candidates(bl_sim *sim, size_t k0, size_t k1) {
+ * it vectorises: AVX2 gathers where the build has them and BL_SIMD is set; the sanitizer build
+ * (BL_SIMD = 0) and builds for other CPUs take the scalar loop. The kernel repeats the test with
+ * the same expression, so where the two roundings could differ the kernel's is the one that
+ * counts. */
+/* One pair's test, the scalar path and the tail of the vector one. */
+static inline unsigned char candidate(const bl_sim *sim, const double *shx, const double *shy,
+                                      size_t k) {
+  const bl_particles *p = &sim->p;
+  const bl_nlist *nl = &sim->nl;
+  const uint32_t i = nl->own[k], j = nl->nbr[k];
+  const double dx = p->x[j] + shx[nl->image[k]] - p->x[i];
+  const double dy = p->y[j] + shy[nl->image[k]] - p->y[i], dz = p->z[j] - p->z[i];
+  const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
+  return (unsigned char)((r2 >= s * s ? 0 : 1) | nl->touch[k]);
+}
+
+#if BL_SIMD && defined(__AVX2__)
+/* Four pairs at a time: their eight particles gathered, the test as above, the four flags
+ * stored as bytes. (gcc 12 does not use gathers for the plain loop on this tuning and emulates
+ * them with scalar loads, which costs more instructions than the scalar loop.) */
+static void candidates(bl_sim *sim, size_t k0, size_t k1) {
   const bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
   const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
   const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
-  const double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
-  const double *restrict rad = p->radius;
-  const uint32_t *restrict own = nl->own, *restrict nbr = nl->nbr;
-  const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
-  unsigned char *restrict cand = nl->cand;
-  BL_VECTOR_LOOP
-  for (size_t k = k0; k < k1; k++) {
-    const uint32_t i = own[k], j = nbr[k];
-    const double dx = x[j] + shx[image[k]] - x[i], dy = y[j] + shy[image[k]] - y[i];
-    const double dz = z[j] - z[i], s = rad[i] + rad[j], r2 = dx * dx + dy * dy + dz * dz;
-    cand[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+  static const uint32_t spread[16] = {/* bit q of the mask -> byte q */
+                                      0x00000000, 0x00000001, 0x00000100, 0x00000101,
+                                      0x00010000, 0x00010001, 0x00010100, 0x00010101,
+                                      0x01000000, 0x01000001, 0x01000100, 0x01000101,
+                                      0x01010000, 0x01010001, 0x01010100, 0x01010101};
+  size_t k = k0;
+  for (; k + 4 <= k1; k += 4) {
+    const __m128i i = _mm_loadu_si128((const __m128i *)(nl->own + k));
+    const __m128i j = _mm_loadu_si128((const __m128i *)(nl->nbr + k));
+    uint32_t img, touch;
+    memcpy(&img, nl->image + k, 4), memcpy(&touch, nl->touch + k, 4);
+    const __m128i c = _mm_cvtepu8_epi32(_mm_cvtsi32_si128((int)img));
+    const __m256d dx = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_i32gather_pd(p->x, j, 8), _mm256_i32gather_pd(shx, c, 8)),
+        _mm256_i32gather_pd(p->x, i, 8));
+    const __m256d dy = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_i32gather_pd(p->y, j, 8), _mm256_i32gather_pd(shy, c, 8)),
+        _mm256_i32gather_pd(p->y, i, 8));
+    const __m256d dz =
+        _mm256_sub_pd(_mm256_i32gather_pd(p->z, j, 8), _mm256_i32gather_pd(p->z, i, 8));
+    const __m256d s =
+        _mm256_add_pd(_mm256_i32gather_pd(p->radius, i, 8), _mm256_i32gather_pd(p->radius, j, 8));
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                     _mm256_mul_pd(dz, dz));
+    const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(s, s), _CMP_NGE_UQ));
+    const uint32_t flags = spread[near] | touch;
+    memcpy(nl->cand + k, &flags, 4);
   }
+  for (; k < k1; k++) nl->cand[k] = candidate(sim, shx, shy, k);
 }
+#else
+static void candidates(bl_sim *sim, size_t k0, size_t k1) {
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
+  for (size_t k = k0; k < k1; k++) sim->nl.cand[k] = candidate(sim, shx, shy, k);
+}
+#endif
 
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
