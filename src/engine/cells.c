@@ -259,14 +259,16 @@ int bl_nlist_adopt(bl_sim *sim, const double *ox, const double *oy) {
   return 1;
 }
 
-int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2) {
-  const bl_nlist *nl = &sim->nl;
-  if (!nl->valid) return 1;
+bl_rebuild_inputs bl_nlist_rebuild_inputs(const bl_sim *sim) {
+  return (bl_rebuild_inputs){sim->nl.valid, fabs(sim->plate.z - sim->nl.plate_z0)};
+}
+
+int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2, bl_rebuild_inputs in) {
+  if (!in.valid) return 1;
   double d = sqrt(max_disp2), half = 0.5 * sim->cfg.skin;
   if (d > half) return 1;
   /* glued particles all move with the plate: a mobile-glued pair closes by at most d + dp */
-  double dp = fabs(sim->plate.z - nl->plate_z0);
-  return dp > 0 && d + dp > sim->cfg.skin && sim->p.nglued_runs > 0;
+  return in.plate_dp > 0 && d + in.plate_dp > sim->cfg.skin && sim->p.nglued_runs > 0;
 }
 
 static int cmp_pair(const void *a, const void *b) {

@@ -334,10 +334,12 @@ void bl_pair_reduce(bl_sim *sim, int t, int nt) {
     }
 }
 
-/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. */
-void bl_plate_forces(bl_sim *sim, int t, int nt) {
+/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. (The
+ * plate's height and speed come as arguments: in a threaded run the master may already move the
+ * plate to the next step while another thread is still here.) */
+void bl_plate_forces(bl_sim *sim, int t, int nt, double zp, double vp) {
   bl_particles *p = &sim->p;
-  const double zp = sim->plate.z, vp = sim->plate.vz, dt = sim->cfg.dt;
+  const double dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
   size_t tlo, thi;
   bl_thread_range(sim, t, nt, &tlo, &thi);
@@ -388,7 +390,7 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
 /* Adds the contact forces to the accumulators, which hold gravity already (one thread). */
 void bl_forces(bl_sim *sim) {
   bl_pair_forces(sim, 0, 1);
-  bl_plate_forces(sim, 0, 1);
+  bl_plate_forces(sim, 0, 1, sim->plate.z, sim->plate.vz);
 }
 
 /* Elastic energy of the contacts now: normal springs and tangential springs (the laws'). */

@@ -195,26 +195,47 @@ static bl_status nonfinite(bl_sim *sim) {
   return bl_fail(sim, BL_ENONFINITE, "non-finite state at t = %.6g s", sim->time);
 }
 
-/* What the threads of a run share: the status, and each thread's largest displacement. */
+/* What the threads of a run share: the statuses of the step's parts (each written by the master
+ * and read by all after the next barrier, and never written again before another barrier), and
+ * each thread's largest displacement. */
 #define BL_MAX_THREADS 256
 typedef struct {
-  bl_status st;
-  int stop; /* an interrupt seen in the serial middle: the step completes, then the run stops */
+  bl_status st;                   /* guards, the serial middle, the after-step part */
+  bl_status plate_st;             /* the plate's advance, before the step's first barrier */
+  bl_rebuild_inputs list;         /* taken then too, for every thread's rebuild decision */
+  double plate_z[2], plate_vz[2]; /* the plate at the end of step s, in slot s % 2: the master
+                                   * writes the next slot while others may still read this one */
+  int stop; /* an interrupt seen before the first barrier: the step completes, then the run stops */
   double worst[BL_MAX_THREADS];
 } run_shared;
 
-/* The serial middle of a step: time, plate, glued particles, guards, list rebuild. An interrupt
- * is noted here, where every thread will see it after the next barrier, and acted on once the
- * step is complete: a run stopped by a signal leaves the same state as one that ended there. */
-static bl_status step_serial(bl_sim *sim, run_shared *sh, double disp2) {
+/* The master's part before the step's first barrier, while the other threads still drift their
+ * particles (none of which this touches): time, plate and the glued particles that ride it. An
+ * interrupt is noted here, where every thread will see it after the barrier, and acted on once
+ * the step is complete: a run stopped by a signal leaves the same state as one that ended there. */
+static bl_status step_plate(bl_sim *sim, run_shared *sh) {
   if (interrupt_requested) sh->stop = 1;
   sim->step++;
   sim->time = (double)sim->step * sim->cfg.dt;
   bl_status st = bl_plate_advance(sim, sim->cfg.dt);
-  if (st != BL_OK) return st;
-  bl_glued_follow_plate(sim);
+  if (st == BL_OK) bl_glued_follow_plate(sim);
+  sh->list = bl_nlist_rebuild_inputs(sim);
+  sh->plate_z[sim->step % 2] = sim->plate.z, sh->plate_vz[sim->step % 2] = sim->plate.vz;
+  return st;
+}
+
+/* Whether the step needs its serial middle (and a second barrier): a non-finite displacement,
+ * the whole-state check every 64 steps, or a list rebuild. Every thread asks, after the first
+ * barrier, and gets the same answer from the same shared values. */
+static int step_serial_needed(const bl_sim *sim, const run_shared *sh, double disp2,
+                              uint64_t step) {
+  return !(disp2 < 1e300) || step % 64 == 0 || bl_nlist_needs_rebuild(sim, disp2, sh->list);
+}
+
+/* The serial middle, on the master, between two barriers: the checks and the list rebuild. */
+static bl_status step_serial(bl_sim *sim, const run_shared *sh, double disp2) {
   if (!(disp2 < 1e300) || (sim->step % 64 == 0 && !bl_state_finite(sim))) return nonfinite(sim);
-  if (bl_nlist_needs_rebuild(sim, disp2)) return bl_nlist_build(sim);
+  if (bl_nlist_needs_rebuild(sim, disp2, sh->list)) return bl_nlist_build(sim);
   return BL_OK;
 }
 
@@ -229,71 +250,89 @@ static bl_status step_after(bl_sim *sim) {
   return st;
 }
 
-/* One velocity-Verlet step as every thread of the run sees it (a single thread runs the same
- * code: the OpenMP constructs then bind to a team of one). Each thread kicks, drifts, sums and
- * kicks its own particles (bl_thread_range); the barriers guard what is shared: the serial
- * middle (plate, list) and the pair loop, which reads every particle. */
-static void sim_step(bl_sim *sim, run_shared *sh, int t, int nt) {
-  if (sim->step % 64 == 0) { /* the guards, between steps: a stop leaves a resumable state */
+/* The largest of the threads' displacements, NaN kept. */
+static double largest(const run_shared *sh, int nt) {
+  double disp2 = 0;
+  for (int q = 0; q < nt; q++)
+    disp2 = sh->worst[q] > disp2 || sh->worst[q] != sh->worst[q] ? sh->worst[q] : disp2;
+  return disp2;
+}
+
+/* One velocity-Verlet step, from step `step` to the next, as every thread of the run sees it (a
+ * single thread runs the same code: the OpenMP constructs then bind to a team of one). Each
+ * thread kicks, drifts, sums and kicks its own particles (bl_thread_range); the barriers guard
+ * what is shared: the plate and the list, and the pair loop, which reads every particle. Most
+ * steps meet at two barriers: the serial middle and its barrier come only with a rebuild (every
+ * ~90 steps) and the checks every 64 steps. Returns the step's status, the same in every thread. */
+static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t step, int *stop) {
+  if (step % 64 == 0) { /* the guards, between steps: a stop leaves a resumable state */
 #pragma omp barrier
 #pragma omp master
     sh->st = bl_guards_check(sim);
 #pragma omp barrier
-    if (sh->st != BL_OK) return;
+    if (sh->st != BL_OK) return sh->st;
   }
   sh->worst[t] = bl_integrate_first_half(sim, t, nt);
+  if (t == 0) sh->plate_st = step_plate(sim, sh);
 #pragma omp barrier
+  *stop = sh->stop; /* read now: the master may set it for the next step after the next barrier */
+  if (sh->plate_st != BL_OK) return sh->plate_st;
+  const double disp2 = largest(sh, nt);
+  if (step_serial_needed(sim, sh, disp2, step + 1)) {
 #pragma omp master
-  {
-    double disp2 = 0;
-    for (int q = 0; q < nt; q++) /* the largest, NaN kept */
-      disp2 = sh->worst[q] > disp2 || sh->worst[q] != sh->worst[q] ? sh->worst[q] : disp2;
     sh->st = step_serial(sim, sh, disp2);
-  }
 #pragma omp barrier
-  if (sh->st != BL_OK) return;
+    if (sh->st != BL_OK) return sh->st;
+  }
   bl_pair_forces(sim, t, nt);
 #pragma omp barrier
   bl_pair_reduce(sim, t, nt);
-  bl_plate_forces(sim, t, nt);
+  bl_plate_forces(sim, t, nt, sh->plate_z[(step + 1) % 2], sh->plate_vz[(step + 1) % 2]);
   bl_integrate_second_half(sim, t, nt);
-  if (!sim->nevents && !sim->nobservers && !sim->nhooks) return; /* nothing reads the state */
+  if (!sim->nevents && !sim->nobservers && !sim->nhooks) return BL_OK; /* nothing reads it */
 #pragma omp barrier
 #pragma omp master
   sh->st = step_after(sim);
 #pragma omp barrier
+  return sh->st;
 }
 
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
-  run_shared sh = {sim_prepare(sim), 0, {0}};
+  run_shared sh = {sim_prepare(sim), BL_OK, {0, 0}, {0, 0}, {0, 0}, 0, {0}};
   if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
   const int nt = sim->want_events ? 1 : sim->threads; /* events are recorded in order */
-  if (sh.st == BL_OK && nsteps > 0) {
+  const uint64_t step0 = sim->step;
+  bl_status st = sh.st;
+  if (st == BL_OK && nsteps > 0) {
     if (nt <= 1) {
-      while (k < nsteps && !sh.stop) {
-        sim_step(sim, &sh, 0, 1);
-        if (sh.st != BL_OK) break;
+      int stop = 0;
+      while (k < nsteps && !stop) {
+        if ((st = sim_step(sim, &sh, 0, 1, step0 + k, &stop)) != BL_OK) break;
         k++;
       }
     } else {
 #pragma omp parallel num_threads(nt)
       {
         const int t = bl_thread_id();
+        int stop = 0;
         for (uint64_t j = 0; j < nsteps; j++) {
-          sim_step(sim, &sh, t, nt);
-          if (sh.st != BL_OK) break; /* every thread sees it after the step's last barrier */
+          const bl_status s = sim_step(sim, &sh, t, nt, step0 + j, &stop);
+          if (s != BL_OK) { /* every thread has the same status, read after the same barrier */
+            if (t == 0) st = s;
+            break;
+          }
           if (t == 0) k = j + 1;
-          if (sh.stop) break; /* set before a barrier of this step: every thread sees it */
+          if (stop) break; /* as every thread read it after the step's first barrier */
         }
       }
     }
   }
-  /* a step that failed in its serial middle did not complete; one that failed after it did */
-  if (sh.st == BL_OK && k && !bl_state_finite(sim)) sh.st = nonfinite(sim);
-  if (sh.st == BL_OK && sh.stop)
-    sh.st = bl_fail(sim, BL_INTERRUPTED, "interrupted at t = %.6g s (step %llu)", sim->time,
-                    (unsigned long long)sim->step);
+  /* a step that failed before its pair loop did not complete; one that failed after it did */
+  if (st == BL_OK && k && !bl_state_finite(sim)) st = nonfinite(sim);
+  if (st == BL_OK && sh.stop)
+    st = bl_fail(sim, BL_INTERRUPTED, "interrupted at t = %.6g s (step %llu)", sim->time,
+                 (unsigned long long)sim->step);
   if (done) *done = k;
-  return sh.st;
+  return st;
 }

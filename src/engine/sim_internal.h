@@ -145,7 +145,17 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
 /* cells.c */
 void bl_nlist_free(bl_nlist *nl);
 bl_status bl_nlist_build(bl_sim *sim);
-int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2);
+/* What the rebuild criterion reads of the list, taken before the step's first barrier so that
+ * every thread decides alike while the master may already be rebuilding: whether the list is
+ * valid, and how far the plate moved since it was built. */
+typedef struct {
+  int valid;
+  double plate_dp;
+} bl_rebuild_inputs;
+bl_rebuild_inputs bl_nlist_rebuild_inputs(const bl_sim *sim);
+/* Whether some pair may have come within range: half the skin moved (the glued ones: plus the
+ * plate's displacement). */
+int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2, bl_rebuild_inputs in);
 /* Pair k's image shift as lengths (x[nbr[k]] + ox is the image seen from own[k]). */
 void bl_nlist_shift(const bl_sim *sim, size_t k, double *ox, double *oy);
 /* A list read back from a checkpoint (first, nbr, springs, npairs set): fills the owners and the
@@ -164,7 +174,7 @@ bl_status bl_threads_prepare(bl_sim *sim);
 void bl_forces(bl_sim *sim);
 void bl_pair_forces(bl_sim *sim, int t, int nt);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
-void bl_plate_forces(bl_sim *sim, int t, int nt);
+void bl_plate_forces(bl_sim *sim, int t, int nt, double zp, double vp);
 double bl_contact_elastic_energy(bl_sim *sim, int species);
 
 /* integrate.c: thread t of nt does its share (t = 0, nt = 1: everything) */
