@@ -1,12 +1,12 @@
 #!/bin/sh
 # scaling.sh: run time and peak memory per particle-step from 1e3 to 1e6 particles (the
 # baseline's lattice enlarged at the same coverage and packing), single-threaded.
-#   bench/scaling.sh [BUILD_DIR]   env: SIZES="28 50 90 160 290 520 913"
+#   bench/scaling.sh [BUILD_DIR]   env: SIZES="28 50 90 160 290 520 912"
 build=${1:-build}
 bilayer=$(cd "$build" && pwd)/bilayer
 src=$(cd "$(dirname "$0")/.." && pwd)
 cd "$(mktemp -d)" || exit 1
-for nx in ${SIZES:-28 50 90 160 290 520 913}; do
+for nx in ${SIZES:-28 50 90 160 290 520 912}; do
   n=$((nx * nx * 6 / 5))
   steps=$((100000000 / n)); [ "$steps" -gt 20000 ] && steps=20000; [ "$steps" -lt 400 ] && steps=400 # several list rebuilds (every ~90 steps)
   out=$(/usr/bin/time -f "%M" -o mem.txt "$bilayer" scenario "$src/bench/throughput.lua" nx="$nx" \

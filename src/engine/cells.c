@@ -12,8 +12,7 @@ void bl_nlist_free(bl_nlist *nl) {
   free(nl->first), free(nl->nbr), free(nl->zx), free(nl->zy), free(nl->zz), free(nl->touch);
   free(nl->own), free(nl->image), free(nl->cand);
   free(nl->cell_start), free(nl->cell_items);
-  free(nl->old_first), free(nl->old_nbr), free(nl->ozx), free(nl->ozy), free(nl->ozz);
-  free(nl->otouch);
+  free(nl->hist_first), free(nl->hist_nbr), free(nl->hist_z);
   memset(nl, 0, sizeof *nl);
 }
 
@@ -139,39 +138,44 @@ static int list_brute(bl_sim *sim, size_t i) {
   return 1;
 }
 
-/* Moves the current list into the "old" arrays, keeping both allocations. */
-static void swap_old(bl_nlist *nl) {
-  size_t *t = nl->old_first;
-  nl->old_first = nl->first;
-  nl->first = t;
-  uint32_t *w = nl->old_nbr;
-  nl->old_nbr = nl->nbr;
-  nl->nbr = w;
-  double *d = nl->ozx;
-  nl->ozx = nl->zx;
-  nl->zx = d;
-  d = nl->ozy;
-  nl->ozy = nl->zy;
-  nl->zy = d;
-  d = nl->ozz;
-  nl->ozz = nl->zz;
-  nl->zz = d;
-  unsigned char *u = nl->otouch;
-  nl->otouch = nl->touch;
-  nl->touch = u;
-  size_t c = nl->old_cap;
-  nl->old_cap = nl->cap;
-  nl->cap = c;
-  c = nl->old_first_cap;
-  nl->old_first_cap = nl->first_cap;
-  nl->first_cap = c;
+/* Keeps the springs of the touching pairs of the current list, the only history a rebuild
+ * carries over, in CSR form by first particle (hist_first over the old_n + 1 particles of the
+ * last build): a few entries per particle where a copy of the whole old list would be about
+ * three times more memory. */
+static int keep_history(bl_nlist *nl, size_t old_n) {
+  size_t m = 0;
+  for (size_t k = 0; k < nl->npairs; k++) m += nl->touch[k];
+  if (old_n + 1 > nl->hist_first_cap) {
+    if (!resize((void **)&nl->hist_first, old_n + 1, sizeof(size_t))) return 0;
+    nl->hist_first_cap = old_n + 1;
+  }
+  if (m > nl->hist_cap) {
+    size_t cap = m + m / 2 + 64;
+    if (!resize((void **)&nl->hist_nbr, cap, sizeof(uint32_t)) ||
+        !resize((void **)&nl->hist_z, 3 * cap, sizeof(double)))
+      return 0;
+    nl->hist_cap = cap;
+  }
+  m = 0;
+  for (size_t i = 0; i < old_n; i++) {
+    nl->hist_first[i] = m;
+    for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++)
+      if (nl->touch[k]) {
+        nl->hist_nbr[m] = nl->nbr[k];
+        nl->hist_z[3 * m] = nl->zx[k], nl->hist_z[3 * m + 1] = nl->zy[k];
+        nl->hist_z[3 * m + 2] = nl->zz[k];
+        m++;
+      }
+  }
+  nl->hist_first[old_n] = m;
+  return 1;
 }
 
-/* Finds the old spring of pair (a, b) in a's old list; returns its slot or SIZE_MAX. */
+/* Finds the kept spring of pair (a, b) among a's; returns its slot or SIZE_MAX. */
 static size_t old_slot(const bl_nlist *nl, size_t old_n, size_t a, size_t b) {
   if (a >= old_n) return SIZE_MAX;
-  for (size_t k = nl->old_first[a]; k < nl->old_first[a + 1]; k++)
-    if (nl->old_nbr[k] == b) return nl->otouch[k] ? k : SIZE_MAX;
+  for (size_t k = nl->hist_first[a]; k < nl->hist_first[a + 1]; k++)
+    if (nl->hist_nbr[k] == b) return k;
   return SIZE_MAX;
 }
 
@@ -182,7 +186,8 @@ static void carry_history(bl_nlist *nl, size_t n, size_t old_n, int had_old) {
       size_t j = nl->nbr[k], s = old_slot(nl, old_n, i, j);
       if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i);
       if (s == SIZE_MAX) continue;
-      nl->zx[k] = nl->ozx[s], nl->zy[k] = nl->ozy[s], nl->zz[k] = nl->ozz[s];
+      nl->zx[k] = nl->hist_z[3 * s], nl->zy[k] = nl->hist_z[3 * s + 1];
+      nl->zz[k] = nl->hist_z[3 * s + 2];
       nl->touch[k] = 1;
     }
 }
@@ -201,8 +206,8 @@ bl_status bl_nlist_build(bl_sim *sim) {
                    nl->cutoff);
   for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
   int had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
-  size_t old_n = nl->built_n;
-  swap_old(nl);
+  size_t old_n = had_old ? nl->built_n : 0;
+  if (had_old && !keep_history(nl, old_n)) goto oom;
   if (p->n + 1 > nl->first_cap) {
     if (!resize((void **)&nl->first, p->n + 1, sizeof(size_t))) goto oom;
     nl->first_cap = p->n + 1;

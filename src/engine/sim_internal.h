@@ -56,10 +56,9 @@ typedef struct {
   double cw_x, cw_y;
   size_t *cell_start, *cell_items, cells_cap, items_cap;
   /* scratch for carrying spring history across a rebuild */
-  size_t *old_first, old_cap, old_first_cap;
-  uint32_t *old_nbr;
-  double *ozx, *ozy, *ozz;
-  unsigned char *otouch;
+  size_t *hist_first, hist_cap, hist_first_cap; /* the touching pairs' springs, by particle */
+  uint32_t *hist_nbr;
+  double *hist_z;  /* zx, zy, zz of each */
   double cutoff;   /* max(R_i + R_j) + skin */
   double plate_z0; /* plate height at the last build */
   size_t built_n;  /* particles at the last build */
