@@ -29,8 +29,8 @@ report() { # label, file of "one two" rates per round
 
 : > "$work/omp.txt"
 for r in $(seq "$ROUNDS"); do
-  one=$(OMP_PROC_BIND=true "$work/omp_two" 1 "$N" "$STEPS" "$BARRIERS" | rate)
-  two=$(OMP_PROC_BIND=true "$work/omp_two" 2 "$N" "$STEPS" "$BARRIERS" | rate)
+  one=$("$work/omp_two" 1 "$N" "$STEPS" "$BARRIERS" | rate)
+  two=$("$work/omp_two" 2 "$N" "$STEPS" "$BARRIERS" | rate)
   echo "$one $two" >> "$work/omp.txt"
   echo "  round $r, omp_two N=$N, $BARRIERS barriers/step: one thread $one, two $two element-steps/s"
 done
@@ -39,8 +39,8 @@ report "omp_two (N = $N, $BARRIERS barriers a step)" "$work/omp.txt"
 if [ -n "$bilayer" ]; then
   : > "$work/b.txt"
   for r in $(seq "$ROUNDS"); do
-    one=$(OMP_PROC_BIND=true "$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=1 | brate)
-    two=$(OMP_PROC_BIND=true "$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=2 | brate)
+    one=$("$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=1 | brate)
+    two=$("$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=2 | brate)
     echo "$one $two" >> "$work/b.txt"
     echo "  round $r, bilayer baseline: one thread $one, two $two particle-steps/s"
   done

@@ -97,20 +97,20 @@ static int bin_particles(bl_sim *sim) {
   const bl_particles *p = &sim->p;
   size_t ncell = (size_t)nl->ncx * nl->ncy;
   if (ncell + 1 > nl->cells_cap) {
-    if (!resize((void **)&nl->cell_start, ncell + 1, sizeof(size_t))) return 0;
+    if (!resize((void **)&nl->cell_start, ncell + 1, sizeof(uint32_t))) return 0;
     nl->cells_cap = ncell + 1;
   }
   if (p->n > nl->items_cap) {
-    if (!resize((void **)&nl->cell_items, p->n, sizeof(size_t))) return 0;
+    if (!resize((void **)&nl->cell_items, p->n, sizeof(uint32_t))) return 0;
     nl->items_cap = p->n;
   }
-  memset(nl->cell_start, 0, (ncell + 1) * sizeof(size_t));
+  memset(nl->cell_start, 0, (ncell + 1) * sizeof(uint32_t));
   for (size_t i = 0; i < p->n; i++) nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]++;
   for (size_t c = 0; c < ncell; c++) nl->cell_start[c + 1] += nl->cell_start[c];
   for (size_t i = p->n; i-- > 0;) /* cell_start[c+1] walks down from the end of cell c */
-    nl->cell_items[--nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]] = i;
+    nl->cell_items[--nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]] = (uint32_t)i;
   for (size_t c = 0; c < ncell; c++) nl->cell_start[c] = nl->cell_start[c + 1];
-  nl->cell_start[ncell] = p->n;
+  nl->cell_start[ncell] = (uint32_t)p->n;
   return 1;
 }
 

@@ -54,7 +54,8 @@ typedef struct {
   /* cell grid over xy */
   int ncx, ncy;
   double cw_x, cw_y;
-  size_t *cell_start, *cell_items, cells_cap, items_cap;
+  uint32_t *cell_start, *cell_items; /* (indices below BL_NLIST_MAX) */
+  size_t cells_cap, items_cap;
   /* scratch for carrying spring history across a rebuild */
   size_t *hist_first, hist_cap, hist_first_cap; /* the touching pairs' springs, by particle */
   uint32_t *hist_nbr;
