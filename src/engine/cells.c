@@ -198,8 +198,8 @@ bl_status bl_nlist_build(bl_sim *sim) {
   double lx = sim->cfg.lx, ly = sim->cfg.ly;
   nl->cutoff = 2 * bl_max_radius(sim) + sim->cfg.skin;
   if (p->n > BL_NLIST_MAX)
-    return bl_fail(sim, BL_EINVAL, "at most %lu particles (got %zu)", (unsigned long)BL_NLIST_MAX,
-                   p->n);
+    return bl_fail(sim, BL_EINVAL, "the neighbour list holds at most %lu particles (got %zu)",
+                   (unsigned long)BL_NLIST_MAX, p->n);
   if (p->n && (lx < 2 * nl->cutoff || ly < 2 * nl->cutoff))
     return bl_fail(sim, BL_EINVAL,
                    "the box (%g x %g m) must be at least twice the interaction range %g m", lx, ly,

@@ -95,13 +95,6 @@ static inline double cap_restart(const bl_law *law, double fn, double xi, double
   return (before > 0) != (fn > 0) ? dt * fn / (fn - before) : -1;
 }
 
-/* The candidate test over the list entries [k0, k1): cand[k] = 1 where the pair overlaps now or
- * touched at the last evaluation, the only pairs the kernel below works on (about one in four
- * of the baseline's). It runs over the flat list (own[k] is the pair's first particle), so that
- * it vectorises: AVX2 gathers where the build has them and BL_SIMD is set; the sanitizer build
- * (BL_SIMD = 0) and builds for other CPUs take the scalar loop. The kernel repeats the test with
- * the same expression, so where the two roundings could differ the kernel's is the one that
- * counts. */
 /* One pair's test, the scalar path and the tail of the vector one. */
 static inline unsigned char candidate(const bl_sim *sim, const double *shx, const double *shy,
                                       size_t k) {
@@ -114,10 +107,18 @@ static inline unsigned char candidate(const bl_sim *sim, const double *shx, cons
   return (unsigned char)((r2 >= s * s ? 0 : 1) | nl->touch[k]);
 }
 
+/* The candidate test over the list entries [k0, k1): cand[k] = 1 where the pair overlaps now or
+ * touched at the last evaluation, the only pairs the kernel below works on (about one in four
+ * of the baseline's). It runs over the flat list (own[k] is the pair's first particle), so that
+ * it vectorises: AVX2 gathers where the build has them and BL_SIMD is set; the sanitizer build
+ * (BL_SIMD = 0) and builds for other CPUs take the scalar loop. The kernel repeats the test with
+ * the same expression, so where the two roundings could differ the kernel's is the one that
+ * counts. */
 #if BL_SIMD && defined(__AVX2__)
 /* Four pairs at a time: their eight particles gathered, the test as above, the four flags
- * stored as bytes. (gcc 12 does not use gathers for the plain loop on this tuning and emulates
- * them with scalar loads, which costs more instructions than the scalar loop.) */
+ * stored as bytes; the gathers take signed 32-bit indices (hence BL_NLIST_MAX). (gcc 12 does
+ * not use gathers for the plain loop on this tuning and emulates them with scalar loads, which
+ * costs more instructions than the scalar loop.) */
 static void candidates(bl_sim *sim, size_t k0, size_t k1) {
   const bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;

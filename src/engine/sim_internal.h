@@ -41,7 +41,7 @@ typedef struct {
  * and vectorises); zeta is the Cundall-Strack spring of that pair. Indices are 32-bit (the
  * build refuses more than BL_NLIST_MAX particles) and the periodic image is one byte: the list
  * is most of the memory of a large system. */
-#define BL_NLIST_MAX UINT32_MAX
+#define BL_NLIST_MAX INT32_MAX /* (the vector candidate test gathers with signed 32-bit indices) */
 #define BL_IMAGE(ix, iy) ((unsigned char)((ix) + 1 + 3 * ((iy) + 1))) /* ix, iy in {-1, 0, 1} */
 typedef struct {
   size_t *first; /* n + 1 */
