@@ -6,10 +6,11 @@
 # baseline (about 90 us). The same script then times bilayer's baseline the same way, if a
 # build folder is given, so that both answers come from one sitting.
 #   bench/omp_two.sh [BUILD_DIR]   env: ROUNDS=9 N=45000 STEPS=5000 BARRIERS=3 BSTEPS=20000
+#     BARGS="" (more throughput.lua arguments, e.g. glued=true)
 set -e
 src=$(cd "$(dirname "$0")/.." && pwd)
 ROUNDS=${ROUNDS:-9} N=${N:-45000} STEPS=${STEPS:-5000} BARRIERS=${BARRIERS:-3}
-BSTEPS=${BSTEPS:-20000}
+BSTEPS=${BSTEPS:-20000} BARGS=${BARGS:-}
 bilayer=""
 [ -n "$1" ] && bilayer=$(cd "$1" && pwd)/bilayer
 work=$(mktemp -d)
@@ -39,10 +40,10 @@ report "omp_two (N = $N, $BARRIERS barriers a step)" "$work/omp.txt"
 if [ -n "$bilayer" ]; then
   : > "$work/b.txt"
   for r in $(seq "$ROUNDS"); do
-    one=$("$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=1 | brate)
-    two=$("$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=2 | brate)
+    one=$("$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=1 $BARGS | brate)
+    two=$("$bilayer" scenario "$src/bench/throughput.lua" steps="$BSTEPS" threads=2 $BARGS | brate)
     echo "$one $two" >> "$work/b.txt"
     echo "  round $r, bilayer baseline: one thread $one, two $two particle-steps/s"
   done
-  report "bilayer baseline (3004 particles)" "$work/b.txt"
+  report "bilayer throughput.lua $BARGS" "$work/b.txt"
 fi
