@@ -10,10 +10,9 @@
 
 void bl_nlist_free(bl_nlist *nl) {
   free(nl->first), free(nl->nbr), free(nl->zx), free(nl->zy), free(nl->zz), free(nl->touch);
-  free(nl->ox), free(nl->oy);
+  free(nl->own), free(nl->image), free(nl->cand);
   free(nl->cell_start), free(nl->cell_items);
-  free(nl->old_first), free(nl->old_nbr), free(nl->ozx), free(nl->ozy), free(nl->ozz);
-  free(nl->otouch);
+  free(nl->hist_first), free(nl->hist_nbr), free(nl->hist_z), free(nl->hist_touch);
   memset(nl, 0, sizeof *nl);
 }
 
@@ -27,7 +26,7 @@ static int resize(void **p, size_t n, size_t size) {
 static int pairs_reserve(bl_nlist *nl, size_t cap) {
   if (cap <= nl->cap) return 1;
   cap = cap < 2 * nl->cap ? 2 * nl->cap : cap;
-  int ok = resize((void **)&nl->nbr, cap, sizeof(size_t)) &&
+  int ok = resize((void **)&nl->nbr, cap, sizeof(uint32_t)) &&
            resize((void **)&nl->zx, cap, sizeof(double)) &&
            resize((void **)&nl->zy, cap, sizeof(double)) &&
            resize((void **)&nl->zz, cap, sizeof(double)) && resize((void **)&nl->touch, cap, 1);
@@ -53,22 +52,31 @@ static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
   return dx * dx + dy * dy + dz * dz < s * s;
 }
 
-/* Appends j to the list with the image shift that makes x[j] + ox - x[i] the minimum image. */
+/* The arrays of the current list only (not carried across a rebuild): owners, images and the
+ * force loop's candidate flags. */
+static int shift_reserve(bl_nlist *nl, size_t cap) {
+  if (cap <= nl->shift_cap) return 1;
+  if (!resize((void **)&nl->own, cap, sizeof(uint32_t)) || !resize((void **)&nl->image, cap, 1) ||
+      !resize((void **)&nl->cand, cap, 1))
+    return 0;
+  nl->shift_cap = cap;
+  return 1;
+}
+
+/* Appends j to the list with the image shift that makes x[j] + ix lx - x[i] the minimum image
+ * (positions are wrapped into the box at the build, so the shift is -1, 0 or 1 box length). */
 static int push(bl_sim *sim, size_t i, size_t j) {
   bl_nlist *nl = &sim->nl;
   if (nl->npairs == nl->cap && !pairs_reserve(nl, nl->cap ? 2 * nl->cap : 1024)) return 0;
-  if (nl->npairs >= nl->shift_cap) {
-    size_t cap = nl->cap > nl->shift_cap ? nl->cap : 2 * nl->shift_cap + 1024;
-    if (!resize((void **)&nl->ox, cap, sizeof(double)) ||
-        !resize((void **)&nl->oy, cap, sizeof(double)))
-      return 0;
-    nl->shift_cap = cap;
-  }
+  if (nl->npairs >= nl->shift_cap &&
+      !shift_reserve(nl, nl->cap > nl->shift_cap ? nl->cap : 2 * nl->shift_cap + 1024))
+    return 0;
   const bl_particles *p = &sim->p;
-  double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i];
-  nl->ox[nl->npairs] = bl_min_image(dx, sim->cfg.lx) - dx;
-  nl->oy[nl->npairs] = bl_min_image(dy, sim->cfg.ly) - dy;
-  nl->nbr[nl->npairs] = j;
+  const int ix = -(int)rint((p->x[j] - p->x[i]) / sim->cfg.lx);
+  const int iy = -(int)rint((p->y[j] - p->y[i]) / sim->cfg.ly);
+  nl->image[nl->npairs] = BL_IMAGE(ix, iy);
+  nl->own[nl->npairs] = (uint32_t)i;
+  nl->nbr[nl->npairs] = (uint32_t)j;
   nl->zx[nl->npairs] = nl->zy[nl->npairs] = nl->zz[nl->npairs] = 0;
   nl->touch[nl->npairs] = 0;
   nl->npairs++;
@@ -89,20 +97,20 @@ static int bin_particles(bl_sim *sim) {
   const bl_particles *p = &sim->p;
   size_t ncell = (size_t)nl->ncx * nl->ncy;
   if (ncell + 1 > nl->cells_cap) {
-    if (!resize((void **)&nl->cell_start, ncell + 1, sizeof(size_t))) return 0;
+    if (!resize((void **)&nl->cell_start, ncell + 1, sizeof(uint32_t))) return 0;
     nl->cells_cap = ncell + 1;
   }
   if (p->n > nl->items_cap) {
-    if (!resize((void **)&nl->cell_items, p->n, sizeof(size_t))) return 0;
+    if (!resize((void **)&nl->cell_items, p->n, sizeof(uint32_t))) return 0;
     nl->items_cap = p->n;
   }
-  memset(nl->cell_start, 0, (ncell + 1) * sizeof(size_t));
+  memset(nl->cell_start, 0, (ncell + 1) * sizeof(uint32_t));
   for (size_t i = 0; i < p->n; i++) nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]++;
   for (size_t c = 0; c < ncell; c++) nl->cell_start[c + 1] += nl->cell_start[c];
   for (size_t i = p->n; i-- > 0;) /* cell_start[c+1] walks down from the end of cell c */
-    nl->cell_items[--nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]] = i;
+    nl->cell_items[--nl->cell_start[cell_of(nl, p->x[i], p->y[i]) + 1]] = (uint32_t)i;
   for (size_t c = 0; c < ncell; c++) nl->cell_start[c] = nl->cell_start[c + 1];
-  nl->cell_start[ncell] = p->n;
+  nl->cell_start[ncell] = (uint32_t)p->n;
   return 1;
 }
 
@@ -130,39 +138,46 @@ static int list_brute(bl_sim *sim, size_t i) {
   return 1;
 }
 
-/* Moves the current list into the "old" arrays, keeping both allocations. */
-static void swap_old(bl_nlist *nl) {
-  size_t *t = nl->old_first;
-  nl->old_first = nl->first;
-  nl->first = t;
-  t = nl->old_nbr;
-  nl->old_nbr = nl->nbr;
-  nl->nbr = t;
-  double *d = nl->ozx;
-  nl->ozx = nl->zx;
-  nl->zx = d;
-  d = nl->ozy;
-  nl->ozy = nl->zy;
-  nl->zy = d;
-  d = nl->ozz;
-  nl->ozz = nl->zz;
-  nl->zz = d;
-  unsigned char *u = nl->otouch;
-  nl->otouch = nl->touch;
-  nl->touch = u;
-  size_t c = nl->old_cap;
-  nl->old_cap = nl->cap;
-  nl->cap = c;
-  c = nl->old_first_cap;
-  nl->old_first_cap = nl->first_cap;
-  nl->first_cap = c;
+/* Keeps the springs of the touching pairs of the current list, the only history a rebuild
+ * carries over, in CSR form by first particle (hist_first over the old_n + 1 particles of the
+ * last build): a few entries per particle where a copy of the whole old list would be about
+ * three times more memory. */
+static int keep_history(bl_nlist *nl, size_t old_n) {
+  size_t m = 0;
+  for (size_t k = 0; k < nl->npairs; k++) m += nl->touch[k] != 0;
+  if (old_n + 1 > nl->hist_first_cap) {
+    if (!resize((void **)&nl->hist_first, old_n + 1, sizeof(size_t))) return 0;
+    nl->hist_first_cap = old_n + 1;
+  }
+  if (m > nl->hist_cap) {
+    size_t cap = m + m / 2 + 64;
+    if (!resize((void **)&nl->hist_nbr, cap, sizeof(uint32_t)) ||
+        !resize((void **)&nl->hist_z, 3 * cap, sizeof(double)) ||
+        !resize((void **)&nl->hist_touch, cap, 1))
+      return 0;
+    nl->hist_cap = cap;
+  }
+  m = 0;
+  for (size_t i = 0; i < old_n; i++) {
+    nl->hist_first[i] = m;
+    for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++)
+      if (nl->touch[k]) {
+        nl->hist_nbr[m] = nl->nbr[k];
+        nl->hist_z[3 * m] = nl->zx[k], nl->hist_z[3 * m + 1] = nl->zy[k];
+        nl->hist_z[3 * m + 2] = nl->zz[k];
+        nl->hist_touch[m] = nl->touch[k];
+        m++;
+      }
+  }
+  nl->hist_first[old_n] = m;
+  return 1;
 }
 
-/* Finds the old spring of pair (a, b) in a's old list; returns its slot or SIZE_MAX. */
+/* Finds the kept spring of pair (a, b) among a's; returns its slot or SIZE_MAX. */
 static size_t old_slot(const bl_nlist *nl, size_t old_n, size_t a, size_t b) {
   if (a >= old_n) return SIZE_MAX;
-  for (size_t k = nl->old_first[a]; k < nl->old_first[a + 1]; k++)
-    if (nl->old_nbr[k] == b) return nl->otouch[k] ? k : SIZE_MAX;
+  for (size_t k = nl->hist_first[a]; k < nl->hist_first[a + 1]; k++)
+    if (nl->hist_nbr[k] == b) return k;
   return SIZE_MAX;
 }
 
@@ -171,10 +186,15 @@ static void carry_history(bl_nlist *nl, size_t n, size_t old_n, int had_old) {
   for (size_t i = 0; i < n; i++)
     for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) {
       size_t j = nl->nbr[k], s = old_slot(nl, old_n, i, j);
-      if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i);
+      int flip = 0;
+      if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i), flip = 1;
       if (s == SIZE_MAX) continue;
-      nl->zx[k] = nl->ozx[s], nl->zy[k] = nl->ozy[s], nl->zz[k] = nl->ozz[s];
-      nl->touch[k] = nl->otouch[s]; /* touching, and sticking or slipping (contact.c) */
+      /* the pair may come back the other way round (a particle glued or unglued changes which
+       * one owns it): the spring is j's displacement relative to i, so it changes sign */
+      const double sgn = flip ? -1.0 : 1.0;
+      nl->zx[k] = sgn * nl->hist_z[3 * s], nl->zy[k] = sgn * nl->hist_z[3 * s + 1];
+      nl->zz[k] = sgn * nl->hist_z[3 * s + 2];
+      nl->touch[k] = nl->hist_touch[s]; /* touching, and sticking or slipping (contact.c) */
     }
 }
 
@@ -183,14 +203,17 @@ bl_status bl_nlist_build(bl_sim *sim) {
   bl_particles *p = &sim->p;
   double lx = sim->cfg.lx, ly = sim->cfg.ly;
   nl->cutoff = 2 * bl_max_radius(sim) + sim->cfg.skin;
+  if (p->n > BL_NLIST_MAX)
+    return bl_fail(sim, BL_EINVAL, "the neighbour list holds at most %lu particles (got %zu)",
+                   (unsigned long)BL_NLIST_MAX, p->n);
   if (p->n && (lx < 2 * nl->cutoff || ly < 2 * nl->cutoff))
     return bl_fail(sim, BL_EINVAL,
                    "the box (%g x %g m) must be at least twice the interaction range %g m", lx, ly,
                    nl->cutoff);
   for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
   int had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
-  size_t old_n = nl->built_n;
-  swap_old(nl);
+  size_t old_n = had_old ? nl->built_n : 0;
+  if (had_old && !keep_history(nl, old_n)) goto oom;
   if (p->n + 1 > nl->first_cap) {
     if (!resize((void **)&nl->first, p->n + 1, sizeof(size_t))) goto oom;
     nl->first_cap = p->n + 1;
@@ -208,7 +231,7 @@ bl_status bl_nlist_build(bl_sim *sim) {
     nl->cw_x = lx / nl->ncx, nl->cw_y = ly / nl->ncy;
     if (!bin_particles(sim)) goto oom;
   }
-  if (!pairs_reserve(nl, 8 * p->n + 16)) goto oom;
+  if (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap)) goto oom;
   nl->npairs = 0;
   for (size_t i = 0; i < p->n; i++) {
     nl->first[i] = nl->npairs;
@@ -228,14 +251,35 @@ oom:
   return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
 }
 
-int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2) {
-  const bl_nlist *nl = &sim->nl;
-  if (!nl->valid) return 1;
+void bl_nlist_shift(const bl_sim *sim, size_t k, double *ox, double *oy) {
+  const int c = sim->nl.image[k];
+  *ox = (c % 3 - 1) * sim->cfg.lx, *oy = (c / 3 - 1) * sim->cfg.ly;
+}
+
+int bl_nlist_adopt(bl_sim *sim, const double *ox, const double *oy) {
+  bl_nlist *nl = &sim->nl;
+  const size_t n = sim->p.n;
+  if (!shift_reserve(nl, nl->cap)) return 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) nl->own[k] = (uint32_t)i;
+  for (size_t k = 0; k < nl->npairs; k++) {
+    const double ix = rint(ox[k] / sim->cfg.lx), iy = rint(oy[k] / sim->cfg.ly);
+    if (!(fabs(ix) <= 1 && fabs(iy) <= 1)) return 0;
+    nl->image[k] = BL_IMAGE((int)ix, (int)iy);
+  }
+  return 1;
+}
+
+bl_rebuild_inputs bl_nlist_rebuild_inputs(const bl_sim *sim) {
+  return (bl_rebuild_inputs){sim->nl.valid, fabs(sim->plate.z - sim->nl.plate_z0)};
+}
+
+int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2, bl_rebuild_inputs in) {
+  if (!in.valid) return 1;
   double d = sqrt(max_disp2), half = 0.5 * sim->cfg.skin;
   if (d > half) return 1;
   /* glued particles all move with the plate: a mobile-glued pair closes by at most d + dp */
-  double dp = fabs(sim->plate.z - nl->plate_z0);
-  return dp > 0 && d + dp > sim->cfg.skin && sim->p.nglued_runs > 0;
+  return in.plate_dp > 0 && d + in.plate_dp > sim->cfg.skin && sim->p.nglued_runs > 0;
 }
 
 static int cmp_pair(const void *a, const void *b) {
@@ -252,12 +296,25 @@ static size_t pair_out(size_t *pairs, size_t cap, size_t k, size_t i, size_t j) 
   return k + 1;
 }
 
+/* Whether list entry k is within margin, through the image stored with it (as the force loop
+ * sees it), not the minimum image: the comparison with the brute force checks the images too. */
+static int near_listed(const bl_sim *sim, size_t k, double margin) {
+  const bl_particles *p = &sim->p;
+  const size_t i = sim->nl.own[k], j = sim->nl.nbr[k];
+  double ox, oy;
+  bl_nlist_shift(sim, k, &ox, &oy);
+  double dx = p->x[j] + ox - p->x[i], dy = p->y[j] + oy - p->y[i], dz = p->z[j] - p->z[i];
+  double s = p->radius[i] + p->radius[j] + margin;
+  return dx * dx + dy * dy + dz * dz < s * s;
+}
+
 size_t bl_sim_pairs_list(bl_sim *sim, double margin, size_t *pairs, size_t cap) {
   if (bl_nlist_build(sim) != BL_OK) return 0;
   size_t k = 0;
   for (size_t i = 0; i < sim->p.n; i++)
     for (size_t s = sim->nl.first[i]; s < sim->nl.first[i + 1]; s++)
-      if (near(sim, i, sim->nl.nbr[s], margin)) k = pair_out(pairs, cap, k, i, sim->nl.nbr[s]);
+      if (sim->nl.own[s] == i && near_listed(sim, s, margin))
+        k = pair_out(pairs, cap, k, i, sim->nl.nbr[s]);
   qsort(pairs, k < cap ? k : cap, 2 * sizeof(size_t), cmp_pair);
   return k;
 }

@@ -22,6 +22,9 @@
 
 #include <math.h>
 #include <string.h>
+#if BL_SIMD && defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 typedef struct {
   double x, y, z;
@@ -244,6 +247,75 @@ static inline vec3 release_force(const bl_law *law, vec3 zeta, unsigned char sta
   return scale(sub(impulse, scale(fk, dt)), 1.0 / dt);
 }
 
+/* One pair's test, the scalar path and the tail of the vector one. */
+static inline unsigned char candidate(const bl_sim *sim, const double *shx, const double *shy,
+                                      size_t k) {
+  const bl_particles *p = &sim->p;
+  const bl_nlist *nl = &sim->nl;
+  const uint32_t i = nl->own[k], j = nl->nbr[k];
+  const double dx = p->x[j] + shx[nl->image[k]] - p->x[i];
+  const double dy = p->y[j] + shy[nl->image[k]] - p->y[i], dz = p->z[j] - p->z[i];
+  const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
+  return (unsigned char)((r2 >= s * s ? 0 : 1) | nl->touch[k]);
+}
+
+/* The candidate test over the list entries [k0, k1): cand[k] = 1 where the pair overlaps now or
+ * touched at the last evaluation, the only pairs the kernel below works on (about one in four
+ * of the baseline's). It runs over the flat list (own[k] is the pair's first particle), so that
+ * it vectorises: AVX2 gathers where the build has them and BL_SIMD is set; the sanitizer build
+ * (BL_SIMD = 0) and builds for other CPUs take the scalar loop. The kernel repeats the test with
+ * the same expression, so where the two roundings could differ the kernel's is the one that
+ * counts. */
+#if BL_SIMD && defined(__AVX2__)
+/* Four pairs at a time: their eight particles gathered, the test as above, the four flags
+ * stored as bytes; the gathers take signed 32-bit indices (hence BL_NLIST_MAX). (gcc 12 does
+ * not use gathers for the plain loop on this tuning and emulates them with scalar loads, which
+ * costs more instructions than the scalar loop.) */
+static void candidates(bl_sim *sim, size_t k0, size_t k1) {
+  const bl_particles *p = &sim->p;
+  bl_nlist *nl = &sim->nl;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
+  static const uint32_t spread[16] = {/* bit q of the mask -> byte q */
+                                      0x00000000, 0x00000001, 0x00000100, 0x00000101,
+                                      0x00010000, 0x00010001, 0x00010100, 0x00010101,
+                                      0x01000000, 0x01000001, 0x01000100, 0x01000101,
+                                      0x01010000, 0x01010001, 0x01010100, 0x01010101};
+  size_t k = k0;
+  for (; k + 4 <= k1; k += 4) {
+    const __m128i i = _mm_loadu_si128((const __m128i *)(nl->own + k));
+    const __m128i j = _mm_loadu_si128((const __m128i *)(nl->nbr + k));
+    uint32_t img, touch;
+    memcpy(&img, nl->image + k, 4), memcpy(&touch, nl->touch + k, 4);
+    const __m128i c = _mm_cvtepu8_epi32(_mm_cvtsi32_si128((int)img));
+    const __m256d dx = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_i32gather_pd(p->x, j, 8), _mm256_i32gather_pd(shx, c, 8)),
+        _mm256_i32gather_pd(p->x, i, 8));
+    const __m256d dy = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_i32gather_pd(p->y, j, 8), _mm256_i32gather_pd(shy, c, 8)),
+        _mm256_i32gather_pd(p->y, i, 8));
+    const __m256d dz =
+        _mm256_sub_pd(_mm256_i32gather_pd(p->z, j, 8), _mm256_i32gather_pd(p->z, i, 8));
+    const __m256d s =
+        _mm256_add_pd(_mm256_i32gather_pd(p->radius, i, 8), _mm256_i32gather_pd(p->radius, j, 8));
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                     _mm256_mul_pd(dz, dz));
+    const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(s, s), _CMP_NGE_UQ));
+    const uint32_t flags = spread[near] | touch;
+    memcpy(nl->cand + k, &flags, 4);
+  }
+  for (; k < k1; k++) nl->cand[k] = candidate(sim, shx, shy, k);
+}
+#else
+static void candidates(bl_sim *sim, size_t k0, size_t k1) {
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
+  for (size_t k = k0; k < k1; k++) sim->nl.cand[k] = candidate(sim, shx, shy, k);
+}
+#endif
+
 /* The pair kernel: the one long function, kept whole so that the compiler keeps particle i in
  * registers. Array pointers are copied to restrict locals: the byte-sized touch flags could
  * otherwise alias everything and force reloads. It is made twice (below): with linear = 1 for
@@ -263,11 +335,16 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
   const double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   const double *restrict rad = p->radius;
   const int *restrict sp = p->species;
-  const size_t *restrict first = nl->first, *restrict nbr = nl->nbr;
-  const double *restrict ox = nl->ox, *restrict oy = nl->oy;
+  const size_t *restrict first = nl->first;
+  const uint32_t *restrict nbr = nl->nbr;
+  const unsigned char *restrict image = nl->image, *restrict cand = nl->cand;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
   double *restrict zx = nl->zx, *restrict zy = nl->zy, *restrict zz = nl->zz;
   unsigned char *restrict touch = nl->touch;
   const int events = sim->want_events > 0;
+  if (i0 < i1) candidates(sim, first[i0], first[i1]);
   for (size_t i = i0; i < i1; i++) {
     const size_t end = first[i + 1];
     if (first[i] == end) continue;
@@ -275,11 +352,13 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
     const bl_law *const law_row = laws + sp[i] * dim;
     vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
     for (size_t k = first[i]; k < end; k++) {
+      if (!cand[k]) continue; /* the common case: apart, and were apart */
       const size_t j = nbr[k];
       /* the image shift was fixed at the list build: no minimum-image branches here */
-      const double dx = x[j] + ox[k] - xi0, dy = y[j] + oy[k] - yi0, dz = z[j] - zi0;
+      const double dx = x[j] + shx[image[k]] - xi0, dy = y[j] + shy[image[k]] - yi0,
+                   dz = z[j] - zi0;
       const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= s * s && !touch[k]) continue; /* the common case: apart, and were apart */
+      if (r2 >= s * s && !touch[k]) continue; /* (the candidate test's rounding differed) */
       const bl_law *law = law_row + sp[j];
       const double r = sqrt(r2);
       const vec3 nrm = scale(v3(dx, dy, dz), 1.0 / r); /* from i to j */
@@ -422,10 +501,12 @@ void bl_pair_reduce(bl_sim *sim, int t, int nt) {
     }
 }
 
-/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. */
-void bl_plate_forces(bl_sim *sim, int t, int nt) {
+/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. (The
+ * plate's height and speed come as arguments: in a threaded run the master may already move the
+ * plate to the next step while another thread is still here.) */
+void bl_plate_forces(bl_sim *sim, int t, int nt, double zp, double vp) {
   bl_particles *p = &sim->p;
-  const double zp = sim->plate.z, vp = sim->plate.vz, dt = sim->cfg.dt;
+  const double dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
   size_t tlo, thi;
   bl_thread_range(sim, t, nt, &tlo, &thi);
@@ -486,7 +567,7 @@ void bl_plate_forces(bl_sim *sim, int t, int nt) {
 /* Adds the contact forces to the accumulators, which hold gravity already (one thread). */
 void bl_forces(bl_sim *sim) {
   bl_pair_forces(sim, 0, 1);
-  bl_plate_forces(sim, 0, 1);
+  bl_plate_forces(sim, 0, 1, sim->plate.z, sim->plate.vz);
 }
 
 /* Elastic energy of the contacts now: normal springs and tangential springs (the laws'). */

@@ -43,7 +43,9 @@ static int pair_contact(const bl_sim *sim, size_t i, size_t k, bl_contact *c) {
   const bl_nlist *nl = &sim->nl;
   const size_t j = nl->nbr[k];
   /* the separation as the kernel forms it (the image fixed at the list build) */
-  const double dx = p->x[j] + nl->ox[k] - p->x[i], dy = p->y[j] + nl->oy[k] - p->y[i];
+  const int im = nl->image[k]; /* BL_IMAGE: the shift is an exact multiple of the box */
+  const double dx = p->x[j] + (im % 3 - 1) * sim->cfg.lx - p->x[i];
+  const double dy = p->y[j] + (im / 3 - 1) * sim->cfg.ly - p->y[i];
   const double dz = p->z[j] - p->z[i];
   const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
   if (r2 >= s * s) return 0;

@@ -37,25 +37,33 @@ typedef struct {
 } bl_particles;
 
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the
- * mobile partner of lower index; zeta is the Cundall-Strack spring of that pair. */
+ * mobile partner of lower index (own[k] = i, so that the candidate test runs over the flat list
+ * and vectorises); zeta is the Cundall-Strack spring of that pair. Indices are 32-bit (the
+ * build refuses more than BL_NLIST_MAX particles) and the periodic image is one byte: the list
+ * is most of the memory of a large system. */
+#define BL_NLIST_MAX INT32_MAX /* (the vector candidate test gathers with signed 32-bit indices) */
+#define BL_IMAGE(ix, iy) ((unsigned char)((ix) + 1 + 3 * ((iy) + 1))) /* ix, iy in {-1, 0, 1} */
 typedef struct {
   size_t *first; /* n + 1 */
-  size_t *nbr;
+  uint32_t *nbr, *own;
   double *zx, *zy, *zz;
-  double *ox, *oy; /* the periodic image of nbr[k] seen from i, fixed between rebuilds */
+  unsigned char *image; /* BL_IMAGE: x[nbr[k]] + ix lx is the image of nbr[k] seen from i */
   unsigned char *touch;
+  unsigned char *cand; /* scratch of the force loop: pair k may touch (the candidate test) */
   size_t npairs, cap, first_cap, shift_cap;
   /* cell grid over xy */
   int ncx, ncy;
   double cw_x, cw_y;
-  size_t *cell_start, *cell_items, cells_cap, items_cap;
+  uint32_t *cell_start, *cell_items; /* (indices below BL_NLIST_MAX) */
+  size_t cells_cap, items_cap;
   /* scratch for carrying spring history across a rebuild */
-  size_t *old_first, *old_nbr, old_cap, old_first_cap;
-  double *ozx, *ozy, *ozz;
-  unsigned char *otouch;
-  double cutoff;   /* max(R_i + R_j) + skin */
-  double plate_z0; /* plate height at the last build */
-  size_t built_n;  /* particles at the last build */
+  size_t *hist_first, hist_cap, hist_first_cap; /* the touching pairs' springs, by particle */
+  uint32_t *hist_nbr;
+  double *hist_z;            /* zx, zy, zz of each */
+  unsigned char *hist_touch; /* and its touch state (contact.c: sticking, slipping, pulling) */
+  double cutoff;             /* max(R_i + R_j) + skin */
+  double plate_z0;           /* plate height at the last build */
+  size_t built_n;            /* particles at the last build */
   int valid;
 } bl_nlist;
 
@@ -138,7 +146,23 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
 /* cells.c */
 void bl_nlist_free(bl_nlist *nl);
 bl_status bl_nlist_build(bl_sim *sim);
-int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2);
+/* What the rebuild criterion reads of the list, taken before the step's first barrier so that
+ * every thread decides alike while the master may already be rebuilding: whether the list is
+ * valid, and how far the plate moved since it was built. */
+typedef struct {
+  int valid;
+  double plate_dp;
+} bl_rebuild_inputs;
+bl_rebuild_inputs bl_nlist_rebuild_inputs(const bl_sim *sim);
+/* Whether some pair may have come within range: half the skin moved (the glued ones: plus the
+ * plate's displacement). */
+int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2, bl_rebuild_inputs in);
+/* Pair k's image shift as lengths (x[nbr[k]] + ox is the image seen from own[k]). */
+void bl_nlist_shift(const bl_sim *sim, size_t k, double *ox, double *oy);
+/* A list read back from a checkpoint (first, nbr, springs, npairs set): fills the owners and the
+ * image bytes from the shifts ox, oy; 0 when a shift is not -1, 0 or 1 box length, or memory
+ * runs out. */
+int bl_nlist_adopt(bl_sim *sim, const double *ox, const double *oy);
 
 /* guards.c */
 bl_status bl_guards_check(bl_sim *sim);
@@ -151,7 +175,7 @@ bl_status bl_threads_prepare(bl_sim *sim);
 void bl_forces(bl_sim *sim);
 void bl_pair_forces(bl_sim *sim, int t, int nt);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
-void bl_plate_forces(bl_sim *sim, int t, int nt);
+void bl_plate_forces(bl_sim *sim, int t, int nt, double zp, double vp);
 double bl_contact_elastic_energy(bl_sim *sim, int species);
 
 /* integrate.c: thread t of nt does its share (t = 0, nt = 1: everything) */
