@@ -61,7 +61,7 @@ void bl_block_mean(const bl_series *s, double *mean, double *err);
 // clang-format off
 #define BL_OBSERVER_TYPES(X) \
   X(energy) X(velocity) X(collisions) X(first_collision) X(trajectory) X(correlation) X(mixing) \
-  X(snapshot) X(height_profile) X(contacts) X(power)
+  X(snapshot) X(height_profile) X(contacts) X(power) X(contact_list)
 // clang-format on
 
 #define BL_DECLARE_OBSERVER(name) extern const bl_observer_type bl_obs_##name;
