@@ -14,7 +14,9 @@ local_reference
 [ "$(($(wc -l <par/parallel.joblog) - 1))" = 4 ] || fail "the joblog has not 4 jobs: $(cat par/parallel.joblog)"
 same_summaries par local
 
-"$bilayer" sweep "$here/study.lua" dir=kill time=2 --on parallel >kill.out 2>&1 &
+# time=8: seconds of wall time even on a quiet machine, so that the kill 1.5 s after the start
+# finds the task running
+"$bilayer" sweep "$here/study.lua" dir=kill time=8 --on parallel >kill.out 2>&1 &
 sweep=$!
 for _ in $(seq 150); do
   victim=$(ls kill/task*.started 2>/dev/null | head -n 1)
@@ -31,7 +33,7 @@ grep -q "1 of 4 task(s) failed" kill.out || fail "the failure is not reported: $
 [ -s "$prefix.ck.h5" ] || fail "the killed task left no checkpoint"
 "$bilayer" sweep status kill | grep -q "3 done, 1 failed" || fail "status: not 3 done and 1 failed"
 for f in kill/task*.done; do cp "$f" "$f.before"; done
-"$bilayer" sweep "$here/study.lua" dir=kill time=2 --on parallel >kill2.out 2>&1 ||
+"$bilayer" sweep "$here/study.lua" dir=kill time=8 --on parallel >kill2.out 2>&1 ||
   fail "the rerun failed: $(tail -n 5 kill2.out)"
 [ "$(($(wc -l <kill/parallel.joblog) - 1))" = 5 ] ||
   fail "the joblog should hold 4 jobs and 1 rerun: $(cat kill/parallel.joblog)"

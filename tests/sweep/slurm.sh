@@ -36,8 +36,9 @@ grep -q "4 done, 0 failed" status.out || fail "not 4 done"
 same_summaries slurm local
 [ -s slurm/results.h5 ] && [ -s slurm/flatness.png ] || fail "no results.h5 or figure"
 
-# a task cancelled while it runs, resubmitted: time=2, two at a time
-"$bilayer" sweep "$here/study.lua" dir=cancel time=2 --on slurm >submit2.out 2>&1 ||
+# a task cancelled while it runs, resubmitted: time=8 (seconds of wall time even on a quiet
+# machine, so that the cancel 1.5 s after its start finds it running), two at a time
+"$bilayer" sweep "$here/study.lua" dir=cancel time=8 --on slurm >submit2.out 2>&1 ||
   fail "submitting: $(cat submit2.out)"
 job=$(job_id submit2.out)
 for _ in $(seq 150); do
@@ -56,7 +57,7 @@ grep -q "3 done, 1 failed" status2.out || fail "after scancel: not 3 done and 1 
 [ -s "$prefix.ck.h5" ] || fail "the cancelled task left no checkpoint"
 [ -e "$prefix.done" ] && fail "the cancelled task has a done marker"
 for f in cancel/task*.done; do cp "$f" "$f.before"; done
-"$bilayer" sweep "$here/study.lua" dir=cancel time=2 --on slurm >submit3.out 2>&1 ||
+"$bilayer" sweep "$here/study.lua" dir=cancel time=8 --on slurm >submit3.out 2>&1 ||
   fail "resubmitting: $(cat submit3.out)"
 cat submit3.out
 grep -q "array $index (1 array task" submit3.out || fail "the resubmission is not array $index alone"
