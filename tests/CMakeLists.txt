@@ -13,10 +13,13 @@ endforeach()
 # bilayer test itself: pass, fail, skip, crash, time limit, JUnit XML, parameters
 add_test(NAME runner.bilayer_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runner/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/runner)
 
+# the pinned statistics run long (35 s optimised, over 2 minutes under the sanitizers) and take
+# no code path the shorter tests do not: the optimised build only
+if(NOT BILAYER_SANITIZE)
 # the baseline's light-layer F and T_g pinned to the long run of docs/reproduction.md
 add_test(NAME regression.baseline_light COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/regression/baseline_pin.lua)
 set_tests_properties(regression.baseline_light PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
-if(NOT BILAYER_SANITIZE) # claim 4's glued-lattice F at mu = 0 and 0.5 (4.6 s simulated)
+# claim 4's glued-lattice F at mu = 0 and 0.5 (4.6 s simulated)
 add_test(NAME regression.glued_light COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/regression/glued_pin.lua)
 set_tests_properties(regression.glued_light PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua;;")
 endif()
@@ -25,7 +28,13 @@ endif()
 add_test(NAME stress.short COMMAND bilayer scenario ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress.lua short=true)
 set_tests_properties(stress.short PROPERTIES ENVIRONMENT "LUA_PATH=${CMAKE_CURRENT_SOURCE_DIR}/lib/?.lua\\;${CMAKE_CURRENT_SOURCE_DIR}/physics/?.lua\\;\\;")
 
-add_test(NAME scenarios.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_short.sh $<TARGET_FILE:bilayer> ${CMAKE_SOURCE_DIR})
+# every shipped scenario in a short mode; under the sanitizers without paper/all.lua's 13 (its
+# runs are the same calls at more points: 2.5 minutes there, 45 s optimised)
+if(BILAYER_SANITIZE)
+  add_test(NAME scenarios.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_short.sh $<TARGET_FILE:bilayer> ${CMAKE_SOURCE_DIR} nopaper)
+else()
+  add_test(NAME scenarios.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run_short.sh $<TARGET_FILE:bilayer> ${CMAKE_SOURCE_DIR})
+endif()
 add_test(NAME bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 if(NOT BILAYER_SANITIZE) # stock lua5.4 cannot load an AddressSanitizer-instrumented module
 add_test(NAME module.stock_lua COMMAND lua5.4 -e "package.cpath='$<TARGET_FILE_DIR:bilayer_module>/?.so;'..package.cpath; local b = require 'bilayer'; assert(b.version and b.new and b.baseline); print('stock lua5.4 loads bilayer ' .. b.version)")

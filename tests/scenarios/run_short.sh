@@ -1,7 +1,8 @@
 #!/bin/sh
-# run_short.sh BILAYER SOURCE_DIR: every shipped scenario runs in a short mode (time=, and c=
-# where the scenario declares it) and exits 0; a bare name is found among the shipped ones.
-bilayer=$1 src=$2 fails=0
+# run_short.sh BILAYER SOURCE_DIR [nopaper]: every shipped scenario runs in a short mode (time=,
+# and c= where the scenario declares it) and exits 0; a bare name is found among the shipped
+# ones; then paper/all.lua short=true, unless nopaper (the sanitizer build) is given.
+bilayer=$1 src=$2 paper=${3:-paper} fails=0
 cd "$(mktemp -d)" || exit 1
 for f in "$src"/scenarios/*.lua; do
   name=$(basename "$f")
@@ -20,7 +21,9 @@ for f in "$src"/scenarios/*.lua; do
 done
 # every scenario of scenarios/paper in its short version (paper/all.lua short=true), each
 # leaving its markdown table and figures
-if out=$("$bilayer" scenario paper/all.lua short=true dir=paper figures=paper_figures 2>&1) &&
+if [ "$paper" = nopaper ]; then
+  echo "skip  paper/all.lua short=true (nopaper)"
+elif out=$("$bilayer" scenario paper/all.lua short=true dir=paper figures=paper_figures 2>&1) &&
    [ "$(grep -c '| ok |' paper_figures/rebuild.md)" = 14 ] && [ -s paper_figures/fig2_distributions.png ] &&
    [ -s paper_figures/coverage_flatness.png ] && [ -s paper_figures/mixing_onset.png ] &&
    grep -q '| 0.10 |' paper_figures/coverage.md && grep -q '| 0.5 | snapshot |' paper_figures/glued_grid.md &&
