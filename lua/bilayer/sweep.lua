@@ -124,6 +124,18 @@ function bilayer._task_files(prefix)
           done = prefix .. ".done", failed = prefix .. ".failed"}
 end
 
+--- The summaries the tasks of a finished sweep left in DIR (the report modes of the paper
+--- scenarios rebuild their tables from them, running nothing): for each point, in order,
+--- {point=, summary=, status=}, summary nil and status "no summary" where a task left none.
+function bilayer._saved_summaries(dir, points, stem)
+  local out = {}
+  for k, p in ipairs(points) do
+    local s = bilayer.load_table(bilayer._task_files(dir .. "/" .. stem(p)).summary)
+    out[k] = {point = p, summary = s, status = s and 0 or "no summary"}
+  end
+  return out
+end
+
 --- The state of a task from its markers: "done" (its done marker, for this very task: same
 --- key), "failed", "started" (running, or killed: no end marker) or "pending"; and the marker.
 function bilayer._task_state(task)
@@ -193,23 +205,23 @@ local function say(quiet, ...) if not quiet then print(string.format(...)) end e
 --- {[id] = {ok=, summary=, marker=, skipped=}} and the list of failed tasks.
 function bilayer._run_tasks(tasks, jobs, o)
   o = o or {}
-  local out, failed, todo = {}, {}, {}
+  local out, failed, pending = {}, {}, {}
   for _, task in ipairs(tasks) do
     local state, marker = bilayer._task_state(task)
     if state == "done" then
       out[task.id] = {ok = true, skipped = true, marker = marker,
                       summary = bilayer.load_table(bilayer._task_files(task.prefix).summary)}
     else
-      todo[#todo + 1] = task
+      pending[#pending + 1] = task
     end
   end
   local running, next_job, count = {}, 1, 0
   local function start_next()
-    local run = start_task(todo[next_job])
+    local run = start_task(pending[next_job])
     running[run.pid] = run
     next_job = next_job + 1
   end
-  while next_job <= #todo and next_job <= jobs do start_next() end
+  while next_job <= #pending and next_job <= jobs do start_next() end
   while next(running) do
     local pid, status = bilayer.wait()
     if not pid then break end
@@ -221,14 +233,14 @@ function bilayer._run_tasks(tasks, jobs, o)
       out[run.task.id] = {ok = ok, summary = summary, marker = marker}
       local name = run.task.stem
       if ok then
-        say(o.quiet, "  [%d/%d] %s: %.1f s%s", count, #todo, name, marker.wall,
+        say(o.quiet, "  [%d/%d] %s: %.1f s%s", count, #pending, name, marker.wall,
             run.resumed and " (resumed from its checkpoint)" or "")
       else
         failed[#failed + 1] = run.task
-        say(o.quiet, "  [%d/%d] %s FAILED (status %d%s): %s", count, #todo, name, marker.status,
+        say(o.quiet, "  [%d/%d] %s FAILED (status %d%s): %s", count, #pending, name, marker.status,
             marker.reason and ", " .. marker.reason or "", marker.log)
       end
-      if next_job <= #todo then start_next() end
+      if next_job <= #pending then start_next() end
     end
   end
   return out, failed

@@ -125,8 +125,8 @@ end
 --- (`%throttle` at a time), extra sbatch options passed through; returns the job id.
 function bilayer._engine_slurm(study, o)
   local dir = study.dir
-  local todo = unfinished(study)
-  if #todo == 0 then print("bilayer sweep: every task is done; nothing submitted"); return nil end
+  local pending = unfinished(study)
+  if #pending == 0 then print("bilayer sweep: every task is done; nothing submitted"); return nil end
   bilayer.mkdir(dir .. "/slurm")
   local script = dir .. "/slurm/job.sh"
   write_file(script, table.concat({
@@ -134,7 +134,7 @@ function bilayer._engine_slurm(study, o)
     "# written by bilayer sweep: array task $SLURM_ARRAY_TASK_ID runs its " .. study.per_task ..
     " task(s) of " .. dir .. "/study.lua",
     "exec " .. q(study.executable) .. " sweep task " .. q(dir), ""}, "\n"))
-  local array = ranges(todo) .. (o.throttle and ("%" .. o.throttle) or "")
+  local array = ranges(pending) .. (o.throttle and ("%" .. o.throttle) or "")
   local cmd = {"sbatch", "--parsable", "--array=" .. array, "--job-name=bilayer-sweep",
                "--output=" .. dir .. "/slurm/%A_%a.out", "--chdir=" .. (study.cwd or dir)}
   for _, a in ipairs(o.sbatch or {}) do cmd[#cmd + 1] = a end
@@ -148,10 +148,10 @@ function bilayer._engine_slurm(study, o)
                                 (text:gsub("%s+$", ""))))
   end
   local jobs = bilayer.load_table(dir .. "/slurm/jobs.lua") or {}
-  jobs[#jobs + 1] = {id = id, array = todo, time = os.time()}
+  jobs[#jobs + 1] = {id = id, array = pending, time = os.time()}
   bilayer.save_table(dir .. "/slurm/jobs.lua", jobs)
   print(string.format("submitted job %s: array %s (%d array task(s) of %d task(s) each, %d " ..
-                      "task(s) in all); see `bilayer sweep status %s`", id, array, #todo,
+                      "task(s) in all); see `bilayer sweep status %s`", id, array, #pending,
                       study.per_task, #study.tasks, dir))
   return id
 end

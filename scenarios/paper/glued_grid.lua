@@ -7,7 +7,7 @@
 --   bilayer scenario paper/glued_grid.lua [mus=0,0.1,0.25,0.5] [seeds=1,2]
 --     [configs=snapshot,lattice] [transient=0.5]
 --     [free=2] [settle=0.3] [glued=3] [jobs=2] [dir=results/paper] [figures=docs/reproduction]
---     [report=false] [resume=false]
+--     [report=false] (a rerun keeps the points an earlier, interrupted run finished)
 local dir = param("dir", "results/paper")
 local figures = param("figures", "docs/reproduction")
 local jobs = param("jobs", 2)
@@ -18,7 +18,6 @@ for c in tostring(param("configs", "snapshot,lattice")):gmatch("[^,]+") do confi
 local times = {transient = param("transient", 0.5), free = param("free", 2),
                settle = param("settle", 0.3), glued = param("glued", 3)}
 local report = param("report", false)
-local resume = param("resume", false) -- keep the points an earlier, interrupted run finished
 bilayer.mkdir(figures)
 local points = {}
 for _, mu in ipairs(mus) do
@@ -34,27 +33,13 @@ local function stem(p) return string.format("%s_mu%g_seed%d", p.config, p.mu, p.
 local sub = dir .. "/glued_grid"
 local results
 if report then
-  results = {}
-  for k, p in ipairs(points) do
-    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua")
-    results[k] = {point = p, summary = ok and s or nil, status = ok and 0 or "no summary"}
-  end
+  results = bilayer._saved_summaries(sub, points, stem)
 else
   local t0 = bilayer.clock()
-  local todo, done = {}, {}
-  for k, p in ipairs(points) do
-    local ok, s = false, nil
-    if resume then ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua") end
-    if ok then done[k] = {point = p, summary = s, status = 0} else todo[#todo + 1] = p end
-  end
-  local ran = bilayer.sweep{scenario = "paper/glue_point.lua", dir = sub, points = todo, jobs = jobs,
-                            stem = stem, cost = function(p)
-                              return p.config == "snapshot" and 10 * (p.transient + p.free) or p.glued end}
-  results = {}
-  local j = 1
-  for k = 1, #points do
-    if done[k] then results[k] = done[k] else results[k], j = ran[j], j + 1 end
-  end
+  -- a rerun keeps the points an earlier, interrupted run finished (the sweep skips done tasks)
+  results = bilayer.sweep{scenario = "paper/glue_point.lua", dir = sub, points = points, jobs = jobs,
+                          stem = stem, cost = function(p)
+                            return p.config == "snapshot" and 10 * (p.transient + p.free) or p.glued end}
   print(string.format("glued_grid: done in %.0f s of wall time", bilayer.clock() - t0))
 end
 

@@ -98,11 +98,10 @@ local function from_frames(p)
 end
 
 if report then
-  results = {}
-  for k, p in ipairs(points) do
-    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua")
-    if not ok then s = from_frames(p) end
-    results[k] = {point = p, summary = s, status = s and 0 or "no summary"}
+  results = bilayer._saved_summaries(sub, points, stem)
+  for _, r in ipairs(results) do -- a run stopped early left frames, not a summary
+    if not r.summary then r.summary = from_frames(r.point) end
+    r.status = r.summary and 0 or "no summary"
   end
 else
   local t0 = bilayer.clock()

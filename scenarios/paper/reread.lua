@@ -60,11 +60,7 @@ local function stem(p) return string.format("mu%g_seed%d", p.mu, p.seed) end
 local sub = dir .. "/reread"
 local results
 if report then
-  results = {}
-  for k, p in ipairs(points) do
-    local ok, s = pcall(dofile, sub .. "/" .. stem(p) .. ".summary.lua")
-    results[k] = {point = p, summary = ok and s or nil, status = ok and 0 or "no summary"}
-  end
+  results = bilayer._saved_summaries(sub, points, stem)
 else
   results = bilayer.sweep{scenario = "paper/reread.lua", dir = sub, points = points,
                           jobs = jobs, stem = stem}

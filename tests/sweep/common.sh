@@ -50,3 +50,16 @@ local_reference() {
   "$bilayer" sweep "$here/study.lua" dir=local --on local >local.out 2>&1 ||
     fail "the local study failed: $(tail -n 5 local.out)"
 }
+
+# running_task DIR: the prefix (DIR/taskNNNN) of the first task of DIR to start, 1.5 s after it
+# started, so that a kill or a cancel finds it running with its checkpoint on the way
+running_task() {
+  for _ in $(seq 150); do
+    started=$(ls "$1"/task*.started 2>/dev/null | head -n 1)
+    [ -n "$started" ] && break
+    sleep 0.1
+  done
+  [ -n "$started" ] || fail "no task of $1 started"
+  sleep 1.5
+  echo "${started%.started}"
+}

@@ -18,15 +18,8 @@ same_summaries par local
 # finds the task running
 "$bilayer" sweep "$here/study.lua" dir=kill time=8 --on parallel >kill.out 2>&1 &
 sweep=$!
-for _ in $(seq 150); do
-  victim=$(ls kill/task*.started 2>/dev/null | head -n 1)
-  [ -n "$victim" ] && break
-  sleep 0.1
-done
-[ -n "$victim" ] || fail "no task started"
-sleep 1.5
-prefix=${victim%.started}
-pid=$(field "$victim" pid)
+prefix=$(running_task kill) || exit 1
+pid=$(field "$prefix.started" pid)
 kill -TERM "$pid" || fail "no process $pid for $prefix"
 wait $sweep && fail "the study with a killed task exited 0"
 grep -q "1 of 4 task(s) failed" kill.out || fail "the failure is not reported: $(tail -n 3 kill.out)"

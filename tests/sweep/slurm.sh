@@ -41,14 +41,7 @@ same_summaries slurm local
 "$bilayer" sweep "$here/study.lua" dir=cancel time=8 --on slurm >submit2.out 2>&1 ||
   fail "submitting: $(cat submit2.out)"
 job=$(job_id submit2.out)
-for _ in $(seq 150); do
-  victim=$(ls cancel/task*.started 2>/dev/null | head -n 1)
-  [ -n "$victim" ] && break
-  sleep 0.1
-done
-[ -n "$victim" ] || fail "no task started"
-sleep 1.5
-prefix=${victim%.started}
+prefix=$(running_task cancel) || exit 1
 index=$((10#${prefix##*task}))
 scancel "${job}_$index" || fail "scancel ${job}_$index"
 wait_jobs 60
