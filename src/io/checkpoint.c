@@ -369,11 +369,9 @@ static int read_list(hid_t f, bl_sim *sim) {
   return ok;
 }
 
-bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen) {
+/* The simulation checkpoint file f (open) holds, path naming it in errors. */
+static bl_status restore_from(hid_t f, const char *path, bl_sim **out, char *err, size_t errlen) {
   *out = NULL;
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return snprintf(err, errlen, "cannot open checkpoint '%s'", path), BL_EIO;
   bl_sim *sim;
   bl_status st = read_setup(f, &sim, err, errlen);
   if (st == BL_OK && !(read_particles(f, sim) && read_list(f, sim))) {
@@ -381,7 +379,6 @@ bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errle
     bl_sim_free(sim);
     st = BL_EIO;
   }
-  H5Fclose(f);
   if (st != BL_OK) return st;
   /* continue exactly where it stopped: the saved forces are a(t), the list is the saved one */
   if (bl_laws_check(sim) != BL_OK || bl_particles_runs(&sim->p) != BL_OK ||
@@ -395,14 +392,29 @@ bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errle
   return BL_OK;
 }
 
+bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen) {
+  *out = NULL;
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return snprintf(err, errlen, "cannot open checkpoint '%s'", path), BL_EIO;
+  bl_status st = restore_from(f, path, out, err, errlen);
+  H5Fclose(f);
+  return st;
+}
+
 /* The checkpointed state into a simulation that a scenario built again (bilayer resume): the
  * same species, particle count, box and time step; particles, list, plate, RNG, time, step,
  * the observers' accumulators (the same observers attached again) and the output's next frame. */
 bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   bl_sim *saved;
   char err[512];
-  if (bl_sim_restore(path, &saved, err, sizeof err) != BL_OK)
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT); /* (once: opening is not cheap) */
+  if (f < 0) return bl_fail(sim, BL_EIO, "resume: cannot open checkpoint '%s'", path);
+  if (restore_from(f, path, &saved, err, sizeof err) != BL_OK) {
+    H5Fclose(f);
     return bl_fail(sim, BL_EIO, "resume: %s", err);
+  }
   const char *why = NULL;
   if (saved->nspecies != sim->nspecies)
     why = "a different number of species";
@@ -418,6 +430,7 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
         saved->species[s].radius != sim->species[s].radius)
       why = "different species";
   if (why) {
+    H5Fclose(f);
     bl_sim_free(saved);
     return bl_fail(sim, BL_EINVAL,
                    "resume: the scenario built %s than the checkpoint '%s' holds "
@@ -436,9 +449,8 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   gsl_rng_memcpy(sim->rng, saved->rng);
   sim->time = saved->time, sim->step = saved->step;
   bl_sim_free(saved);
-  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  hid_t g = f >= 0 ? H5Gopen2(f, "observers", H5P_DEFAULT) : -1;
-  hid_t r = f >= 0 ? H5Gopen2(f, "resume", H5P_DEFAULT) : -1;
+  hid_t g = H5Gopen2(f, "observers", H5P_DEFAULT);
+  hid_t r = H5Gopen2(f, "resume", H5P_DEFAULT);
   int ok = g >= 0 && bl_observers_state(sim, g, 1, err, sizeof err);
   double next = -1;
   if (ok && r >= 0 && get(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1) &&
@@ -446,7 +458,7 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
     bl_output_set_next_frame(bl_sim_output(sim), next);
   if (r >= 0) H5Gclose(r);
   if (g >= 0) H5Gclose(g);
-  if (f >= 0) H5Fclose(f);
+  H5Fclose(f);
   if (!ok)
     return bl_fail(sim, BL_EINVAL, "resume: %s", g < 0 ? "no observers in the checkpoint" : err);
   if (bl_laws_check(sim) != BL_OK || bl_particles_runs(&sim->p) != BL_OK ||

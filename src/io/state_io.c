@@ -44,12 +44,15 @@ hssize_t bl_h5_count(hid_t d) {
   hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
   hssize_t n = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
   size_t size = t >= 0 ? H5Tget_size(t) : 0;
-  hsize_t most = n >= 0 && size ? most_bytes(d, sp, size) : 0;
+  int ok = n >= 0 && size && (hsize_t)n <= ((hsize_t)1 << 50) / size;
+  hsize_t stored = ok ? H5Dget_storage_size(d) : 0;
+  /* storage of exactly the elements' bytes (every contiguous dataset we write) is consistent;
+   * only more than that needs the chunk layout, whose property list is costly to fetch */
+  ok = ok && stored >= (hsize_t)n * size &&
+       (stored == (hsize_t)n * size || stored <= most_bytes(d, sp, size));
   if (sp >= 0) H5Sclose(sp);
   if (t >= 0) H5Tclose(t);
-  if (n < 0 || !size || (hsize_t)n > ((hsize_t)1 << 50) / size) return -1;
-  hsize_t stored = H5Dget_storage_size(d);
-  return stored >= (hsize_t)n * size && stored <= most ? n : -1;
+  return ok ? n : -1;
 }
 
 static hssize_t length(hid_t g, const char *name) {
@@ -72,14 +75,10 @@ static void raw(bl_state_io *io, const char *name, bl_io_kind kind, void *p, siz
   hid_t type = kind_type(kind);
   hid_t group = *(hid_t *)io->impl;
   hsize_t dims = n ? n : 1;
-  if (io->loading) {
-    if (length(group, name) != (hssize_t)dims) {
-      io->ok = 0;
-      return;
-    }
-    if (!n) return;
+  if (io->loading) { /* (opened once: a dataset's open is most of a small read's cost) */
     hid_t d = H5Dopen2(group, name, H5P_DEFAULT);
-    io->ok = d >= 0 && H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p) >= 0;
+    io->ok = d >= 0 && bl_h5_count(d) == (hssize_t)dims &&
+             (!n || H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p) >= 0);
     if (d >= 0) H5Dclose(d);
     return;
   }

@@ -11,6 +11,7 @@
 
 #include "bilayer_observers.h"
 
+#include <hdf5.h>
 #include <lauxlib.h>
 #include <lua.h>
 #include <lualib.h>
@@ -332,6 +333,10 @@ static void budget(lua_State *L, lua_Debug *ar) {
 static lua_State *state(void) {
   lua_State *L = luaL_newstate();
   if (!L) return NULL;
+  /* HDF5 keeps freed blocks of any size for reuse: each file it opens allocates a metadata
+   * cache of over half a megabyte, which the sanitizer's allocator would map afresh (and fault
+   * in page by page) for every checkpoint and output an input writes or reads */
+  H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
   luaL_openlibs(L);
   luaL_requiref(L, "bilayer", luaopen_bilayer, 1);
   lua_pop(L, 1);
@@ -345,22 +350,42 @@ static lua_State *state(void) {
 /* One Lua state serves many inputs: each script runs with its own globals (an _ENV table
  * that reads through to the real ones), and a full collection afterwards closes what it made.
  * The state is made again every 1000 inputs, so that nothing a script left behind builds up. */
+/* Runs the chunk on top of the stack with the globals at index env; 1 if it ran without error. */
+static int run_in(lua_State *L, int env) {
+  lua_pushvalue(L, env);
+  lua_setupvalue(L, -2, 1);
+  return lua_pcall(L, 0, 0, 0) == LUA_OK;
+}
+
+/* The scene every script starts with is compiled once per state (its parse was a twentieth of
+ * an input's time) and run with each script's globals; the rest of the script after it. A
+ * script that does not start with it (a reduced regression) is compiled whole. */
 int bl_options_run(const char *script) {
   static lua_State *L;
-  static int uses;
+  static int uses, scene_ref = LUA_NOREF;
   if (L && ++uses % 1000 == 0) lua_close(L), L = NULL;
-  if (!L && !(L = state())) return 0;
+  if (!L) {
+    if (!(L = state())) return 0;
+    scene_ref = luaL_loadbufferx(L, scene, sizeof scene - 1, "=options", "t") == LUA_OK
+                    ? luaL_ref(L, LUA_REGISTRYINDEX)
+                    : (lua_pop(L, 1), LUA_NOREF);
+  }
   lua_sethook(L, budget, LUA_MASKCOUNT, 300000);
   set_timer(0.002);
-  if (luaL_loadbufferx(L, script, strlen(script), "=options", "t") == LUA_OK) {
-    lua_newtable(L); /* the script's globals */
-    lua_createtable(L, 0, 1);
-    lua_pushglobaltable(L);
-    lua_setfield(L, -2, "__index");
-    lua_setmetatable(L, -2);
-    lua_setupvalue(L, -2, 1);
-    lua_pcall(L, 0, 0, 0);
+  lua_newtable(L); /* the script's globals */
+  lua_createtable(L, 0, 1);
+  lua_pushglobaltable(L);
+  lua_setfield(L, -2, "__index");
+  lua_setmetatable(L, -2);
+  const int env = lua_gettop(L);
+  const size_t ns = sizeof scene - 1;
+  int ok = 1;
+  if (scene_ref != LUA_NOREF && !strncmp(script, scene, ns)) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, scene_ref);
+    ok = run_in(L, env);
+    script += ns;
   }
+  if (ok && luaL_loadbufferx(L, script, strlen(script), "=options", "t") == LUA_OK) run_in(L, env);
   lua_settop(L, 0);
   lua_gc(L, LUA_GCCOLLECT);
   set_timer(0);
