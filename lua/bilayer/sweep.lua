@@ -167,8 +167,13 @@ local function start_task(task)
   os.remove(f.summary)
   local run = {task = task, files = f, resumed = args[1] == "resume", started = bilayer.clock(),
                attempts = attempts + 1}
-  run.pid = bilayer.spawn(args, {log = f.log, append = run.resumed,
-                                 env = {BILAYER_SUMMARY = f.summary}})
+  local ok, pid = pcall(bilayer.spawn, args, {log = f.log, append = run.resumed,
+                                              env = {BILAYER_SUMMARY = f.summary}})
+  if not ok then -- the task fails, the sweep goes on with the others
+    run.error = tostring(pid):gsub("^[^:]*:%d+: ", "")
+    return run
+  end
+  run.pid = pid
   bilayer.save_table(f.started, {key = task.key, host = hostname(), pid = run.pid,
                                  attempts = run.attempts, time = os.time(),
                                  resumed = run.resumed})
@@ -193,7 +198,8 @@ local function finish_task(run, status)
     return true, summary, marker
   end
   if status == 0 then marker.status, marker.reason = 1, "no summary written" end
-  marker.log = log_tail(f.log)
+  if run.error then marker.reason = run.error end
+  marker.log = run.error and "" or log_tail(f.log)
   bilayer.save_table(f.failed, marker)
   return false, nil, marker
 end
@@ -215,32 +221,42 @@ function bilayer._run_tasks(tasks, jobs, o)
       pending[#pending + 1] = task
     end
   end
-  local running, next_job, count = {}, 1, 0
-  local function start_next()
-    local run = start_task(pending[next_job])
-    running[run.pid] = run
-    next_job = next_job + 1
+  local running, nrunning, next_job, count = {}, 0, 1, 0
+  local function ended(run, status)
+    count = count + 1
+    local ok, summary, marker = finish_task(run, status)
+    out[run.task.id] = {ok = ok, summary = summary, marker = marker}
+    local name = run.task.stem
+    if ok then
+      say(o.quiet, "  [%d/%d] %s: %.1f s%s", count, #pending, name, marker.wall,
+          run.resumed and " (resumed from its checkpoint)" or "")
+    else
+      failed[#failed + 1] = run.task
+      say(o.quiet, "  [%d/%d] %s FAILED (status %d%s): %s", count, #pending, name, marker.status,
+          marker.reason and ", " .. marker.reason or "", marker.log)
+    end
   end
-  while next_job <= #pending and next_job <= jobs do start_next() end
+  -- starts tasks until `jobs` run or none is left; a task that cannot start has ended
+  local function fill()
+    while next_job <= #pending and nrunning < jobs do
+      local run = start_task(pending[next_job])
+      next_job = next_job + 1
+      if run.pid then
+        running[run.pid], nrunning = run, nrunning + 1
+      else
+        ended(run, 127)
+      end
+    end
+  end
+  fill()
   while next(running) do
     local pid, status = bilayer.wait()
     if not pid then break end
     local run = running[pid]
     if run then
-      running[pid] = nil
-      count = count + 1
-      local ok, summary, marker = finish_task(run, status)
-      out[run.task.id] = {ok = ok, summary = summary, marker = marker}
-      local name = run.task.stem
-      if ok then
-        say(o.quiet, "  [%d/%d] %s: %.1f s%s", count, #pending, name, marker.wall,
-            run.resumed and " (resumed from its checkpoint)" or "")
-      else
-        failed[#failed + 1] = run.task
-        say(o.quiet, "  [%d/%d] %s FAILED (status %d%s): %s", count, #pending, name, marker.status,
-            marker.reason and ", " .. marker.reason or "", marker.log)
-      end
-      if next_job <= #pending then start_next() end
+      running[pid], nrunning = nil, nrunning - 1
+      ended(run, status)
+      fill()
     end
   end
   return out, failed

@@ -18,15 +18,20 @@ extern char **environ;
 #endif
 
 /* The bilayer command: this process when it is the command, else the one built with the module
- * (stock lua5.4 loading build/bilayer.so). */
-static const char *executable(char *buf, size_t len) {
+ * (stock lua5.4 loading build/bilayer.so). Sets *path to what to execute: /proc/self/exe when
+ * this process is the command, so that every task of a sweep runs this very binary even when
+ * build/bilayer is relinked or removed during the sweep (the kernel keeps the running file; its
+ * name then reads "bilayer (deleted)"), and *name to the name the child sees as argv[0]. */
+static void executable(char *buf, size_t len, const char **path, const char **name) {
+  *path = *name = BL_BINARY;
   ssize_t n = readlink("/proc/self/exe", buf, len - 1);
-  if (n > 0) {
-    buf[n] = 0;
-    const char *base = strrchr(buf, '/');
-    if (base && !strcmp(base + 1, "bilayer")) return buf;
-  }
-  return BL_BINARY;
+  if (n <= 0) return;
+  buf[n] = 0;
+  static const char deleted[] = " (deleted)";
+  size_t m = (size_t)n, d = sizeof deleted - 1;
+  if (m > d && !strcmp(buf + m - d, deleted)) buf[m - d] = 0;
+  const char *base = strrchr(buf, '/');
+  if (base && !strcmp(base + 1, "bilayer")) *path = "/proc/self/exe", *name = buf;
 }
 
 /* The environment of a child: this one's, with the NAME=value strings of the table at idx added
@@ -70,8 +75,8 @@ static int lbilayer_spawn(lua_State *L) {
   lua_Integer n = luaL_len(L, 1);
   luaL_argcheck(L, n > 0 && n < 250, 1, "between 1 and 249 arguments expected");
   char exe[4096];
-  const char *argv[256];
-  argv[0] = executable(exe, sizeof exe);
+  const char *argv[256], *path;
+  executable(exe, sizeof exe, &path, &argv[0]);
   for (lua_Integer k = 1; k <= n; k++) {
     lua_geti(L, 1, k);
     if (!lua_isstring(L, -1))
@@ -95,7 +100,7 @@ static int lbilayer_spawn(lua_State *L) {
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   }
   pid_t pid;
-  int err = posix_spawn(&pid, argv[0], &actions, NULL, (char *const *)argv, env);
+  int err = posix_spawn(&pid, path, &actions, NULL, (char *const *)argv, env);
   posix_spawn_file_actions_destroy(&actions);
   if (err) return luaL_error(L, "bilayer.spawn: cannot run %s: %s", argv[0], strerror(err));
   lua_pushinteger(L, pid);
@@ -115,11 +120,13 @@ static int lbilayer_wait(lua_State *L) {
   return 2;
 }
 
-/* bilayer.executable(): the path of the bilayer command that spawn runs (the sweep writes it
- * into job scripts, which run on other nodes of a shared file system). */
+/* bilayer.executable(): the path of the bilayer command (the sweep writes it into job scripts,
+ * which run on other nodes of a shared file system: the file's name, not /proc/self/exe). */
 static int lbilayer_executable(lua_State *L) {
   char exe[4096];
-  lua_pushstring(L, executable(exe, sizeof exe));
+  const char *path, *name;
+  executable(exe, sizeof exe, &path, &name);
+  lua_pushstring(L, name);
   return 1;
 }
 

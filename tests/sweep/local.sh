@@ -41,6 +41,18 @@ h5dump -a /table/columns st/results.h5 >/dev/null 2>&1 || fail "results.h5 has n
 "$bilayer" sweep status st | grep -q "4 done, 0 failed" || fail "status"
 ok "seeds from the task id; results.h5, .csv, .md collected"
 
+# a sweep whose binary is removed or relinked under it (a rebuild during a long study) goes on
+# with the binary it started with; before, every later task failed to start ("cannot run
+# bilayer") and the study aborted
+mkdir bin && cp "$bilayer" bin/bilayer
+./bin/bilayer sweep "$here/study.lua" dir=rl time=0.15 --jobs 1 >rl.out 2>&1 &
+sweep_pid=$!
+for _ in $(seq 300); do [ -e rl/task0000.started ] && break; sleep 0.05; done
+rm bin/bilayer
+wait $sweep_pid || fail "the sweep failed after its binary was removed: $(tail -5 rl.out)"
+[ "$(ls rl/task*.done | wc -l)" = 4 ] || fail "not every task finished: $(ls rl)"
+ok "a sweep goes on with its own binary when the file is removed under it"
+
 # bad command lines: one line, status 2; a folder that is no sweep: one line, status 1
 "$bilayer" sweep any.lua --on moon 2>err.txt >/dev/null
 [ $? = 2 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "local, slurm or parallel" err.txt ||
