@@ -1,6 +1,8 @@
 -- paper/all.lua: rebuilds every result of docs/reproduction.md: each scenario of
 -- scenarios/paper in turn, each running its points `jobs` at a time. Writes the wall time of
--- each to docs/reproduction/rebuild.md.
+-- each to docs/reproduction/rebuild.md. Through `bilayer sweep paper/all.lua` (every task of
+-- every scenario in one pool, then this file again to draw the tables, running nothing) the
+-- table holds each scenario's tasks and task-seconds from the sweep's markers instead.
 --   bilayer scenario paper/all.lua [jobs=2] [dir=results/paper] [figures=docs/reproduction]
 --     [only=baseline,coverage,...] [short=false]
 local dir = param("dir", "results/paper")
@@ -49,5 +51,36 @@ for name in tostring(only):gmatch("[^,]+") do
 end
 lines[#lines + 1] = string.format("| all | `bilayer scenario paper/all.lua` | %.0f | %s |",
                                   bilayer.clock() - t_all, failed == 0 and "ok" or (failed .. " failed"))
+
+-- under `bilayer sweep` this pass only drew the tables (its wall times are those of reading
+-- summaries): the cost of each scenario is what its tasks' done markers say
+local function sweep_costs()
+  local ok, study = pcall(bilayer._load_study, dir)
+  if not ok then return nil end
+  local root = bilayer._absolute(dir) .. "/"
+  local by, order = {}, {}
+  for _, task in ipairs(study.tasks) do
+    local name = task.prefix:sub(1, #root) == root and task.prefix:sub(#root + 1):match("^[^/]+")
+    local state, marker = bilayer._task_state(task)
+    if name then
+      if not by[name] then by[name] = {tasks = 0, done = 0, seconds = 0}; order[#order + 1] = name end
+      local b = by[name]
+      b.tasks = b.tasks + 1
+      if state == "done" then b.done, b.seconds = b.done + 1, b.seconds + (marker.wall or 0) end
+    end
+  end
+  local out = {"Run through `bilayer sweep paper/all.lua`: every task of every scenario in one pool; task-seconds are the tasks' own wall times (one core each), " ..
+               "from their done markers. The study's wall time is the one the sweep prints.", "",
+               "| scenario | tasks done | task-seconds |", "| --- | --- | --- |"}
+  local total, tasks = 0, 0
+  for _, name in ipairs(order) do
+    local b = by[name]
+    out[#out + 1] = string.format("| %s | %d of %d | %.0f |", name, b.done, b.tasks, b.seconds)
+    total, tasks = total + b.seconds, tasks + b.done
+  end
+  out[#out + 1] = string.format("| all | %d | %.0f |", tasks, total)
+  return out
+end
+if os.getenv("BILAYER_SWEEP_PLAN") then lines = sweep_costs() or lines end
 bilayer.write_text(figures .. "/rebuild.md", table.concat(lines, "\n") .. "\n")
 if failed > 0 then error(failed .. " paper scenario(s) failed") end

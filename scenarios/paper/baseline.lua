@@ -31,7 +31,7 @@ out[#out + 1] = ""
 out[#out + 1] = "## Collisions of light particles (claim 8), first collisions (claim 9), correlations (claim 10)"
 out[#out + 1] = ""
 out[#out + 1] = "| seed | rate lh (1/s) | rate ll | rate plate | lh between two ll (mean) | " ..
-                "slope P_ll(z<0) fit / predicted | slope P_lh(z<0) fit / predicted | largest abs C_par / error (r > 2d) | largest abs C_perp / error (r > 2d) | bins |"
+                "slope P_ll(z<0) fit / predicted | slope P_lh(z<0) fit | largest abs C_par / error (r > 2d) | largest abs C_perp / error (r > 2d) | bins |"
 out[#out + 1] = "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for _, r in ipairs(results) do
   local s = r.summary
@@ -49,10 +49,13 @@ for _, r in ipairs(results) do
         end
       end
     end
-    out[#out + 1] = string.format("| %d | %.1f | %.1f | %.1f | %.2f | %s / %.3f | %s / %.3f | %.2f | %.2f | %d |",
+    -- (the observer's beta_other assumes contact normals spread evenly in the plane, which the
+    -- tilted light-heavy normals are not: the P_lh prediction from the measured normals is
+    -- paper/reread.lua's, first_collision_fits.md)
+    out[#out + 1] = string.format("| %d | %.1f | %.1f | %.1f | %.2f | %s / %.3f | %s | %.2f | %.2f | %d |",
       r.point.seed, c.rate[1], c.rate[2], c.rate[3], c.between_mean,
       F(fc.slope_same_h, fc.slope_same_h_err), fc.beta_same, F(fc.slope_other_h, fc.slope_other_h_err),
-      fc.beta_other, worst[1], worst[2], bins)
+      worst[1], worst[2], bins)
   end
 end
 bilayer.write_text(o.figures .. "/baseline.md", table.concat(out, "\n") .. "\n")

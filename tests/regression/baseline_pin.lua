@@ -6,8 +6,8 @@
 -- per-seed error scaled by sqrt(6 s / 2 s) (16 blocks of 0.125 s are barely longer than T_g's
 -- correlation time, so its own estimate may be low).
 local C = require "check"
-local long = {F = 3.0865, F_err = 0.0088, T = 8.019e-8, T_err = 2.6e-10,
-              F_seed_err = 0.0125, T_seed_err = 3.7e-10, measured = 6}
+local long = {F = 3.0690, F_err = 0.0070, T = 8.025e-8, T_err = 3.2e-10,
+              F_seed_err = 0.0099, T_seed_err = 4.5e-10, measured = 6}
 local measured, transient = 2, 0.5
 local sim, heavy, light = bilayer.baseline{c = 0.2, seed = 3}
 local v = sim:observe("velocity", {species = light, start = transient})

@@ -75,4 +75,11 @@ print("F =", r[1].summary.light.F_h)
 LUA
   "$bilayer" scenario base.lua >base.out 2>&1 || fail "bilayer.sweep of baseline.lua: $(cat base.out)"
   ok "bilayer.sweep{scenario = \"baseline.lua\"}: $(grep 'F =' base.out)"
+  # paper/all.lua through the sweep: its report pass runs nothing, so rebuild.md gives each
+  # scenario's task-seconds from the markers (it held the report pass's 0-2 s wall times)
+  "$bilayer" sweep paper/all.lua short=true only=glued,friction dir=pa figures=pf >pa.out 2>&1 ||
+    fail "sweep paper/all.lua: $(tail -5 pa.out)"
+  grep -q "^| glued | 2 of 2 | [0-9]* |$" pf/rebuild.md && grep -q "^| all | 4 | [1-9][0-9]* |$" pf/rebuild.md ||
+    fail "rebuild.md after the sweep: $(cat pf/rebuild.md)"
+  ok "bilayer sweep paper/all.lua: rebuild.md holds the tasks' seconds"
 fi
