@@ -2,10 +2,10 @@
 -- 2 (0.5 s) -> 3.5 over 3 s, 2 s held, back to 2 over 3 s, then 20 s held at 2 with the light
 -- layer's F and T_g in 2.5 s windows and the counts of light centres in the heavy layer and
 -- heavy centres above it; the same with an instant drop from 3.5 to 2 and at mu = 0 (10 s held);
--- and untouched runs at Gamma = 2 (mu = 0.5 and 0, 3 s measured) as the baseline of every
+-- and untouched runs at Gamma = 2 (mu = 0.5 and 0, 10 s measured) as the baseline of every
 -- number. The ramps are half as long as paper/mixing.lua's to fit the runs on a shared machine. Writes FIGURES/mixing_after.md and
 -- FIGURES/mixing_after.png. report=true rebuilds both from the summaries of an earlier run.
---   bilayer scenario paper/mixing_after.lua [hold=20] [hold_other=10] [hold_untouched=3] [window=2.5] [ramp=3] [hold0=0.5]
+--   bilayer scenario paper/mixing_after.lua [hold=20] [hold_other=10] [hold_untouched=10] [window=2.5] [ramp=3] [hold0=0.5]
 --     [hold1=2] [seed=1] [jobs=2]
 --     [dir=results/paper] [figures=docs/reproduction] [report=false]
 local dir = param("dir", "results/paper")
@@ -13,7 +13,7 @@ local figures = param("figures", "docs/reproduction")
 local jobs = param("jobs", 2)
 local hold = param("hold", 20)        -- s at Gamma = 2 after the ramp back (mu = 0.5)
 local hold_other = param("hold_other", 10) -- the same after the drop and at mu = 0
-local hold_untouched = param("hold_untouched", 3) -- the untouched runs' measured time
+local hold_untouched = param("hold_untouched", 10) -- the untouched runs' measured time
 local window = param("window", 2.5)
 local ramp = param("ramp", 3)
 local hold0 = param("hold0", 0.5)
