@@ -41,7 +41,10 @@ if(BILAYER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 elseif(BILAYER_UBSAN_ONLY)
-  add_compile_options(-fsanitize=undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # and no comparison tracing: the generators map bytes to choices, so libFuzzer's use of the
+  # compared values guides little, and the tracing in the list and restore loops cost a fifth
+  add_compile_options(-fsanitize=undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -fno-sanitize-coverage=trace-cmp)
   add_link_options(-fsanitize=undefined)
 endif()
 # The vectorised candidate test of the pair loop (contact.c); the sanitizer build takes the

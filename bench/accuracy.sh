@@ -3,7 +3,9 @@
 # side: binary-collision restitution (mean over 8 phases of the step) and duration, the energy
 # drift of an elastic gas, the baseline's light-layer F and T_g against the smallest dt, and the
 # wall time per simulated second. Writes accuracy.txt and accuracy.png in OUT (default docs/).
-#   bench/accuracy.sh [BUILD_DIR]   env: DIVS="20 50 100 200 400" STAT_TIME=8 OUT=docs
+#   bench/accuracy.sh [BUILD_DIR]   env: DIVS="20 50 100 200 400" STAT_TIME=8 OUT=docs JOBS=2
+# (JOBS: the statistics runs at a time; they are not timed, the cost columns come from
+# separate runs one after the other)
 build=${1:-build}
 bilayer=$(cd "$build" && pwd)/bilayer
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -24,8 +26,8 @@ law=$("$bilayer" scenario law.lua)
 set -- $law; kn=$2 damp=$3 kt=$4
 m=92.5e-6
 : > table.txt
-# the baseline statistics, two runs at a time (both cores)
-for div in $DIVS; do echo "$div"; done | xargs -P 2 -I{} sh -c \
+# the baseline statistics, JOBS runs at a time (both cores)
+for div in $DIVS; do echo "$div"; done | xargs -P "${JOBS:-2}" -I{} sh -c \
   "'$bilayer' scenario '$src/bench/baseline_statistics.lua' div={} time=$STAT_TIME > stat_{}.txt"
 for div in $DIVS; do
   dt=$(awk -v d="$div" 'BEGIN {printf "%.10g", 1e-3 / d}')

@@ -20,5 +20,5 @@ find "$files" "$root/tests/fuzz/files/regressions" -type f | xargs -n 200 sh -c 
 run crafted --crafted "$root/tests/fuzz/files/seeds"
 llvm-profdata merge -sparse "$work"/*.profraw -o "$work/all.profdata"
 llvm-cov report "$root/build-cov/tests/fuzz_replay" -instr-profile="$work/all.profdata" \
-  "$root"/src/*.c | sed "s|$root/||"
+  $(find "$root/src" -name "*.c" | sort) | sed "s|$root/||"
 echo "profile in $work/all.profdata"
