@@ -72,8 +72,10 @@ static int push(bl_sim *sim, size_t i, size_t j) {
       !shift_reserve(nl, nl->cap > nl->shift_cap ? nl->cap : 2 * nl->shift_cap + 1024))
     return 0;
   const bl_particles *p = &sim->p;
-  const int ix = -(int)rint((p->x[j] - p->x[i]) / sim->cfg.lx);
-  const int iy = -(int)rint((p->y[j] - p->y[i]) / sim->cfg.ly);
+  /* -1, 0 or 1 boxes (positions are wrapped); by sign, so that a non-finite position, which
+   * the state check stops within 64 steps, never reaches an int conversion (undefined for NaN) */
+  const double rx = rint((p->x[j] - p->x[i]) / sim->cfg.lx), ry = rint((p->y[j] - p->y[i]) / sim->cfg.ly);
+  const int ix = rx > 0 ? -1 : rx < 0 ? 1 : 0, iy = ry > 0 ? -1 : ry < 0 ? 1 : 0;
   nl->image[nl->npairs] = BL_IMAGE(ix, iy);
   nl->own[nl->npairs] = (uint32_t)i;
   nl->nbr[nl->npairs] = (uint32_t)j;
@@ -83,11 +85,13 @@ static int push(bl_sim *sim, size_t i, size_t j) {
   return 1;
 }
 
+/* The cell index along one axis, clamped to [0, n); a NaN coordinate gives 0 (see push). */
+static int cell_index(double u, int n) {
+  return u >= 1 ? (u < n ? (int)u : n - 1) : 0;
+}
+
 static int cell_of(const bl_nlist *nl, double x, double y) {
-  int cx = (int)(x / nl->cw_x), cy = (int)(y / nl->cw_y);
-  if (cx >= nl->ncx) cx = nl->ncx - 1;
-  if (cy >= nl->ncy) cy = nl->ncy - 1;
-  return cy * nl->ncx + cx;
+  return cell_index(y / nl->cw_y, nl->ncy) * nl->ncx + cell_index(x / nl->cw_x, nl->ncx);
 }
 
 /* Counting sort of particles into cells: cell c holds cell_items[cell_start[c] ..
@@ -117,9 +121,7 @@ static int bin_particles(bl_sim *sim) {
 static int list_cells(bl_sim *sim, size_t i) {
   bl_nlist *nl = &sim->nl;
   const bl_particles *p = &sim->p;
-  int cx = (int)(p->x[i] / nl->cw_x), cy = (int)(p->y[i] / nl->cw_y);
-  if (cx >= nl->ncx) cx = nl->ncx - 1;
-  if (cy >= nl->ncy) cy = nl->ncy - 1;
+  const int cx = cell_index(p->x[i] / nl->cw_x, nl->ncx), cy = cell_index(p->y[i] / nl->cw_y, nl->ncy);
   for (int oy = -1; oy <= 1; oy++)
     for (int ox = -1; ox <= 1; ox++) {
       int c = ((cy + oy + nl->ncy) % nl->ncy) * nl->ncx + (cx + ox + nl->ncx) % nl->ncx;

@@ -51,6 +51,17 @@ bl_status bl_plate_sine(bl_sim *sim, double amplitude, double frequency, double 
     return bl_fail(sim, BL_EINVAL, "plate: frequency must be >= 0 (got %g)", frequency);
   if (!(ramp >= 0) || !isfinite(ramp))
     return bl_fail(sim, BL_EINVAL, "plate: ramp time must be >= 0 (got %g)", ramp);
+  /* the step must follow the plate (two steps a period at least) and its acceleration be a
+   * number: 1e308 Hz once gave a zero amplitude times an infinite velocity, a NaN plate */
+  if (frequency * sim->cfg.dt > 0.5)
+    return bl_fail(sim, BL_EINVAL,
+                   "plate: frequency %g Hz is above half the step rate, 1 / (2 dt) = %g Hz: "
+                   "the time step cannot follow the plate",
+                   frequency, 0.5 / sim->cfg.dt);
+  const double w = 2 * M_PI * frequency;
+  if (!isfinite(amplitude * w * w))
+    return bl_fail(sim, BL_EINVAL, "plate: amplitude %g m at %g Hz has no finite acceleration",
+                   amplitude, frequency);
   bl_plate *pl = &sim->plate;
   if (pl->custom) { /* switching from a custom motion: start the sine at phase 0 */
     pl->custom = NULL;
