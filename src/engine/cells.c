@@ -223,6 +223,9 @@ bl_status bl_nlist_build(bl_sim *sim) {
   /* cells at least one interaction range wide, and not more of them than about 4 per particle
    * (a huge sparse box would otherwise allocate a huge grid; larger cells stay correct) */
   double fx = lx / nl->cutoff, fy = ly / nl->cutoff, most = 4.0 * (double)p->n + 64;
+  /* a vanishing range (no particles, a skin of 5e-324) makes fx infinite, and inf * 0 below a NaN */
+  if (!(fx <= most)) fx = most;
+  if (!(fy <= most)) fy = most;
   if (fx * fy > most) {
     double shrink = sqrt(most / (fx * fy));
     fx *= shrink, fy *= shrink;
