@@ -74,7 +74,8 @@ static int push(bl_sim *sim, size_t i, size_t j) {
   const bl_particles *p = &sim->p;
   /* -1, 0 or 1 boxes (positions are wrapped); by sign, so that a non-finite position, which
    * the state check stops within 64 steps, never reaches an int conversion (undefined for NaN) */
-  const double rx = rint((p->x[j] - p->x[i]) / sim->cfg.lx), ry = rint((p->y[j] - p->y[i]) / sim->cfg.ly);
+  const double rx = rint((p->x[j] - p->x[i]) / sim->cfg.lx),
+               ry = rint((p->y[j] - p->y[i]) / sim->cfg.ly);
   const int ix = rx > 0 ? -1 : rx < 0 ? 1 : 0, iy = ry > 0 ? -1 : ry < 0 ? 1 : 0;
   nl->image[nl->npairs] = BL_IMAGE(ix, iy);
   nl->own[nl->npairs] = (uint32_t)i;
@@ -86,9 +87,7 @@ static int push(bl_sim *sim, size_t i, size_t j) {
 }
 
 /* The cell index along one axis, clamped to [0, n); a NaN coordinate gives 0 (see push). */
-static int cell_index(double u, int n) {
-  return u >= 1 ? (u < n ? (int)u : n - 1) : 0;
-}
+static int cell_index(double u, int n) { return u >= 1 ? (u < n ? (int)u : n - 1) : 0; }
 
 static int cell_of(const bl_nlist *nl, double x, double y) {
   return cell_index(y / nl->cw_y, nl->ncy) * nl->ncx + cell_index(x / nl->cw_x, nl->ncx);
@@ -121,7 +120,8 @@ static int bin_particles(bl_sim *sim) {
 static int list_cells(bl_sim *sim, size_t i) {
   bl_nlist *nl = &sim->nl;
   const bl_particles *p = &sim->p;
-  const int cx = cell_index(p->x[i] / nl->cw_x, nl->ncx), cy = cell_index(p->y[i] / nl->cw_y, nl->ncy);
+  const int cx = cell_index(p->x[i] / nl->cw_x, nl->ncx),
+            cy = cell_index(p->y[i] / nl->cw_y, nl->ncy);
   for (int oy = -1; oy <= 1; oy++)
     for (int ox = -1; ox <= 1; ox++) {
       int c = ((cy + oy + nl->ncy) % nl->ncy) * nl->ncx + (cx + ox + nl->ncx) % nl->ncx;

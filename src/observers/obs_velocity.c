@@ -21,6 +21,8 @@ typedef struct {
   double under_h, over_h, under_z, over_z, count_h, count_z;
   gsl_rstat_workspace *rstat; /* central moments of the pooled horizontal values */
   double *prev;               /* frame mode: positions at the start of the frame */
+  size_t prev_cap;            /* doubles allocated in prev (3 per particle) */
+  size_t frame_count;         /* observed particles stored in prev at the frame's start */
   int in_frame;
   double frame_start;
   double frame; /* the camera frame (the "frame" option), s; 0: none */
@@ -75,15 +77,33 @@ static void velocity_of(const bl_sim *sim, const velocity *v, size_t k, size_t i
   out[2] = (p->z[i] - v->prev[3 * k + 2]) / fr;
 }
 
+/* prev holding 3 doubles for every particle, the new ones zeroed (the checkpoint saves them
+ * all): particles added after the first frame grow it. 0 when out of memory. */
+static int prev_fit(velocity *v, size_t n) {
+  if (v->prev && v->prev_cap >= 3 * n) return 1;
+  size_t cap = n ? 3 * n : 1, had = v->prev ? v->prev_cap : 0;
+  double *p = realloc(v->prev, cap * sizeof *p);
+  if (!p) return 0;
+  memset(p + had, 0, (cap - had) * sizeof *p);
+  v->prev = p, v->prev_cap = cap;
+  return 1;
+}
+
+static size_t observed_count(const bl_observer *o, const bl_sim *sim) {
+  size_t n = 0;
+  for (size_t i = 0; i < sim->p.n; i++) n += bl_observed(sim, i, o->species);
+  return n;
+}
+
 /* Frame mode: the first call of a pair stores positions and asks to be called back. */
 static int frame_begin(bl_observer *o, bl_sim *sim, velocity *v) {
   if (v->frame == 0 || v->in_frame) return 0;
-  if (!v->prev) v->prev = calloc(3 * sim->p.n, sizeof *v->prev); /* defined: checkpointed */
-  if (!v->prev) return 1;
+  if (!prev_fit(v, sim->p.n)) return 1;
   size_t k = 0;
   for (size_t i = 0; i < sim->p.n; i++)
     if (bl_observed(sim, i, o->species))
       v->prev[k++] = sim->p.x[i], v->prev[k++] = sim->p.y[i], v->prev[k++] = sim->p.z[i];
+  v->frame_count = k / 3;
   v->in_frame = 1;
   v->frame_start = sim->time;
   o->next = sim->time + v->frame;
@@ -94,7 +114,11 @@ static void sample(bl_observer *o, bl_sim *sim) {
   velocity *v = o->state;
   if (frame_begin(o, sim, v)) return;
   double fr = v->in_frame ? sim->time - v->frame_start : 0;
-  if (v->in_frame) o->next = v->frame_start + o->opts.interval, v->in_frame = 0;
+  if (v->in_frame) {
+    o->next = v->frame_start + o->opts.interval, v->in_frame = 0;
+    /* particles of the species added or removed within the frame: no displacement for them */
+    if (observed_count(o, sim) != v->frame_count) return;
+  }
   double m2[3] = {0, 0, 0}, m4[3] = {0, 0, 0}, n = 0;
   size_t k = 0;
   for (size_t i = 0; i < sim->p.n; i++) {
@@ -216,10 +240,19 @@ static void state(bl_observer *o, bl_state_io *io) {
     v->over_z = counts[3], v->count_h = counts[4], v->count_z = counts[5];
   }
   bl_io_rstat(io, "rstat", v->rstat);
+  if (!bl_io_loading(io) && v->prev && !prev_fit(v, o->sim->p.n)) { /* out of memory: no frame */
+    free(v->prev);
+    v->prev = NULL, v->prev_cap = 0, v->in_frame = 0;
+  }
   bl_io_buffer(io, "prev", (void **)&v->prev, 3 * o->sim->p.n * sizeof *v->prev);
   double frame[2] = {v->in_frame, v->frame_start};
   bl_io_doubles(io, "frame", frame, 2);
-  if (bl_io_loading(io)) v->in_frame = (int)frame[0], v->frame_start = frame[1];
+  if (bl_io_loading(io)) {
+    v->in_frame = (int)frame[0], v->frame_start = frame[1];
+    v->prev_cap = v->prev ? 3 * o->sim->p.n : 0;
+    /* the particles are those of the save: a frame that was running then had these */
+    v->frame_count = observed_count(o, o->sim);
+  }
 }
 
 static const bl_option_decl options[] = {
