@@ -168,7 +168,8 @@ local function start_task(task)
   local run = {task = task, files = f, resumed = args[1] == "resume", started = bilayer.clock(),
                attempts = attempts + 1}
   local ok, pid = pcall(bilayer.spawn, args, {log = f.log, append = run.resumed,
-                                              env = {BILAYER_SUMMARY = f.summary}})
+                                              env = {BILAYER_SUMMARY = f.summary,
+                                                     BILAYER_CHECKPOINT = f.checkpoint}})
   if not ok then -- the task fails, the sweep goes on with the others
     run.error = tostring(pid):gsub("^[^:]*:%d+: ", "")
     return run
@@ -222,6 +223,7 @@ function bilayer._run_tasks(tasks, jobs, o)
     end
   end
   local running, nrunning, next_job, count = {}, 0, 1, 0
+  local stopping = false -- interrupted: the tasks that end now were stopped by the signal
   local function ended(run, status)
     count = count + 1
     local ok, summary, marker = finish_task(run, status)
@@ -230,6 +232,10 @@ function bilayer._run_tasks(tasks, jobs, o)
     if ok then
       say(o.quiet, "  [%d/%d] %s: %.1f s%s", count, #pending, name, marker.wall,
           run.resumed and " (resumed from its checkpoint)" or "")
+    elseif stopping then
+      failed[#failed + 1] = run.task
+      say(o.quiet, "  [%d/%d] %s stopped (status %d), its checkpoint kept", count, #pending, name,
+          marker.status)
     else
       failed[#failed + 1] = run.task
       say(o.quiet, "  [%d/%d] %s FAILED (status %d%s): %s", count, #pending, name, marker.status,
@@ -248,16 +254,45 @@ function bilayer._run_tasks(tasks, jobs, o)
       end
     end
   end
-  fill()
-  while next(running) do
-    local pid, status = bilayer.wait()
-    if not pid then break end
+  local function reap(pid, status)
     local run = running[pid]
     if run then
       running[pid], nrunning = nil, nrunning - 1
       ended(run, status)
+    end
+  end
+  -- the loop, as a function: SIGINT or SIGTERM raises "interrupted" inside it (at whatever
+  -- instruction it runs), or bilayer.wait returns nil, "interrupted"
+  local interrupted = false
+  local ok, err = pcall(function()
+    fill()
+    while next(running) do
+      local pid, status = bilayer.wait()
+      if not pid then interrupted = status == "interrupted"; break end
+      reap(pid, status)
       fill()
     end
+  end)
+  if not ok then
+    if not tostring(err):find("interrupted %(SIG") then error(err, 0) end
+    interrupted = true
+  end
+  if interrupted then
+    -- the signal may have come to this process alone (kill, a scheduler, a parent that is not
+    -- the terminal): the running tasks get it too, save their checkpoints and end, and the
+    -- sweep waits for them, so that none runs on unseen and a rerun finds them stopped
+    local sig = tostring(err):find("SIGTERM") and "TERM" or "INT"
+    local stopped = nrunning
+    stopping = true
+    for pid in pairs(running) do bilayer.kill(pid, sig) end
+    while next(running) do
+      local waited, pid, status = pcall(bilayer.wait)
+      if waited and pid then reap(pid, status) elseif waited and status ~= "interrupted" then break end
+    end
+    error(string.format("sweep interrupted (SIG%s): %d running task(s) stopped and saved their " ..
+                        "checkpoints, %d not started; run the same command again to go on " ..
+                        "(finished tasks are skipped, stopped ones resume)",
+                        sig, stopped, #pending - next_job + 1), 0)
   end
   return out, failed
 end

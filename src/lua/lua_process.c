@@ -6,6 +6,8 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
 #include <spawn.h>
 #include <string.h>
 #include <sys/wait.h>
@@ -108,16 +110,32 @@ static int lbilayer_spawn(lua_State *L) {
 }
 
 /* bilayer.wait(): waits for any child started by bilayer.spawn; returns its pid and exit status
- * (128 + signal when a signal ended it), or nil when none is left. */
+ * (128 + signal when a signal ended it), or nil when none is left; nil, "interrupted" when
+ * SIGINT or SIGTERM came while it waited (the sweep then stops its children: a wait that went
+ * on would leave them running and the sweep deaf to the signal until one of them ends). */
 static int lbilayer_wait(lua_State *L) {
   int status;
   pid_t pid;
-  do pid = waitpid(-1, &status, 0);
-  while (pid < 0 && errno == EINTR);
+  while ((pid = waitpid(-1, &status, 0)) < 0 && errno == EINTR)
+    if (bl_interrupt_pending()) return lua_pushnil(L), lua_pushliteral(L, "interrupted"), 2;
   if (pid < 0) return lua_pushnil(L), 1;
   lua_pushinteger(L, pid);
   lua_pushinteger(L, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
   return 2;
+}
+
+/* bilayer.kill(pid, "INT" | "TERM"): sends the signal to a process bilayer.spawn started (a
+ * stopped sweep passes its signal on to its running tasks, which save their checkpoints).
+ * Returns true, or nil and the reason. */
+static int lbilayer_kill(lua_State *L) {
+  lua_Integer pid = luaL_checkinteger(L, 1);
+  static const char *const names[] = {"INT", "TERM", NULL};
+  static const int sigs[] = {SIGINT, SIGTERM};
+  int sig = sigs[luaL_checkoption(L, 2, "INT", names)];
+  luaL_argcheck(L, pid > 0 && pid <= INT_MAX, 1, "a process id expected");
+  if (kill((pid_t)pid, sig) != 0) return lua_pushnil(L), lua_pushstring(L, strerror(errno)), 2;
+  lua_pushboolean(L, 1);
+  return 1;
 }
 
 /* bilayer.executable(): the path of the bilayer command (the sweep writes it into job scripts,
@@ -133,6 +151,7 @@ static int lbilayer_executable(lua_State *L) {
 void lprocess_register(lua_State *L) {
   static const luaL_Reg fns[] = {{"spawn", lbilayer_spawn},
                                  {"wait", lbilayer_wait},
+                                 {"kill", lbilayer_kill},
                                  {"executable", lbilayer_executable},
                                  {NULL, NULL}};
   luaL_setfuncs(L, fns, 0);

@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -118,9 +119,13 @@ static void thermo_line(bl_sim *sim) {
 
 /* ---- options ---- */
 
-/* Where a run's checkpoint goes when it names none: next to the output (NAME.h5 ->
- * NAME.ck.h5), else SCENARIO.ck.h5 in the current folder, bilayer.ck.h5 at the prompt. */
+/* Where a run's checkpoint goes when it names none: the file BILAYER_CHECKPOINT names (a
+ * sweep's task: DIR/STEM.ck.h5, its own even where the scenario takes no output=), else next
+ * to the output (NAME.h5 -> NAME.ck.h5), else SCENARIO.ck.h5 in the current folder,
+ * bilayer.ck.h5 at the prompt. */
 static const char *default_checkpoint(lua_State *L, const lsim *s, char *buf, size_t len) {
+  const char *given = getenv("BILAYER_CHECKPOINT");
+  if (given && *given) return snprintf(buf, len, "%s", given), buf;
   const char *base = s->output_path[0] ? s->output_path : module_string(L, "_script");
   if (!base || !*base) base = "bilayer";
   if (!s->output_path[0] && strrchr(base, '/')) base = strrchr(base, '/') + 1;

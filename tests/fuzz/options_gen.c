@@ -15,10 +15,15 @@
 #include <lauxlib.h>
 #include <lua.h>
 #include <lualib.h>
+#include <dirent.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/time.h>
+#include <unistd.h>
 
 int luaopen_bilayer(lua_State *L);
 
@@ -195,8 +200,13 @@ static void options(bytes *b, int s, char *out, size_t cap, size_t *len) {
   const key_set *ks = &sets[s];
   unsigned shape = next(b);
   int proxy = shape % 16 == 0;
-  put(out, cap, len, proxy ? "setmetatable({}, {__index = {" : "{");
-  if (s == O_BASELINE) put(out, cap, len, "nx = 3, ny = 4, "); /* not 50 x 50 unless asked */
+  /* not the full-size baseline unless asked: its nx and ny are also the proxy's own keys, since
+   * options are read raw (a proxy's __index answers nothing) and a proxy alone built the 3004
+   * particles of the default scene, whose correlation observer then took a tenth of a second */
+  const char *size = s == O_BASELINE ? "nx = 3, ny = 4, " : "";
+  put(out, cap, len, proxy ? "setmetatable({" : "{");
+  put(out, cap, len, size);
+  if (proxy) put(out, cap, len, "}, {__index = {");
   int n = 1 + (int)(shape / 16) % 5;
   for (int k = 0; k < n; k++) {
     unsigned r = next(b);
@@ -360,6 +370,30 @@ static int run_in(lua_State *L, int env) {
 /* The scene every script starts with is compiled once per state (its parse was a twentieth of
  * an input's time) and run with each script's globals; the rest of the script after it. A
  * script that does not start with it (a reduced regression) is compiled whole. */
+/* Every input runs in an empty folder, options_work/ under the current one: a checkpoint or
+ * output an earlier input left would otherwise be restored or appended to by a later one, so
+ * that an input's outcome (and its cost: a leftover checkpoint of the full-size scene was read
+ * by every run that named it) depended on what ran before it. The current folder is given back
+ * after each input (libFuzzer's and the replay's paths are relative to it). Returns the folder
+ * to go back to, or -1 where the input runs where it is. */
+static int enter_empty_folder(void) {
+  const int back = open(".", O_RDONLY | O_DIRECTORY);
+  if (back < 0) return -1;
+  mkdir("options_work", 0755);
+  if (chdir("options_work") != 0) return close(back), -1;
+  DIR *d = opendir(".");
+  for (struct dirent *e; d && (e = readdir(d));)
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) unlink(e->d_name);
+  if (d) closedir(d);
+  return back;
+}
+
+static void leave_folder(int back) {
+  if (back < 0) return;
+  if (fchdir(back) != 0) abort(); /* the fuzzer's own paths would go wrong */
+  close(back);
+}
+
 int bl_options_run(const char *script) {
   static lua_State *L;
   static int uses, scene_ref = LUA_NOREF;
@@ -370,6 +404,7 @@ int bl_options_run(const char *script) {
                     ? luaL_ref(L, LUA_REGISTRYINDEX)
                     : (lua_pop(L, 1), LUA_NOREF);
   }
+  const int back = enter_empty_folder();
   lua_sethook(L, budget, LUA_MASKCOUNT, 300000);
   set_timer(0.002);
   lua_newtable(L); /* the script's globals */
@@ -390,5 +425,6 @@ int bl_options_run(const char *script) {
   lua_gc(L, LUA_GCCOLLECT);
   set_timer(0);
   bl_interrupt_clear();
+  leave_folder(back);
   return 0;
 }

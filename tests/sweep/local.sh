@@ -53,6 +53,49 @@ wait $sweep_pid || fail "the sweep failed after its binary was removed: $(tail -
 [ "$(ls rl/task*.done | wc -l)" = 4 ] || fail "not every task finished: $(ls rl)"
 ok "a sweep goes on with its own binary when the file is removed under it"
 
+# SIGINT to the sweep process alone (kill, a scheduler; not the terminal's whole group): its
+# running tasks get it too and save their checkpoints, the sweep waits for them and exits 130
+# saying how to go on, and the rerun resumes them. Before, the sweep ended at "sweep.lua:253:
+# interrupted" while its tasks ran on unseen, and a rerun meanwhile failed on their outputs.
+"$bilayer" sweep "$here/study.lua" dir=si time=3 >si.out 2>&1 &
+sweep_pid=$!
+for _ in $(seq 300); do [ -e si/task0001.started ] && break; sleep 0.05; done
+sleep 0.5
+kill -INT $sweep_pid
+wait $sweep_pid
+status=$?
+[ $status = 130 ] || fail "an interrupted sweep exited $status: $(tail -3 si.out)"
+grep -q "sweep interrupted (SIGINT): 2 running task(s) stopped.*run the same command again" si.out ||
+  fail "no clear message: $(tail -3 si.out)"
+pgrep -f "$work/si/" >/dev/null && fail "tasks of the interrupted sweep still run"
+[ -e si/task0000.ck.h5 ] && [ -e si/task0001.ck.h5 ] || fail "no checkpoints: $(ls si)"
+"$bilayer" sweep "$here/study.lua" dir=si time=3 >si2.out 2>&1 || fail "the rerun: $(tail -3 si2.out)"
+[ "$(grep -c 'resumed from its checkpoint' si2.out)" = 2 ] && [ "$(ls si/task*.done | wc -l)" = 4 ] ||
+  fail "the rerun did not resume both: $(cat si2.out)"
+ok "SIGINT to the sweep alone stops its tasks at their checkpoints; the rerun resumes them"
+
+# a scenario without output= (bouncing_ball.lua): each task checkpoints to its own
+# DIR/STEM.ck.h5 (BILAYER_CHECKPOINT), so a stopped task resumes; before, the tasks shared
+# bouncing_ball.ck.h5 in the study's folder and ran again from the start
+cat >bb.lua <<LUA
+bilayer.sweep{scenario = "bouncing_ball.lua", product = {e_n = {0.5, 0.9}}, dir = "bb",
+              args = {"time=150"}}
+LUA
+"$bilayer" sweep bb.lua >bb.out 2>&1 &
+sweep_pid=$!
+for _ in $(seq 300); do [ -e bb/task0001.started ] && break; sleep 0.05; done
+sleep 1
+kill -INT $sweep_pid
+wait $sweep_pid
+[ -e bb/task0000.ck.h5 ] && [ -e bb/task0001.ck.h5 ] && [ ! -e bouncing_ball.ck.h5 ] ||
+  fail "the tasks' checkpoints: $(ls bb .)"
+"$bilayer" sweep bb.lua >bb2.out 2>&1 || fail "the rerun: $(tail -3 bb2.out)"
+[ "$(grep -c 'resumed from its checkpoint' bb2.out)" = 2 ] || fail "not resumed: $(cat bb2.out)"
+"$bilayer" scenario bouncing_ball.lua e_n=0.9 time=150 >bb_continuous.log 2>&1
+[ "$(tail -n 1 bb/task0001.log)" = "$(tail -n 1 bb_continuous.log)" ] ||
+  fail "the resumed task ends elsewhere: $(tail -n 1 bb/task0001.log) / $(tail -n 1 bb_continuous.log)"
+ok "a scenario without output= checkpoints each task to DIR/STEM.ck.h5; stopped tasks resume"
+
 # bad command lines: one line, status 2; a folder that is no sweep: one line, status 1
 "$bilayer" sweep any.lua --on moon 2>err.txt >/dev/null
 [ $? = 2 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "local, slurm or parallel" err.txt ||
