@@ -14,9 +14,9 @@ end
 -- Types, in the order docs/api.md shows them; `kind` is "function", "method" or "field".
 bilayer.api = {
   {type = "bilayer", title = "the module", entries = entries{
-    {"new", "function", "bilayer.new{dt=, box={lx, ly}, gravity=9.81, seed=1, skin=5e-4, threads=1}",
-     "A new, empty simulation. box may be left out when a lattice sizes it; seed is a positive integer (GSL mt19937); threads are OpenMP threads (deterministic for a given count)."},
-    {"baseline", "function", "bilayer.baseline{coverage=, gamma=, frequency=, mu=, e_n=, e_hh=, mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, skin=}",
+    {"new", "function", "bilayer.new{dt=, box={lx, ly}, gravity=9.81, seed=1, skin=5e-4, threads=1, thread_min=1000}",
+     "A new, empty simulation. box may be left out when a lattice sizes it; seed is a positive integer (GSL mt19937); threads are OpenMP threads (deterministic for a given count), taken by a run only when each gets thread_min mobile particles or more (fewer: one thread, whose barriers cost nothing)."},
+    {"baseline", "function", "bilayer.baseline{coverage=, gamma=, frequency=, mu=, e_n=, e_hh=, mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, thread_min=, skin=}",
      "The paper's baseline scene with overrides (aliases: c, f, e, tn): returns sim, heavy, light, plate."},
     {"canonical_options", "function", "bilayer.canonical_options(fn, o)", "A copy of an option table with the aliases of bilayer.aliases replaced by the canonical names."},
     {"restore", "function", "bilayer.restore(path)",
@@ -113,6 +113,8 @@ bilayer.api = {
     {"box", "field", "sim.box", "{lx, ly}, m (periodic in x and y)."},
     {"skin", "field", "sim.skin", "Verlet-list skin, m."},
     {"threads", "field", "sim.threads", "OpenMP threads of the run."},
+    {"thread_min", "field", "sim.thread_min", "Mobile particles per thread below which a run takes one thread (bilayer.new's thread_min=, default 1000; 0: always every thread)."},
+    {"threads_used", "field", "sim.threads_used", "The threads a run started now takes: sim.threads, or 1 where each would get fewer than thread_min mobile particles."},
     {"plate_object", "field", "sim.plate_object", "The plate."},
   }},
   {type = "bilayer.species", title = "a species", entries = entries{

@@ -41,6 +41,7 @@ local kinds = {
   nonnegative = {"a number >= 0", function(v) return finite(v) and v >= 0 end},
   restitution = {"a number in (0, 1]", function(v) return finite(v) and v > 0 and v <= 1 end},
   count = {"an integer >= 1", function(v) return integer(v) and v >= 1 end},
+  natural = {"an integer >= 0", function(v) return integer(v) and v >= 0 end},
   seed = {"a positive integer", function(v) return integer(v) and v >= 1 end},
   boolean = {"true or false", function(v) return type(v) == "boolean" end},
   string = {"a string", function(v) return type(v) == "string" end},

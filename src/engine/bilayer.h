@@ -61,6 +61,14 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done);
  * for a given count; different counts sum forces in another order (round-off differences). */
 bl_status bl_sim_set_threads(bl_sim *sim, int threads);
 int bl_sim_threads(const bl_sim *sim);
+/* A run takes its threads only when each gets at least `per_thread` mobile particles (default
+ * BL_THREAD_MIN; 0: always): below, two barriers a step cost more than the second thread saves
+ * (docs/benchmarks.md), and the run takes one thread, with one thread's bits. */
+#define BL_THREAD_MIN 1000
+bl_status bl_sim_set_thread_min(bl_sim *sim, long per_thread);
+long bl_sim_thread_min(const bl_sim *sim);
+/* The threads a run started now takes: 1, or bl_sim_threads. */
+int bl_sim_threads_used(bl_sim *sim);
 int bl_threads_available(void);
 
 /* Async-signal-safe: asks the running bl_sim_run to stop after the current step. */

@@ -83,6 +83,7 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
   if (!sim) return snprintf(err, errlen, "out of memory"), BL_ENOMEM;
   sim->cfg = *cfg;
   sim->threads = 1;
+  sim->thread_min = BL_THREAD_MIN;
   bl_guards_default(&sim->guards);
   if (sim->cfg.skin == 0) sim->cfg.skin = 0.5e-3; /* see docs/benchmarks.md */
   sim->rng = gsl_rng_alloc(gsl_rng_mt19937);
@@ -305,7 +306,7 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   /* the hooks see the state a run starts from: an output's first frame is the initial state */
   for (int h = 0; sh.st == BL_OK && h < sim->nhooks; h++)
     sh.st = sim->hooks[h].after_step(sim->hooks[h].user, sim);
-  const int nt = sim->want_events ? 1 : sim->threads; /* events are recorded in order */
+  const int nt = bl_sim_threads_used(sim);
   const uint64_t step0 = sim->step;
   bl_status st = sh.st;
   if (st == BL_OK && nsteps > 0) {

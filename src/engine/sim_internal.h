@@ -98,6 +98,7 @@ struct bl_sim {
   int rotation;     /* some law has friction: spins are integrated */
   int laws_linear;  /* every law is linear: the pair kernel without calls */
   int threads;      /* OpenMP threads of the force loop and the integrator */
+  long thread_min;  /* mobile particles per thread below which a run takes one thread */
   double *tbuf;     /* per-thread force and torque buffers, 6 n per thread */
   size_t tbuf_n;
   bl_stats stats;

@@ -40,6 +40,32 @@ bl_status bl_sim_set_threads(bl_sim *sim, int threads) {
 
 int bl_sim_threads(const bl_sim *sim) { return sim->threads; }
 
+bl_status bl_sim_set_thread_min(bl_sim *sim, long per_thread) {
+  if (per_thread < 0)
+    return bl_fail(sim, BL_EINVAL, "thread_min must be >= 0 mobile particles (got %ld)",
+                   per_thread);
+  sim->thread_min = per_thread;
+  return BL_OK;
+}
+
+long bl_sim_thread_min(const bl_sim *sim) { return sim->thread_min; }
+
+static size_t mobile_count(const bl_particles *p) {
+  size_t mobile = 0;
+  for (size_t r = 0; r < p->nmobile_runs; r++)
+    mobile += p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r];
+  return mobile;
+}
+
+/* One thread where events are recorded (in order), or where the threads would get fewer than
+ * thread_min mobile particles each; the runs of mobile particles are brought up to date first. */
+int bl_sim_threads_used(bl_sim *sim) {
+  if (sim->threads <= 1 || sim->want_events) return 1;
+  if (bl_particles_runs(&sim->p) != BL_OK) return 1;
+  const size_t need = (size_t)sim->thread_min * (size_t)sim->threads;
+  return mobile_count(&sim->p) < need ? 1 : sim->threads;
+}
+
 /* Sizes the per-thread buffers for the current particle count (outside the step loop). */
 bl_status bl_threads_prepare(bl_sim *sim) {
   if (sim->threads <= 1) return BL_OK;
@@ -70,9 +96,7 @@ void bl_thread_range(const bl_sim *sim, int t, int nt, size_t *lo, size_t *hi) {
     *lo = 0, *hi = p->n;
     return;
   }
-  size_t mobile = 0; /* equal shares of the mobile particles: glued ones cost nothing */
-  for (size_t r = 0; r < p->nmobile_runs; r++)
-    mobile += p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r];
+  const size_t mobile = mobile_count(p); /* equal shares: glued ones cost nothing */
   *lo = t == 0 ? 0 : mobile_boundary(p, mobile * (size_t)t / (size_t)nt);
   *hi = t == nt - 1 ? p->n : mobile_boundary(p, mobile * (size_t)(t + 1) / (size_t)nt);
 }

@@ -9,6 +9,7 @@
 #include "io_internal.h"
 
 #include <stdio.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -188,6 +189,8 @@ static int write_setup(hid_t f, const bl_sim *sim) {
       put(g, "step", H5T_NATIVE_ULLONG, &step, 1) && put(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) &&
       put(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) &&
       put(g, "nspecies", H5T_NATIVE_INT, &ns, 1);
+  long long thread_min = sim->thread_min;
+  ok = ok && put(g, "thread_min", H5T_NATIVE_LLONG, &thread_min, 1);
   double *sp = malloc((size_t)(ns ? ns : 1) * 2 * sizeof *sp);
   char *names = calloc((size_t)(ns ? ns : 1), BL_NAME_MAX);
   for (int s = 0; sp && names && s < ns; s++) {
@@ -285,12 +288,18 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   }
   size_t rs = ok ? gsl_rng_size(sim->rng) : 0;
   ok = ok && get(g, "rng", H5T_NATIVE_UCHAR, gsl_rng_state(sim->rng), rs) && rng_ok(sim->rng);
+  /* (a checkpoint written before thread_min existed: its runs took every thread) */
+  long long thread_min = 0;
+  if (ok && H5Lexists(g, "thread_min", H5P_DEFAULT) > 0)
+    ok = get(g, "thread_min", H5T_NATIVE_LLONG, &thread_min, 1) && thread_min >= 0 &&
+         thread_min <= INT_MAX;
   H5Gclose(g);
   if (!ok) {
     if (st == BL_OK) bl_sim_free(sim), *out = NULL;
     return snprintf(err, errlen, "the checkpoint's setup is damaged"), BL_EIO;
   }
   sim->time = cfg[5], sim->step = step, sim->threads = (int)cfg[6];
+  sim->thread_min = (long)thread_min;
   bl_plate *pl = &sim->plate;
   pl->amp = plate[0], pl->freq = plate[1], pl->amp_target = plate[2], pl->freq_target = plate[3];
   pl->amp_rate = plate[4], pl->freq_rate = plate[5], pl->phase = plate[6];

@@ -3,6 +3,7 @@
  * scene (sim:run is in lua_run.c, the plate in lua_plate.c). */
 #include "lua_util.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,7 +59,8 @@ static unsigned long check_seed(lua_State *L) {
 
 static int lbilayer_new(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
-  static const char *const keys[] = {"box", "dt", "gravity", "seed", "skin", "threads", NULL};
+  static const char *const keys[] = {"box",  "dt",      "gravity",    "seed",
+                                     "skin", "threads", "thread_min", NULL};
   lopt_only(L, 1, "bilayer.new", keys);
   bl_config cfg = {0};
   cfg.dt = lopt_required(L, 1, "dt", "bilayer.new");
@@ -83,6 +85,10 @@ static int lbilayer_new(lua_State *L) {
     return luaL_error(L, "bilayer.new: %s", err);
   lua_Integer threads = lopt_integer(L, 1, "threads", 1);
   if (bl_sim_set_threads(s->sim, threads < 1 || threads > 256 ? -1 : (int)threads) != BL_OK)
+    return luaL_error(L, "bilayer.new: %s", bl_sim_error(s->sim));
+  lua_Integer per_thread = lopt_integer(L, 1, "thread_min", BL_THREAD_MIN);
+  if (bl_sim_set_thread_min(
+          s->sim, per_thread < 0 || per_thread > INT_MAX ? -1 : (long)per_thread) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", bl_sim_error(s->sim));
   /* what `bilayer resume` needs, saved with every checkpoint of this simulation */
   lprovenance_scenario(L);
@@ -378,6 +384,10 @@ static int lsim_index(lua_State *L) {
     lua_pushnumber(L, bl_sim_skin(sim));
   else if (strcmp(key, "threads") == 0)
     lua_pushinteger(L, bl_sim_threads(sim));
+  else if (strcmp(key, "thread_min") == 0)
+    lua_pushinteger(L, (lua_Integer)bl_sim_thread_min(sim));
+  else if (strcmp(key, "threads_used") == 0)
+    lua_pushinteger(L, bl_sim_threads_used(sim));
   else if (strcmp(key, "box") == 0) {
     lua_createtable(L, 2, 0);
     lua_pushnumber(L, lx), lua_rawseti(L, -2, 1);
