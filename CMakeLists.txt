@@ -47,13 +47,11 @@ elseif(BILAYER_UBSAN_ONLY)
     -fno-sanitize-coverage=trace-cmp)
   add_link_options(-fsanitize=undefined)
 endif()
-# The vectorised candidate test of the pair loop (contact.c); the sanitizer build takes the
-# scalar path, so that the checked code is the plain loop.
-if(BILAYER_SANITIZE OR BILAYER_UBSAN_ONLY)
-  set(BILAYER_SIMD_DEFAULT OFF)
-else()
-  set(BILAYER_SIMD_DEFAULT ON)
-endif()
+# The candidate test of the pair loop with AVX2 gathers (contact.c), off by default: the scalar
+# loop measured faster on both machines it was timed on (AMD EPYC with AVX2: 1.43e7 against
+# 1.30e7 particle-steps/s, medians of 7 alternated runs; Zen 5 with AVX-512: no difference
+# resolved; docs/benchmarks.md). tests/physics/many_pairs_test.lua checks either path.
+set(BILAYER_SIMD_DEFAULT OFF)
 option(BILAYER_SIMD "vectorise the pair loop's candidate test (OFF: the scalar path)" ${BILAYER_SIMD_DEFAULT})
 if(BILAYER_SIMD)
   add_compile_definitions(BL_SIMD=1)

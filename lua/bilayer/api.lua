@@ -87,7 +87,7 @@ bilayer.api = {
     {"run", "method", "sim:run{time= or steps=, callback=, every= or interval=, thermo=, checkpoint=, progress=}",
      "Advances the simulation. callback(sim) every every= steps or interval= s (false stops); thermo= s prints a line of energies, T_g and height per species, contacts and rebuilds; checkpoint={file=, interval=60, wall=30} or false. Returns the steps of the run and the steps integrated."},
     {"observe", "method", "sim:observe(name or function, {interval=, every=, start=, species=, partner=, bins=, ...})",
-     "Attaches an observer (energy, velocity, collisions, first_collision, trajectory, correlation, mixing, snapshot, height_profile, contacts, power) and returns it."},
+     "Attaches an observer (energy, velocity, collisions, first_collision, trajectory, correlation, mixing, snapshot, height_profile, contacts, power, contact_list; bilayer.observer_types() lists their options) and returns it."},
     {"output", "method", "sim:output{file=, interval=0.01, flush=10, overwrite=false}",
      "Writes the run to an HDF5 file (H5MD): frames every interval s, results and a flush every flush s of wall time."},
     {"view", "method", "sim:view{port=8080, fps=10} -> url; sim:view(false); sim:view() -> url or nil",

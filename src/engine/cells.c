@@ -53,11 +53,11 @@ static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
 }
 
 /* The arrays of the current list only (not carried across a rebuild): owners, images and the
- * force loop's candidate flags. */
+ * force loop's candidate entries. */
 static int shift_reserve(bl_nlist *nl, size_t cap) {
   if (cap <= nl->shift_cap) return 1;
   if (!resize((void **)&nl->own, cap, sizeof(uint32_t)) || !resize((void **)&nl->image, cap, 1) ||
-      !resize((void **)&nl->cand, cap, 1))
+      !resize((void **)&nl->cand, cap, sizeof(uint32_t)))
     return 0;
   nl->shift_cap = cap;
   return 1;

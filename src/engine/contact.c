@@ -259,21 +259,25 @@ static inline unsigned char candidate(const bl_sim *sim, const double *shx, cons
   return (unsigned char)((r2 >= s * s ? 0 : 1) | nl->touch[k]);
 }
 
-/* The candidate test over the list entries [k0, k1): cand[k] = 1 where the pair overlaps now or
- * touched at the last evaluation, the only pairs the kernel below works on (about one in four
- * of the baseline's). It runs over the flat list (own[k] is the pair's first particle), so that
- * it vectorises: AVX2 gathers where the build has them and BL_SIMD is set; the sanitizer build
- * (BL_SIMD = 0) and builds for other CPUs take the scalar loop. The kernel repeats the test with
- * the same expression, so where the two roundings could differ the kernel's is the one that
- * counts. */
+/* The candidate test over the list entries [k0, k1): the entries k where the pair overlaps now
+ * or touched at the last evaluation, the only pairs the kernel below works on (about one in four
+ * of the baseline's), written in order to cand[k0...] without a branch; returns their number.
+ * The kernel then runs over these alone: a test per list entry in its loop was a branch that
+ * the CPU could not predict (one in four taken, at random). The test runs over the flat list
+ * (own[k] is the pair's first particle): the scalar loop by default, AVX2 gathers four pairs at
+ * a time with -DBILAYER_SIMD=ON (slower on the machines measured, kept for others). The kernel
+ * repeats the test with the same expression, so where the two roundings could differ the
+ * kernel's is the one that counts. */
 #if BL_SIMD && defined(__AVX2__)
 /* Four pairs at a time: their eight particles gathered, the test as above, the four flags
  * stored as bytes; the gathers take signed 32-bit indices (hence BL_NLIST_MAX). (gcc 12 does
  * not use gathers for the plain loop on this tuning and emulates them with scalar loads, which
  * costs more instructions than the scalar loop.) */
-static void candidates(bl_sim *sim, size_t k0, size_t k1) {
+static size_t candidates(bl_sim *sim, size_t k0, size_t k1) {
   const bl_particles *p = &sim->p;
   bl_nlist *nl = &sim->nl;
+  uint32_t *restrict out = nl->cand + k0;
+  size_t n = 0;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
   const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
   const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
@@ -303,16 +307,30 @@ static void candidates(bl_sim *sim, size_t k0, size_t k1) {
                                      _mm256_mul_pd(dz, dz));
     const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(s, s), _CMP_NGE_UQ));
     const uint32_t flags = spread[near] | touch;
-    memcpy(nl->cand + k, &flags, 4);
+    for (int q = 0; q < 4; q++)
+      out[n] = (uint32_t)(k + (size_t)q), n += ((flags >> (8 * q)) & 0xff) != 0;
   }
-  for (; k < k1; k++) nl->cand[k] = candidate(sim, shx, shy, k);
+  for (; k < k1; k++) out[n] = (uint32_t)k, n += candidate(sim, shx, shy, k) != 0;
+  return n;
 }
 #else
-static void candidates(bl_sim *sim, size_t k0, size_t k1) {
+/* The flags first, in a loop without a carried dependency, into the upper bytes of cand's own
+ * storage (a quarter of it, read before the entries overwrite them), then the entries of the
+ * flagged pairs: faster than one loop that tests and appends (1.43e7 against 1.02e7
+ * particle-steps/s on the baseline, docs/benchmarks.md). */
+static size_t candidates(bl_sim *sim, size_t k0, size_t k1) {
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
   const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
   const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
-  for (size_t k = k0; k < k1; k++) sim->nl.cand[k] = candidate(sim, shx, shy, k);
+  uint32_t *out = sim->nl.cand + k0;
+  unsigned char *flag = (unsigned char *)(out + (k1 - k0)) - (k1 - k0);
+  for (size_t k = k0; k < k1; k++) flag[k - k0] = candidate(sim, shx, shy, k);
+  size_t n = 0;
+  for (size_t k = k0; k < k1; k++) {
+    const unsigned char f = flag[k - k0]; /* (read before out[n], n <= k - k0, may cover it) */
+    out[n] = (uint32_t)k, n += f != 0;
+  }
+  return n;
 }
 #endif
 
@@ -337,22 +355,25 @@ pair_range(bl_sim *sim, size_t i0, size_t i1, double *restrict fx, double *restr
   const int *restrict sp = p->species;
   const size_t *restrict first = nl->first;
   const uint32_t *restrict nbr = nl->nbr;
-  const unsigned char *restrict image = nl->image, *restrict cand = nl->cand;
+  const unsigned char *restrict image = nl->image;
+  const uint32_t *restrict own = nl->own;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
   const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
   const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
   double *restrict zx = nl->zx, *restrict zy = nl->zy, *restrict zz = nl->zz;
   unsigned char *restrict touch = nl->touch;
   const int events = sim->want_events > 0;
-  if (i0 < i1) candidates(sim, first[i0], first[i1]);
-  for (size_t i = i0; i < i1; i++) {
-    const size_t end = first[i + 1];
-    if (first[i] == end) continue;
+  if (i0 >= i1) return;
+  const size_t nc = candidates(sim, first[i0], first[i1]);
+  const uint32_t *restrict cand = nl->cand + first[i0];
+  /* the candidates in list order, grouped by owner: particle i's forces gather in registers */
+  for (size_t e = 0; e < nc;) {
+    const size_t i = own[cand[e]];
     const double xi0 = x[i], yi0 = y[i], zi0 = z[i], ri = rad[i];
     const bl_law *const law_row = laws + sp[i] * dim;
     vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
-    for (size_t k = first[i]; k < end; k++) {
-      if (!cand[k]) continue; /* the common case: apart, and were apart */
+    for (; e < nc && own[cand[e]] == i; e++) {
+      const size_t k = cand[e];
       const size_t j = nbr[k];
       /* the image shift was fixed at the list build: no minimum-image branches here */
       const double dx = x[j] + shx[image[k]] - xi0, dy = y[j] + shy[image[k]] - yi0,

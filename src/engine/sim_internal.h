@@ -49,7 +49,7 @@ typedef struct {
   double *zx, *zy, *zz;
   unsigned char *image; /* BL_IMAGE: x[nbr[k]] + ix lx is the image of nbr[k] seen from i */
   unsigned char *touch;
-  unsigned char *cand; /* scratch of the force loop: pair k may touch (the candidate test) */
+  uint32_t *cand; /* scratch of the force loop: the entries that may touch (candidates) */
   size_t npairs, cap, first_cap, shift_cap;
   /* cell grid over xy */
   int ncx, ncy;

@@ -102,7 +102,8 @@ KEYS(k_species, {"name", {"'a'", "'b'", "'c'"}}, {"mass", {"1e-4", "2e-5"}},
      {"radius", {"1e-3", "5e-4"}});
 KEYS(k_contact, {"e", {"0.7", "0.5", "1"}}, {"tn", {"1e-3", "1e-4"}}, {"mu", {"0.5", "0"}},
      {"kt_kn", {"2/7", "0"}}, {"kn", {"1e3", "10"}}, {"gamma", {"0.1", "0"}}, {"kt", {"100", "0"}},
-     {"clamp", {"true", "false"}});
+     {"clamp", {"true", "false"}}, {"match_dt", {"true", "false"}},
+     {"model", {"'hertz'", "'linear'", "'nope'"}}, {"E", {"1e7", "1e9"}}, {"nu", {"0.3", "0.5"}});
 KEYS(k_lattice, {"nx", {"2", "3", "1"}}, {"ny", {"2", "4"}}, {"packing", {"0.9", "0.5"}});
 KEYS(k_scatter, {"count", {"2", "3", "0"}}, {"coverage", {"0.01", "0.05"}});
 KEYS(k_run, {"steps", {"1", "2", "5", "0"}}, {"time", {"1e-5", "3e-5", "0"}}, {"every", {"1", "2"}},
@@ -111,11 +112,13 @@ KEYS(k_run, {"steps", {"1", "2", "5", "0"}}, {"time", {"1e-5", "3e-5", "0"}}, {"
       {"function(s) end", "function(s) return false end", "function(s) s:particle(1).vz = 1 end",
        "function(s) s:close() end"}},
      {"progress", {"false", "true"}},
-     {"checkpoint", {"{file = 'fz_o.ck.h5', interval = 1e-5}", "{file = 'fz_o.ck.h5'}", "{}"}});
+     {"checkpoint", {"{file = 'fz_o.ck.h5', interval = 1e-5}", "{file = 'fz_o.ck.h5'}", "{}"}},
+     {"thermo", {"1e-5", "2e-5"}});
 KEYS(k_observe, {"interval", {"1e-5", "0"}}, {"every", {"1", "2"}}, {"start", {"0", "1e-5"}},
      {"species", {"sp[1]", "sp[2]", "'a'"}}, {"partner", {"sp[2]", "sp[1]", "'plate'"}},
      {"bins", {"4", "1", "10"}}, {"range", {"5", "1e-3"}}, {"rmax", {"3e-3", "1e-3"}},
-     {"frame", {"0", "1e-5"}}, {"particles", {"{1, 2}", "{1}", "{}"}}, {"max_events", {"10", "1"}});
+     {"frame", {"0", "1e-5"}}, {"particles", {"{1, 2}", "{1}", "{}"}}, {"max_events", {"10", "1"}},
+     {"zmax", {"5e-3", "1e-3"}}, {"fit_lo", {"-4", "0"}}, {"fit_hi", {"-0.5", "1"}});
 KEYS(k_output, {"file", {"'fz_o.h5'", "'fz_o2.h5'"}}, {"interval", {"1e-5", "1"}},
      {"flush", {"1e-9", "10"}}, {"overwrite", {"true", "true", "false"}});
 KEYS(k_plate, {"gamma", {"2", "0"}}, {"frequency", {"50", "10"}}, {"amplitude", {"1e-4", "0"}},
@@ -125,10 +128,12 @@ KEYS(k_ramp, {"gamma", {"3", "0"}}, {"frequency", {"60", "20"}}, {"amplitude", {
      {"time", {"1e-4", "0"}});
 KEYS(k_guards, {"overlap", {"0.1", "0.5"}}, {"speed", {"10", "100"}}, {"height", {"1", "0.1"}},
      {"action", {"'stop'", "'warn'"}}, {"checkpoint", {"'fz_g.ck.h5'"}});
+KEYS(k_table, {"name", {"'a'", "'b'"}}, {"values", {"{1, 2}", "{0.5}", "{}"}},
+     {"text", {"{'x', 'y'}", "{'z'}"}});
 KEYS(k_baseline, {"nx", {"2", "3"}}, {"ny", {"2", "3"}}, {"c", {"0.05", "0.2"}}, {"gamma", {"2"}},
      {"frequency", {"50"}}, {"mu", {"0.5"}}, {"e", {"0.7"}}, {"e_hh", {"0.5"}},
      {"mass_ratio", {"0.25"}}, {"dt", {"1e-5"}}, {"tn", {"1e-3"}}, {"seed", {"3"}},
-     {"clamp", {"true"}}, {"threads", {"1"}}, {"skin", {"1e-4"}});
+     {"clamp", {"true"}}, {"threads", {"1"}}, {"skin", {"1e-4"}}, {"thread_min", {"0", "1000"}});
 
 typedef struct {
   const key_values *keys;
@@ -139,7 +144,8 @@ typedef struct {
   { k, COUNT(k) }
 static const key_set sets[] = {SET(k_new),     SET(k_species), SET(k_contact), SET(k_lattice),
                                SET(k_scatter), SET(k_run),     SET(k_observe), SET(k_output),
-                               SET(k_plate),   SET(k_ramp),    SET(k_guards),  SET(k_baseline)};
+                               SET(k_plate),   SET(k_ramp),    SET(k_guards),  SET(k_baseline),
+                               SET(k_table)};
 enum {
   O_NEW,
   O_SPECIES,
@@ -152,7 +158,8 @@ enum {
   O_PLATE,
   O_RAMP,
   O_GUARDS,
-  O_BASELINE
+  O_BASELINE,
+  O_TABLE
 };
 
 static const char *const unknown_keys[] = {"nope", "[1]", "[true]", "DT", "['']", "[2.5]"};
@@ -166,6 +173,11 @@ static const char *const observers[] = {"'energy'",
                                         "'correlation'",
                                         "'mixing'",
                                         "'height'",
+                                        "'snapshot'",
+                                        "'height_profile'",
+                                        "'contacts'",
+                                        "'power'",
+                                        "'contact_list'",
                                         "'nope'",
                                         "function(s) end",
                                         "function() error('boom') end",
@@ -173,8 +185,8 @@ static const char *const observers[] = {"'energy'",
                                         "nil"};
 static const char *const indices[] = {
     "1", "2", "3", "0", "-1", "sim.n", "sim.n + 1", "0/0", "math.maxinteger", "1.5", "'1'", "nil"};
-static const char *const fields[] = {"position", "velocity", "spin",  "glued", "x",
-                                     "vz",       "species",  "index", "nope"};
+static const char *const fields[] = {"position", "velocity", "spin", "glued", "x",     "vz",
+                                     "species",  "index",    "nope", "force", "torque"};
 
 static void put(char *out, size_t cap, size_t *len, const char *s) {
   size_t k = strlen(s);
@@ -277,6 +289,14 @@ static const char *const calls[] = {
     "sim[%h] = %h",
     "local _ = sim[%h]",
     "sim.methods = nil; local _ = sim.box",
+    "local c = sim:contacts(); if c and c[1] then local _ = c[1].force end",
+    "sim:power(); sim:coordination()",
+    "local _ = sim:law(%p, %p, %h)",
+    "local _ = plate.force + plate.power + plate.height + plate.velocity",
+    "bilayer.write_table('fz_t.h5', {%Om, %Om}, {key = %h})",
+    "local _ = sim.threads_used + sim.thread_min",
+    "local o = obs[#obs]; if o then local r = o:result(); for k, v in pairs(r or {}) do local _ = "
+    "k end end",
 };
 
 /* The scene every input starts from: two species, their contact laws, a few particles. */
