@@ -123,7 +123,14 @@ bl_observer *bl_observe_type(bl_sim *sim, const bl_observer_type *type,
  * interval drifts by round-off, and after some 10^5 samples a sample lands just past its step
  * time and is skipped a step (every = 1 then loses samples). */
 static void schedule_next(bl_observer *o, const bl_sim *sim, double eps) {
-  while (o->next <= sim->time + eps) o->next += o->opts.interval;
+  const double now = sim->time + eps;
+  if (o->next <= now) { /* (one interval, as a sum always did; more in one jump, not a loop) */
+    const double n =
+        o->next + o->opts.interval > now ? 1 : floor((now - o->next) / o->opts.interval) + 1;
+    o->next += n * o->opts.interval;
+    /* an interval below the round-off of a late time would leave next where it was */
+    if (!(o->next > now)) o->next = nextafter(now, HUGE_VAL);
+  }
   const double step = rint(o->next / sim->cfg.dt) * sim->cfg.dt; /* as sim->time is formed */
   if (fabs(o->next - step) < eps) o->next = step;
 }
