@@ -217,11 +217,12 @@ typedef struct {
  * the step is complete: a run stopped by a signal leaves the same state as one that ended there. */
 static bl_status step_plate(bl_sim *sim, run_shared *sh) {
   if (interrupt_requested) sh->stop = 1;
-  if (!((double)(sim->step + 1) * sim->cfg.dt < HUGE_VAL)) /* dt = 1e308: the clock runs out */
+  const double time = (double)(sim->step + 1) * sim->cfg.dt;
+  if (!(time < HUGE_VAL)) /* dt = 1e308: the clock runs out */
     return bl_fail(sim, BL_EINVAL, "the simulated time overflows at step %llu (dt = %g s)",
                    (unsigned long long)sim->step + 1, sim->cfg.dt);
   sim->step++;
-  sim->time = (double)sim->step * sim->cfg.dt;
+  sim->time = time;
   bl_status st = bl_plate_advance(sim, sim->cfg.dt);
   if (st == BL_OK) bl_glued_follow_plate(sim);
   sh->list = bl_nlist_rebuild_inputs(sim);
