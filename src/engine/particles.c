@@ -23,12 +23,48 @@ static int grow(void **ptr, size_t cap, size_t size, size_t old) {
   return 1;
 }
 
+/* The double arrays live in one block, each BL_FIELD_STAGGER bytes further from a page
+ * boundary than the one before. Allocated apart, large arrays are each mmap'd on their own
+ * pages, all at the same offset within a page: the x[i], y[i], ... of one particle then fall in
+ * the same cache set, and a loop over 17 of them (the integrator's first half) evicts its own
+ * lines from an 8-way L1 on every particle (it ran 7 times slower per array than the second
+ * half at 3e5 particles, docs/benchmarks.md). */
+#define BL_FIELD_STAGGER 192 /* three cache lines: 28 fields spread over 5376 bytes of offset */
+enum {
+#define COUNT(f) BL_FIELD_##f,
+  BL_DOUBLE_FIELDS(COUNT)
+#undef COUNT
+      BL_NFIELDS
+};
+
+static size_t field_stride(size_t cap) {
+  const size_t bytes = (cap * sizeof(double) + 4095) / 4096 * 4096; /* page multiples... */
+  return bytes + BL_FIELD_STAGGER;                                  /* ...then staggered */
+}
+
+static int grow_doubles(bl_particles *p, size_t cap) {
+  const size_t stride = field_stride(cap);
+  /* calloc: a large block comes as fresh zero pages that nothing touches until used, so the
+   * peak while the old block is copied stays near the particles in use */
+  char *block = calloc(BL_NFIELDS, stride);
+  if (!block) return 0;
+  size_t f = 0;
+#define MOVE(name)                                                                                 \
+  {                                                                                                \
+    double *to = (double *)(block + f++ * stride);                                                 \
+    if (p->cap) memcpy(to, p->name, p->cap * sizeof(double));                                      \
+    p->name = to;                                                                                  \
+  }
+  BL_DOUBLE_FIELDS(MOVE)
+#undef MOVE
+  free(p->doubles);
+  p->doubles = block;
+  return 1;
+}
+
 bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
   if (cap <= p->cap) return BL_OK;
-  int ok = 1;
-#define GROW(f) ok = ok && grow((void **)&p->f, cap, sizeof(double), p->cap);
-  BL_DOUBLE_FIELDS(GROW)
-#undef GROW
+  int ok = grow_doubles(p, cap);
   ok = ok && grow((void **)&p->species, cap, sizeof(int), p->cap);
   ok = ok && grow((void **)&p->glued, cap, 1, p->cap);
   ok = ok && grow((void **)&p->plate_touch, cap, 1, p->cap);
@@ -38,9 +74,7 @@ bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
 }
 
 void bl_particles_free(bl_particles *p) {
-#define FREE(f) free(p->f);
-  BL_DOUBLE_FIELDS(FREE)
-#undef FREE
+  free(p->doubles);
   free(p->species);
   free(p->glued);
   free(p->plate_touch);

@@ -30,6 +30,7 @@ typedef struct {
   double *px, *py;      /* plate-contact tangential spring (plate normal is z) */
   double *mass;
   unsigned char *plate_touch;
+  void *doubles; /* the block that holds every double array above (particles.c) */
   /* contiguous index ranges [run[2k], run[2k+1]) of mobile and of glued particles, so that the
    * loops over either kind run without a branch (and vectorise) */
   size_t *mobile_runs, *glued_runs, nmobile_runs, nglued_runs, runs_cap;
