@@ -2,6 +2,9 @@
 add_executable(test_neighbours unit/test_neighbours.c)
 target_link_libraries(test_neighbours PRIVATE bilayer_engine)
 add_test(NAME unit.neighbours COMMAND test_neighbours)
+add_executable(test_layout unit/test_layout.c)
+target_link_libraries(test_layout PRIVATE bilayer_engine)
+add_test(NAME unit.layout COMMAND test_layout)
 
 # the physics tests run through `bilayer test` (the users' runner), one ctest entry per file
 file(GLOB PHYSICS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*_test.lua)
