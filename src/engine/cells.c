@@ -147,8 +147,10 @@ static int list_brute(bl_sim *sim, size_t i) {
 static int keep_history(bl_nlist *nl, size_t old_n) {
   size_t m = 0;
   for (size_t k = 0; k < nl->npairs; k++) m += nl->touch[k] != 0;
+  /* 32-bit offsets: 4e9 touching pairs would need some 1e9 particles (400 GB) */
+  if (m > UINT32_MAX) return 0;
   if (old_n + 1 > nl->hist_first_cap) {
-    if (!resize((void **)&nl->hist_first, old_n + 1, sizeof(size_t))) return 0;
+    if (!resize((void **)&nl->hist_first, old_n + 1, sizeof(uint32_t))) return 0;
     nl->hist_first_cap = old_n + 1;
   }
   if (m > nl->hist_cap) {
@@ -161,7 +163,7 @@ static int keep_history(bl_nlist *nl, size_t old_n) {
   }
   m = 0;
   for (size_t i = 0; i < old_n; i++) {
-    nl->hist_first[i] = m;
+    nl->hist_first[i] = (uint32_t)m;
     for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++)
       if (nl->touch[k]) {
         nl->hist_nbr[m] = nl->nbr[k];
@@ -171,7 +173,7 @@ static int keep_history(bl_nlist *nl, size_t old_n) {
         m++;
       }
   }
-  nl->hist_first[old_n] = m;
+  nl->hist_first[old_n] = (uint32_t)m;
   return 1;
 }
 

@@ -58,7 +58,8 @@ typedef struct {
   uint32_t *cell_start, *cell_items; /* (indices below BL_NLIST_MAX) */
   size_t cells_cap, items_cap;
   /* scratch for carrying spring history across a rebuild */
-  size_t *hist_first, hist_cap, hist_first_cap; /* the touching pairs' springs, by particle */
+  uint32_t *hist_first; /* the touching pairs' springs, by particle (CSR offsets) */
+  size_t hist_cap, hist_first_cap;
   uint32_t *hist_nbr;
   double *hist_z;            /* zx, zy, zz of each */
   unsigned char *hist_touch; /* and its touch state (contact.c: sticking, slipping, pulling) */
