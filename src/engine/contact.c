@@ -522,73 +522,72 @@ void bl_pair_reduce(bl_sim *sim, int t, int nt) {
     }
 }
 
-/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. (The
- * plate's height and speed come as arguments: in a threaded run the master may already move the
- * plate to the next step while another thread is still here.) */
-void bl_plate_forces(bl_sim *sim, int t, int nt, double zp, double vp) {
+/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. Its forces
+ * on the mobile particles of [a, b), which the caller takes from the mobile runs. (The plate's
+ * height and speed come as arguments: in a threaded run the master may already move the plate
+ * to the next step while another thread is still here.) */
+void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp) {
   bl_particles *p = &sim->p;
   const double dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
-  size_t tlo, thi;
-  bl_thread_range(sim, t, nt, &tlo, &thi);
-  for (size_t r = 0; r < p->nmobile_runs; r++) /* the mobile runs within this thread's share */
-    for (size_t i = p->mobile_runs[2 * r] > tlo ? p->mobile_runs[2 * r] : tlo,
-                end = p->mobile_runs[2 * r + 1] < thi ? p->mobile_runs[2 * r + 1] : thi;
-         i < end; i++) {
-      const double h = p->z[i] - zp, xi = p->radius[i] - h;
-      if (xi <= 0) {
-        if (!p->plate_touch[i]) continue;
-        const unsigned char state = p->plate_touch[i];
-        p->plate_touch[i] = APART;
-        if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
-        const bl_law *law = &sim->laws[p->species[i] * dim + plate];
-        const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
-        if (!law->clamp && vn < 0) {
-          p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
-          if (law->mu > 0 && law->kt > 0) {
-            const double hm = h + 0.5 * dt * (vp - p->vz[i]); /* the height at mid-step */
-            const vec3 slip = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
-            const vec3 ft = release_force(law, v3(p->px[i], p->py[i], 0), state, slip, xi,
-                                          vp - p->vz[i], vn, dt, 0);
-            p->fx[i] += ft.x, p->fy[i] += ft.y;
-            p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
-          }
-        }
-        p->px[i] = p->py[i] = 0;
-        continue;
-      }
+  for (size_t i = a; i < b; i++) {
+    const double h = p->z[i] - zp, xi = p->radius[i] - h;
+    if (xi <= 0) {
+      if (!p->plate_touch[i]) continue;
+      const unsigned char state = p->plate_touch[i];
+      p->plate_touch[i] = APART;
+      if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
       const bl_law *law = &sim->laws[p->species[i] * dim + plate];
-      const double vn = vp - p->ez[i];
-      double kt;
-      double fn = normal_force(law, xi, vn, &kt, 0);
-      if (law->clamp && fn < 0) fn = 0;
-      if (!p->plate_touch[i]) {
-        if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, 0);
-        if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
+      const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
+      if (!law->clamp && vn < 0) {
+        p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
+        if (law->mu > 0 && law->kt > 0) {
+          const double hm = h + 0.5 * dt * (vp - p->vz[i]); /* the height at mid-step */
+          const vec3 slip = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
+          const vec3 ft = release_force(law, v3(p->px[i], p->py[i], 0), state, slip, xi,
+                                        vp - p->vz[i], vn, dt, 0);
+          p->fx[i] += ft.x, p->fy[i] += ft.y;
+          p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
+        }
       }
-      p->fz[i] += fn;
-      if (law->mu > 0 && law->kt > 0) {
-        /* contact point velocity: v + w x (h n), n = -z, at the mid-step height */
-        const double hm = h + 0.5 * dt * (vp - p->vz[i]);
-        const vec3 vc = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
-        vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0), corr;
-        unsigned char state = p->plate_touch[i];
-        vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vp - p->vz[i], vn, dt, 0, &corr);
-        ft = add(ft, corr);
-        p->px[i] = zeta.x, p->py[i] = zeta.y;
-        p->plate_touch[i] = state;
-        p->fx[i] += ft.x, p->fy[i] += ft.y;
-        p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
-      } else {
-        p->plate_touch[i] = STICKING;
-      }
+      p->px[i] = p->py[i] = 0;
+      continue;
     }
+    const bl_law *law = &sim->laws[p->species[i] * dim + plate];
+    const double vn = vp - p->ez[i];
+    double kt;
+    double fn = normal_force(law, xi, vn, &kt, 0);
+    if (law->clamp && fn < 0) fn = 0;
+    if (!p->plate_touch[i]) {
+      if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, 0);
+      if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
+    }
+    p->fz[i] += fn;
+    if (law->mu > 0 && law->kt > 0) {
+      /* contact point velocity: v + w x (h n), n = -z, at the mid-step height */
+      const double hm = h + 0.5 * dt * (vp - p->vz[i]);
+      const vec3 vc = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
+      vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0), corr;
+      unsigned char state = p->plate_touch[i];
+      vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vp - p->vz[i], vn, dt, 0, &corr);
+      ft = add(ft, corr);
+      p->px[i] = zeta.x, p->py[i] = zeta.y;
+      p->plate_touch[i] = state;
+      p->fx[i] += ft.x, p->fy[i] += ft.y;
+      p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
+    } else {
+      p->plate_touch[i] = STICKING;
+    }
+  }
 }
 
 /* Adds the contact forces to the accumulators, which hold gravity already (one thread). */
 void bl_forces(bl_sim *sim) {
   bl_pair_forces(sim, 0, 1);
-  bl_plate_forces(sim, 0, 1, sim->plate.z, sim->plate.vz);
+  const bl_particles *p = &sim->p;
+  for (size_t r = 0; r < p->nmobile_runs; r++)
+    bl_plate_forces_range(sim, p->mobile_runs[2 * r], p->mobile_runs[2 * r + 1], sim->plate.z,
+                          sim->plate.vz);
 }
 
 /* Elastic energy of the contacts now: normal springs and tangential springs (the laws'). */

@@ -58,12 +58,11 @@ static void kick(double *restrict vx, double *restrict vy, double *restrict vz,
   }
 }
 
-static double second_half_range(bl_sim *sim, size_t a, size_t b) {
+static void second_half_range(bl_sim *sim, size_t a, size_t b) {
   bl_particles *p = &sim->p;
   const double h = 0.5 * sim->cfg.dt;
   kick(p->vx, p->vy, p->vz, p->fx, p->fy, p->fz, p->inv_mass, h, a, b);
   if (sim->rotation) kick(p->wx, p->wy, p->wz, p->tx, p->ty, p->tz, p->inv_inertia, h, a, b);
-  return 0;
 }
 
 /* A range function over the mobile runs within thread t's particles; returns the max. */
@@ -84,8 +83,32 @@ static double over_mobile(bl_sim *sim, int t, int nt, double (*fn)(bl_sim *, siz
 double bl_integrate_first_half(bl_sim *sim, int t, int nt) {
   return over_mobile(sim, t, nt, first_half_range);
 }
-void bl_integrate_second_half(bl_sim *sim, int t, int nt) {
-  over_mobile(sim, t, nt, second_half_range);
+
+/* The end of a step over thread t's mobile particles: the plate's forces, the second half kick
+ * and, when `next` is set, the next step's first half (returning its largest displacement), in
+ * chunks of particles that stay in L1 from one part to the next: one pass over memory where
+ * there were three (a large system streams its state from DRAM once a step instead of three
+ * times). Each particle goes through the same operations in the same order as in separate
+ * passes, so the bits are the same. */
+#define BL_STEP_CHUNK 128 /* particles: some 25 arrays of 1 kB, within a 32 kB L1 */
+double bl_integrate_step_end(bl_sim *sim, int t, int nt, double zp, double vp, int next) {
+  const bl_particles *p = &sim->p;
+  size_t tlo, thi;
+  bl_thread_range(sim, t, nt, &tlo, &thi);
+  double worst = 0;
+  for (size_t r = 0; r < p->nmobile_runs; r++) {
+    const size_t lo = p->mobile_runs[2 * r] > tlo ? p->mobile_runs[2 * r] : tlo;
+    const size_t hi = p->mobile_runs[2 * r + 1] < thi ? p->mobile_runs[2 * r + 1] : thi;
+    for (size_t a = lo; a < hi; a += BL_STEP_CHUNK) {
+      const size_t b = hi - a < BL_STEP_CHUNK ? hi : a + BL_STEP_CHUNK;
+      bl_plate_forces_range(sim, a, b, zp, vp);
+      second_half_range(sim, a, b);
+      if (!next) continue;
+      const double w = first_half_range(sim, a, b);
+      worst = w > worst ? w : worst;
+    }
+  }
+  return worst;
 }
 
 /* Forces and torques back to gravity alone, for a force evaluation outside the step. */

@@ -264,13 +264,25 @@ static double largest(const run_shared *sh, int nt) {
   return disp2;
 }
 
+/* Whether the end of this step may do the next step's first half too (bl_integrate_step_end):
+ * only where nothing looks at the state between the two (no observer, hook or contact event;
+ * not before the guards, which run between steps, nor after the run's last step or a step that
+ * an interrupt ends). Every thread decides alike, from shared values read after the same
+ * barrier. */
+static int step_fuse_next(const bl_sim *sim, uint64_t next_step, int last, int stop) {
+  return !last && !stop && next_step % 64 != 0 && !sim->nevents && !sim->nobservers && !sim->nhooks;
+}
+
 /* One velocity-Verlet step, from step `step` to the next, as every thread of the run sees it (a
  * single thread runs the same code: the OpenMP constructs then bind to a team of one). Each
  * thread kicks, drifts, sums and kicks its own particles (bl_thread_range); the barriers guard
  * what is shared: the plate and the list, and the pair loop, which reads every particle. Most
  * steps meet at two barriers: the serial middle and its barrier come only with a rebuild (every
- * ~90 steps) and the checks every 64 steps. Returns the step's status, the same in every thread. */
-static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t step, int *stop) {
+ * ~90 steps) and the checks every 64 steps. *kicked says that the last step's end did this
+ * step's first half already (step_fuse_next), and is set for the next; `last`: the run's last
+ * step. Returns the step's status, the same in every thread. */
+static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t step, int last,
+                          int *stop, int *kicked) {
   if (step % 64 == 0) { /* the guards, between steps: a stop leaves a resumable state */
 #pragma omp barrier
 #pragma omp master
@@ -278,7 +290,8 @@ static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t s
 #pragma omp barrier
     if (sh->st != BL_OK) return sh->st;
   }
-  sh->worst[t] = bl_integrate_first_half(sim, t, nt);
+  if (!*kicked) sh->worst[t] = bl_integrate_first_half(sim, t, nt);
+  *kicked = 0;
   if (t == 0) sh->plate_st = step_plate(sim, sh);
 #pragma omp barrier
   *stop = sh->stop; /* read now: the master may set it for the next step after the next barrier */
@@ -293,8 +306,11 @@ static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t s
   bl_pair_forces(sim, t, nt);
 #pragma omp barrier
   bl_pair_reduce(sim, t, nt);
-  bl_plate_forces(sim, t, nt, sh->plate_z[(step + 1) % 2], sh->plate_vz[(step + 1) % 2]);
-  bl_integrate_second_half(sim, t, nt);
+  /* (the shared displacements were all read before the barrier above: this may write them) */
+  const int fuse = step_fuse_next(sim, step + 1, last, *stop);
+  const double w = bl_integrate_step_end(sim, t, nt, sh->plate_z[(step + 1) % 2],
+                                         sh->plate_vz[(step + 1) % 2], fuse);
+  if (fuse) sh->worst[t] = w, *kicked = 1;
   if (!sim->nevents && !sim->nobservers && !sim->nhooks) return BL_OK; /* nothing reads it */
 #pragma omp barrier
 #pragma omp master
@@ -315,18 +331,19 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   bl_status st = sh.st;
   if (st == BL_OK && nsteps > 0) {
     if (nt <= 1) {
-      int stop = 0;
+      int stop = 0, kicked = 0;
       while (k < nsteps && !stop) {
-        if ((st = sim_step(sim, &sh, 0, 1, step0 + k, &stop)) != BL_OK) break;
+        if ((st = sim_step(sim, &sh, 0, 1, step0 + k, k + 1 == nsteps, &stop, &kicked)) != BL_OK)
+          break;
         k++;
       }
     } else {
 #pragma omp parallel num_threads(nt)
       {
         const int t = bl_thread_id();
-        int stop = 0;
+        int stop = 0, kicked = 0;
         for (uint64_t j = 0; j < nsteps; j++) {
-          const bl_status s = sim_step(sim, &sh, t, nt, step0 + j, &stop);
+          const bl_status s = sim_step(sim, &sh, t, nt, step0 + j, j + 1 == nsteps, &stop, &kicked);
           if (s != BL_OK) { /* every thread has the same status, read after the same barrier */
             if (t == 0) st = s;
             break;

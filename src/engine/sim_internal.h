@@ -178,13 +178,14 @@ bl_status bl_threads_prepare(bl_sim *sim);
 void bl_forces(bl_sim *sim);
 void bl_pair_forces(bl_sim *sim, int t, int nt);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
-void bl_plate_forces(bl_sim *sim, int t, int nt, double zp, double vp);
+void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp);
 double bl_contact_elastic_energy(bl_sim *sim, int species);
 
 /* integrate.c: thread t of nt does its share (t = 0, nt = 1: everything) */
 double bl_integrate_first_half(bl_sim *sim, int t, int nt);
 void bl_thread_range(const bl_sim *sim, int t, int nt, size_t *lo, size_t *hi);
-void bl_integrate_second_half(bl_sim *sim, int t, int nt);
+/* plate forces, second half kick and (next) the next step's first half, in one pass */
+double bl_integrate_step_end(bl_sim *sim, int t, int nt, double zp, double vp, int next);
 void bl_forces_reset(bl_sim *sim);
 void bl_glued_follow_plate(bl_sim *sim);
 int bl_state_finite(const bl_sim *sim);
