@@ -3,15 +3,21 @@
 -- just been built is still falling onto the plate: few contacts, and cost per particle-step
 -- then depends on how long one waits).
 --   bilayer scenario bench/scaling_tiled.lua k=4 [nx=28] [settle=1] [steps=1000] [c=0.2]
+--     [order=tiles|rows]
 -- A baseline of nx x nx heavy particles settles for `settle` s; a baseline of k nx x k nx heavy
 -- particles, with k^2 times the light ones, then takes k x k copies of that state (positions,
 -- velocities, spins; contact springs start from zero), and runs `steps` steps after 200 steps
--- that let the springs build up. Prints what bench/throughput.lua prints.
+-- that let the springs build up. Prints what bench/throughput.lua prints. order=tiles numbers
+-- the copies tile by tile (a particle's neighbours in the next row of tiles are k tiles of
+-- indices away); order=rows numbers each species row by row of the cell grid, as a lattice is
+-- built (what a spatial sort of the storage would keep).
 local k = param("k", 4)
 local nx = param("nx", 28)
 local settle = param("settle", 1)
 local steps = param("steps", 1000)
 local c = param("c", 0.2)
+local order = param("order", "tiles")
+assert(order == "tiles" or order == "rows", "order must be tiles or rows")
 
 local small, _, small_light = bilayer.baseline{nx = nx, ny = nx, c = c}
 small:run{time = settle, progress = false, checkpoint = false}
@@ -24,17 +30,36 @@ local lx, ly = table.unpack(small.box)
 local sim, _, light = bilayer.baseline{nx = k * nx, ny = k * nx, c = 0}
 sim:scatter(light, {count = k * k * nlight})
 assert(sim.n == k * k * small.n, "the tiled system has the wrong number of particles")
--- the copies in tile order: heavy ones first (the lattice), then light ones (the scatter)
+-- the copies, heavy ones first (the lattice's indices), then light ones (the scatter's)
+local copies = {} -- per species: {x, y, z, q} of every copy
 for a = 0, k - 1 do
   for b = 0, k - 1 do
-    local tile = a * k + b
     for q = 1, small.n do
-      local i = q <= nheavy and tile * nheavy + q or k * k * nheavy + tile * nlight + (q - nheavy)
-      local p = sim:particle(i)
-      p.position = {x[q] + a * lx, y[q] + b * ly, z[q]}
-      p.velocity = {vx[q], vy[q], vz[q]}
-      p.spin = w[q]
+      local list = q <= nheavy and 1 or 2
+      copies[list] = copies[list] or {}
+      local t = copies[list]
+      t[#t + 1] = {x[q] + a * lx, y[q] + b * ly, q}
     end
+  end
+end
+if order == "rows" then
+  local cell = 3.5e-3 -- about the list's range: rows of cells, x along each
+  for _, t in ipairs(copies) do
+    table.sort(t, function(u, v)
+      local ru, rv = math.floor(u[2] / cell), math.floor(v[2] / cell)
+      if ru ~= rv then return ru < rv end
+      return u[1] < v[1]
+    end)
+  end
+end
+local i = 0
+for _, t in ipairs(copies) do
+  for _, u in ipairs(t) do
+    i = i + 1
+    local q, p = u[3], sim:particle(i)
+    p.position = {u[1], u[2], z[q]}
+    p.velocity = {vx[q], vy[q], vz[q]}
+    p.spin = w[q]
   end
 end
 sim:run{steps = 200, progress = false, checkpoint = false}
@@ -43,8 +68,8 @@ local t0 = bilayer.clock()
 sim:run{steps = steps, progress = false, checkpoint = false}
 local wall = bilayer.clock() - t0
 local s1 = sim:stats()
-print(string.format("threads 1 (%d used), tiles %d x %d of a settled %d-particle baseline: ",
-                    sim.threads_used, k, k, small.n) ..
+print(string.format("threads 1 (%d used), tiles %d x %d of a settled %d-particle baseline (%s): ",
+                    sim.threads_used, k, k, small.n, order) ..
       string.format("c = %.2f: %d particles, %d steps in %.2f s: %.3g particle-steps/s; " ..
                     "%.2f list pairs per particle, %d rebuilds (every %.0f steps)",
                     c, sim.n, steps, wall, steps * sim.n / wall, s1.list_pairs / sim.n,
