@@ -30,36 +30,48 @@ local lx, ly = table.unpack(small.box)
 local sim, _, light = bilayer.baseline{nx = k * nx, ny = k * nx, c = 0}
 sim:scatter(light, {count = k * k * nlight})
 assert(sim.n == k * k * small.n, "the tiled system has the wrong number of particles")
--- the copies, heavy ones first (the lattice's indices), then light ones (the scatter's)
-local copies = {} -- per species: {x, y, z, q} of every copy
-for a = 0, k - 1 do
-  for b = 0, k - 1 do
-    for q = 1, small.n do
-      local list = q <= nheavy and 1 or 2
-      copies[list] = copies[list] or {}
-      local t = copies[list]
-      t[#t + 1] = {x[q] + a * lx, y[q] + b * ly, q}
+-- the copies, heavy ones first (the lattice's indices), then light ones (the scatter's); in tile
+-- order straight from the loops (no tables: the script's own memory stays out of the peak that
+-- bench/scaling.sh reports), in row order through a sort of flat arrays
+local function set(i, q, px, py)
+  local p = sim:particle(i)
+  p.position = {px, py, z[q]}
+  p.velocity = {vx[q], vy[q], vz[q]}
+  p.spin = w[q]
+end
+if order == "tiles" then
+  for a = 0, k - 1 do
+    for b = 0, k - 1 do
+      local tile = a * k + b
+      for q = 1, small.n do
+        local i = q <= nheavy and tile * nheavy + q or k * k * nheavy + tile * nlight + (q - nheavy)
+        set(i, q, x[q] + a * lx, y[q] + b * ly)
+      end
     end
   end
-end
-if order == "rows" then
+else
   local cell = 3.5e-3 -- about the list's range: rows of cells, x along each
-  for _, t in ipairs(copies) do
-    table.sort(t, function(u, v)
-      local ru, rv = math.floor(u[2] / cell), math.floor(v[2] / cell)
+  local i = 0
+  for _, range in ipairs{{1, nheavy}, {nheavy + 1, small.n}} do
+    local key, qs, xs, ys = {}, {}, {}, {}
+    for a = 0, k - 1 do
+      for b = 0, k - 1 do
+        for q = range[1], range[2] do
+          local px, py = x[q] + a * lx, y[q] + b * ly
+          local m = #qs + 1
+          qs[m], xs[m], ys[m], key[m] = q, px, py, m
+        end
+      end
+    end
+    table.sort(key, function(u, v)
+      local ru, rv = math.floor(ys[u] / cell), math.floor(ys[v] / cell)
       if ru ~= rv then return ru < rv end
-      return u[1] < v[1]
+      return xs[u] < xs[v]
     end)
-  end
-end
-local i = 0
-for _, t in ipairs(copies) do
-  for _, u in ipairs(t) do
-    i = i + 1
-    local q, p = u[3], sim:particle(i)
-    p.position = {u[1], u[2], z[q]}
-    p.velocity = {vx[q], vy[q], vz[q]}
-    p.spin = w[q]
+    for _, m in ipairs(key) do
+      i = i + 1
+      set(i, qs[m], xs[m], ys[m])
+    end
   end
 end
 sim:run{steps = 200, progress = false, checkpoint = false}
