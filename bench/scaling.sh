@@ -10,15 +10,20 @@ build=${1:-build}
 bilayer=$(cd "$build" && pwd)/bilayer
 src=$(cd "$(dirname "$0")/.." && pwd)
 cd "$(mktemp -d)" || exit 1
-if [ "${MODE:-tiles}" = lattice ]; then list=${SIZES:-28 50 90 160 290 520 912}; else list=${TILES:-1 2 3 6 10 19 33}; fi
+mode=${MODE:-tiles}
+case $mode in
+  lattice) list=${SIZES:-28 50 90 160 290 520 912} ;;
+  tiles) list=${TILES:-1 2 3 6 10 19 33} ;;
+  *) echo "scaling.sh: MODE must be tiles or lattice (got '$mode')" >&2; exit 2 ;;
+esac
 for s in $list; do
-  if [ "${MODE:-tiles}" = lattice ]; then n=$((s * s * 6 / 5)); else n=$((s * s * 942)); fi
-  steps=$((100000000 / n)); [ "$steps" -gt 20000 ] && steps=20000; [ "$steps" -lt 400 ] && steps=400 # several list rebuilds (every ~90 steps)
-  if [ "${MODE:-tiles}" = lattice ]; then
-    set -- "$src/bench/throughput.lua" nx="$s" settle=0.02 steps="$steps"
+  if [ "$mode" = lattice ]; then
+    n=$((s * s * 6 / 5)) script=throughput.lua arg="nx=$s settle=0.02"
   else
-    set -- "$src/bench/scaling_tiled.lua" k="$s" steps="$steps"
+    n=$((s * s * 942)) script=scaling_tiled.lua arg="k=$s"
   fi
+  steps=$((100000000 / n)); [ "$steps" -gt 20000 ] && steps=20000; [ "$steps" -lt 400 ] && steps=400 # several list rebuilds (every ~90 steps)
+  set -- "$src/bench/$script" $arg steps="$steps"
   out=$(/usr/bin/time -f "%M" -o mem.txt "$bilayer" scenario "$@")
   ps=$(echo "$out" | sed 's/.*: \([0-9.e+]*\) particle-steps.*/\1/')
   np=$(echo "$out" | sed 's/.* \([0-9]*\) particles,.*/\1/')

@@ -514,8 +514,8 @@ void bl_pair_reduce(bl_sim *sim, int t, int nt) {
       const double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
       double *restrict dst = out[c];
       for (size_t r = 0; r < p->nmobile_runs; r++) { /* the mobile particles of [lo, hi) */
-        size_t a = p->mobile_runs[2 * r] > lo ? p->mobile_runs[2 * r] : lo;
-        size_t b = p->mobile_runs[2 * r + 1] < hi ? p->mobile_runs[2 * r + 1] : hi;
+        size_t a, b;
+        bl_run_clip(p, r, lo, hi, &a, &b);
 #pragma omp simd
         for (size_t i = a; i < b; i++) dst[i] += src[i];
       }

@@ -65,23 +65,20 @@ static void second_half_range(bl_sim *sim, size_t a, size_t b) {
   if (sim->rotation) kick(p->wx, p->wy, p->wz, p->tx, p->ty, p->tz, p->inv_inertia, h, a, b);
 }
 
-/* A range function over the mobile runs within thread t's particles; returns the max. */
-static double over_mobile(bl_sim *sim, int t, int nt, double (*fn)(bl_sim *, size_t, size_t)) {
+/* The first half over the mobile runs within thread t's particles; returns the largest
+ * displacement. (Most steps of a run have it done by the last one's end: bl_integrate_step_end.) */
+double bl_integrate_first_half(bl_sim *sim, int t, int nt) {
   const bl_particles *p = &sim->p;
   size_t tlo, thi;
   bl_thread_range(sim, t, nt, &tlo, &thi);
   double worst = 0;
   for (size_t r = 0; r < p->nmobile_runs; r++) {
-    size_t lo = p->mobile_runs[2 * r] > tlo ? p->mobile_runs[2 * r] : tlo;
-    size_t hi = p->mobile_runs[2 * r + 1] < thi ? p->mobile_runs[2 * r + 1] : thi;
-    double w = lo < hi ? fn(sim, lo, hi) : 0;
+    size_t lo, hi;
+    bl_run_clip(p, r, tlo, thi, &lo, &hi);
+    const double w = lo < hi ? first_half_range(sim, lo, hi) : 0;
     worst = w > worst ? w : worst;
   }
   return worst;
-}
-
-double bl_integrate_first_half(bl_sim *sim, int t, int nt) {
-  return over_mobile(sim, t, nt, first_half_range);
 }
 
 /* The end of a step over thread t's mobile particles: the plate's forces, the second half kick
@@ -97,8 +94,8 @@ double bl_integrate_step_end(bl_sim *sim, int t, int nt, double zp, double vp, i
   bl_thread_range(sim, t, nt, &tlo, &thi);
   double worst = 0;
   for (size_t r = 0; r < p->nmobile_runs; r++) {
-    const size_t lo = p->mobile_runs[2 * r] > tlo ? p->mobile_runs[2 * r] : tlo;
-    const size_t hi = p->mobile_runs[2 * r + 1] < thi ? p->mobile_runs[2 * r + 1] : thi;
+    size_t lo, hi;
+    bl_run_clip(p, r, tlo, thi, &lo, &hi);
     for (size_t a = lo; a < hi; a += BL_STEP_CHUNK) {
       const size_t b = hi - a < BL_STEP_CHUNK ? hi : a + BL_STEP_CHUNK;
       bl_plate_forces_range(sim, a, b, zp, vp);

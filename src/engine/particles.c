@@ -6,15 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The double arrays, listed once so that growing and freeing cannot miss one. */
-/* a list of names: clang-format 14 would wrap it anew on every run */
-// clang-format off
-#define BL_DOUBLE_FIELDS(X) \
-  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz) X(ex) \
-  X(ey) X(ez) X(radius) X(inv_mass) X(inv_inertia) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py) \
-  X(mass)
-// clang-format on
-
 static int grow(void **ptr, size_t cap, size_t size, size_t old) {
   void *q = realloc(*ptr, cap * size);
   if (!q) return 0;
@@ -30,12 +21,9 @@ static int grow(void **ptr, size_t cap, size_t size, size_t old) {
  * lines from an 8-way L1 on every particle (it ran 7 times slower per array than the second
  * half at 3e5 particles, docs/benchmarks.md). */
 #define BL_FIELD_STAGGER 192 /* three cache lines: 28 fields spread over 5376 bytes of offset */
-enum {
-#define COUNT(f) BL_FIELD_##f,
-  BL_DOUBLE_FIELDS(COUNT)
-#undef COUNT
-      BL_NFIELDS
-};
+#define ONE(f) +1
+enum { BL_NFIELDS = 0 BL_DOUBLE_FIELDS(ONE) };
+#undef ONE
 
 static size_t field_stride(size_t cap) {
   const size_t bytes = (cap * sizeof(double) + 4095) / 4096 * 4096; /* page multiples... */

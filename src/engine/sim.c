@@ -264,13 +264,18 @@ static double largest(const run_shared *sh, int nt) {
   return disp2;
 }
 
+/* Whether anything reads the state after a step: contact events, observers, hooks. */
+static int step_after_needed(const bl_sim *sim) {
+  return sim->nevents || sim->nobservers || sim->nhooks;
+}
+
 /* Whether the end of this step may do the next step's first half too (bl_integrate_step_end):
  * only where nothing looks at the state between the two (no observer, hook or contact event;
  * not before the guards, which run between steps, nor after the run's last step or a step that
  * an interrupt ends). Every thread decides alike, from shared values read after the same
  * barrier. */
 static int step_fuse_next(const bl_sim *sim, uint64_t next_step, int last, int stop) {
-  return !last && !stop && next_step % 64 != 0 && !sim->nevents && !sim->nobservers && !sim->nhooks;
+  return !last && !stop && next_step % 64 != 0 && !step_after_needed(sim);
 }
 
 /* One velocity-Verlet step, from step `step` to the next, as every thread of the run sees it (a
@@ -311,7 +316,7 @@ static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t s
   const double w = bl_integrate_step_end(sim, t, nt, sh->plate_z[(step + 1) % 2],
                                          sh->plate_vz[(step + 1) % 2], fuse);
   if (fuse) sh->worst[t] = w, *kicked = 1;
-  if (!sim->nevents && !sim->nobservers && !sim->nhooks) return BL_OK; /* nothing reads it */
+  if (!step_after_needed(sim)) return BL_OK; /* nothing reads it: no barrier either */
 #pragma omp barrier
 #pragma omp master
   sh->st = step_after(sim);

@@ -37,6 +37,16 @@ typedef struct {
   int runs_valid;
 } bl_particles;
 
+/* The double arrays of bl_particles, listed once so that growing, freeing and the layout test
+ * (tests/unit/test_layout.c) cannot miss one; a list of names: clang-format 14 would wrap it
+ * anew on every run */
+// clang-format off
+#define BL_DOUBLE_FIELDS(X) \
+  X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz) X(ex) \
+  X(ey) X(ez) X(radius) X(inv_mass) X(inv_inertia) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py) \
+  X(mass)
+// clang-format on
+
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the
  * mobile partner of lower index (own[k] = i, so that the candidate test runs over the flat list
  * and vectorises); zeta is the Cundall-Strack spring of that pair. Indices are 32-bit (the
@@ -142,6 +152,12 @@ bl_status bl_particles_runs(bl_particles *p);
 #define BL_FOR_RUNS(runs, nruns, i)                                                                \
   for (size_t run_ = 0; run_ < (nruns); run_++)                                                    \
     for (size_t i = (runs)[2 * run_], end_##i = (runs)[2 * run_ + 1]; i < end_##i; i++)
+/* Mobile run r clipped to a thread's share [lo, hi): [*a, *b), empty when *a >= *b. */
+static inline void bl_run_clip(const bl_particles *p, size_t r, size_t lo, size_t hi, size_t *a,
+                               size_t *b) {
+  *a = p->mobile_runs[2 * r] > lo ? p->mobile_runs[2 * r] : lo;
+  *b = p->mobile_runs[2 * r + 1] < hi ? p->mobile_runs[2 * r + 1] : hi;
+}
 /* Appends without the overlap check, for generators that guarantee it. */
 bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],
                              size_t *index);

@@ -22,11 +22,9 @@ int main(void) {
   char err[256];
   if (bl_sim_new(&cfg, &sim, err, sizeof err) != BL_OK) return fprintf(stderr, "%s\n", err), 1;
   bl_particles *p = &sim->p;
-  double *const *fields[] = {&p->x,  &p->y,  &p->z,      &p->vx,       &p->vy,          &p->vz,
-                             &p->wx, &p->wy, &p->wz,     &p->fx,       &p->fy,          &p->fz,
-                             &p->tx, &p->ty, &p->tz,     &p->ex,       &p->ey,          &p->ez,
-                             &p->x0, &p->y0, &p->z0,     &p->inv_mass, &p->inv_inertia, &p->mass,
-                             &p->px, &p->py, &p->radius, &p->glue_dz};
+#define ADDRESS(f) &p->f,
+  double *const *fields[] = {BL_DOUBLE_FIELDS(ADDRESS)};
+#undef ADDRESS
   const int nf = (int)(sizeof fields / sizeof *fields);
   /* values before growing */
   for (int f = 0; f < nf; f++)
@@ -50,7 +48,9 @@ int main(void) {
         distinct = 0;
       }
     }
-  check(distinct, "28 arrays in 28 different L1 sets");
+  char what[64];
+  snprintf(what, sizeof what, "%d arrays in %d different L1 sets", nf, nf);
+  check(nf <= 64 && distinct, what);
   bl_sim_free(sim);
   return fails != 0;
 }
