@@ -80,6 +80,10 @@ add_library(bilayer_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(bilayer_engine PUBLIC src/engine)
 target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL OpenMP::OpenMP_C m)
 set_target_properties(bilayer_engine PROPERTIES OUTPUT_NAME bilayer)
+# The kernels never read errno nor trap on floating-point exceptions: without either a square
+# root is one instruction and a division may run for a lane that discards it, so that a loop
+# with selects vectorises (contact.c's batched pair kernel); the IEEE results are the same.
+target_compile_options(bilayer_engine PRIVATE -fno-math-errno -fno-trapping-math)
 
 # The observers: one file per type, listed in registry.c.
 file(GLOB OBSERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/observers/*.c)

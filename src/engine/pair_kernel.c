@@ -1,0 +1,496 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* pair_kernel.c: the pair forces over the Verlet list: the candidate test, the kernel (batched
+ * and vectorised for linear laws, pair by pair for the others) and the threads' shares. */
+#include "contact_terms.h"
+#include "observer_type.h"
+
+#include <string.h>
+#if BL_SIMD && defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+/* The candidate test over the list entries [k0, k1): the entries k where the pair overlaps now
+ * or touched at the last evaluation, the only pairs the kernel below works on (about one in four
+ * of the baseline's), written in order to cand[k0...] without a branch; returns their number.
+ * The kernel then runs over these alone: a test per list entry in its loop was a branch that
+ * the CPU could not predict (one in four taken, at random). The test runs over the flat list
+ * (the scalar loop by default, row by row of the list; AVX2 gathers four pairs at a time over the
+ * flat list with -DBILAYER_SIMD=ON, slower on the machines measured, kept for others). The kernel
+ * repeats the test with the same expression, so where the two roundings could differ the
+ * kernel's is the one that counts. */
+#if BL_SIMD && defined(__AVX2__)
+/* One pair's test, the vector loop's tail (own[k] is the pair's first particle). */
+static inline unsigned char candidate(const bl_sim *sim, const double *shx, const double *shy,
+                                      size_t k) {
+  const bl_particles *p = &sim->p;
+  const bl_nlist *nl = &sim->nl;
+  const uint32_t i = nl->own[k], j = nl->nbr[k];
+  const double dx = p->x[j] + shx[nl->image[k]] - p->x[i];
+  const double dy = p->y[j] + shy[nl->image[k]] - p->y[i], dz = p->z[j] - p->z[i];
+  const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
+  return (unsigned char)((r2 >= s * s ? 0 : 1) | nl->touch[k]);
+}
+
+/* Four pairs at a time: their eight particles gathered, the test as above, the four flags
+ * stored as bytes; the gathers take signed 32-bit indices (hence BL_NLIST_MAX). (gcc 12 does
+ * not use gathers for the plain loop on this tuning and emulates them with scalar loads, which
+ * costs more instructions than the scalar loop.) */
+static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
+  const bl_particles *p = &sim->p;
+  bl_nlist *nl = &sim->nl;
+  const size_t k0 = nl->first[i0], k1 = nl->first[i1];
+  uint32_t *restrict out = nl->cand + k0;
+  size_t n = 0;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
+  static const uint32_t spread[16] = {/* bit q of the mask -> byte q */
+                                      0x00000000, 0x00000001, 0x00000100, 0x00000101,
+                                      0x00010000, 0x00010001, 0x00010100, 0x00010101,
+                                      0x01000000, 0x01000001, 0x01000100, 0x01000101,
+                                      0x01010000, 0x01010001, 0x01010100, 0x01010101};
+  size_t k = k0;
+  for (; k + 4 <= k1; k += 4) {
+    const __m128i i = _mm_loadu_si128((const __m128i *)(nl->own + k));
+    const __m128i j = _mm_loadu_si128((const __m128i *)(nl->nbr + k));
+    uint32_t img, touch;
+    memcpy(&img, nl->image + k, 4), memcpy(&touch, nl->touch + k, 4);
+    const __m128i c = _mm_cvtepu8_epi32(_mm_cvtsi32_si128((int)img));
+    const __m256d dx = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_i32gather_pd(p->x, j, 8), _mm256_i32gather_pd(shx, c, 8)),
+        _mm256_i32gather_pd(p->x, i, 8));
+    const __m256d dy = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_i32gather_pd(p->y, j, 8), _mm256_i32gather_pd(shy, c, 8)),
+        _mm256_i32gather_pd(p->y, i, 8));
+    const __m256d dz =
+        _mm256_sub_pd(_mm256_i32gather_pd(p->z, j, 8), _mm256_i32gather_pd(p->z, i, 8));
+    const __m256d s =
+        _mm256_add_pd(_mm256_i32gather_pd(p->radius, i, 8), _mm256_i32gather_pd(p->radius, j, 8));
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                     _mm256_mul_pd(dz, dz));
+    const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(s, s), _CMP_NGE_UQ));
+    const uint32_t flags = spread[near] | touch;
+    for (int q = 0; q < 4; q++)
+      out[n] = (uint32_t)(k + (size_t)q), n += ((flags >> (8 * q)) & 0xff) != 0;
+  }
+  for (; k < k1; k++) out[n] = (uint32_t)k, n += candidate(sim, shx, shy, k) != 0;
+  return n;
+}
+#else
+/* The flags first, in a loop without a carried dependency, into the upper bytes of cand's own
+ * storage (a quarter of it, read before the entries overwrite them), then the entries of the
+ * flagged pairs: faster than one loop that tests and appends (1.43e7 against 1.02e7
+ * particle-steps/s on the baseline, docs/benchmarks.md). The flags run owner by owner (the
+ * list's CSR rows), so that particle i's position and radius stay in registers over its row,
+ * and through restrict locals, which the byte stores could otherwise alias: 28 instructions an
+ * entry instead of 51. (The test is the expression of candidate() above: the same rounding.) */
+static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
+  const bl_particles *p = &sim->p;
+  const bl_nlist *nl = &sim->nl;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
+  const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
+  const double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
+  const double *restrict rad = p->radius;
+  const size_t *restrict first = nl->first;
+  const uint32_t *restrict nbr = nl->nbr;
+  const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
+  const size_t k0 = first[i0], k1 = first[i1];
+  uint32_t *out = nl->cand + k0;
+  unsigned char *restrict flag = (unsigned char *)(out + (k1 - k0)) - k0 - (k1 - k0);
+  for (size_t i = i0; i < i1; i++) {
+    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+    for (size_t k = first[i], end = first[i + 1]; k < end; k++) {
+      const uint32_t j = nbr[k];
+      const double dx = x[j] + shx[image[k]] - xi;
+      const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
+      const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
+      flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+    }
+  }
+  flag += k0;
+  size_t n = 0;
+  for (size_t k = k0; k < k1; k++) {
+    const unsigned char f = flag[k - k0]; /* (read before out[n], n <= k - k0, may cover it) */
+    out[n] = (uint32_t)k, n += f != 0;
+  }
+  return n;
+}
+#endif
+
+/* The arrays the pair kernel reads and writes, copied once per call. */
+typedef struct {
+  const double *x, *y, *z, *vx, *vy, *vz, *ex, *ey, *ez, *wx, *wy, *wz, *rad;
+  const int *sp;
+  const uint32_t *nbr, *own;
+  const unsigned char *image;
+  double *zx, *zy, *zz;
+  unsigned char *touch;
+  const bl_law *laws;
+  int dim, events;
+  double dt, shx[9], shy[9];
+} pair_view;
+
+static pair_view pair_view_of(bl_sim *sim) {
+  const bl_particles *p = &sim->p;
+  bl_nlist *nl = &sim->nl;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  return (pair_view){.x = p->x,
+                     .y = p->y,
+                     .z = p->z,
+                     .vx = p->vx,
+                     .vy = p->vy,
+                     .vz = p->vz,
+                     .ex = p->ex,
+                     .ey = p->ey,
+                     .ez = p->ez,
+                     .wx = p->wx,
+                     .wy = p->wy,
+                     .wz = p->wz,
+                     .rad = p->radius,
+                     .sp = p->species,
+                     .nbr = nl->nbr,
+                     .own = nl->own,
+                     .image = nl->image,
+                     .zx = nl->zx,
+                     .zy = nl->zy,
+                     .zz = nl->zz,
+                     .touch = nl->touch,
+                     .laws = sim->laws,
+                     .dim = sim->laws_dim,
+                     .events = sim->want_events > 0,
+                     .dt = sim->cfg.dt,
+                     .shx = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx},
+                     .shy = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly}};
+}
+
+/* One candidate pair's contribution: the force f on i (-f on j), and the torques on i and j;
+ * kind says which of them there are (a pair that does not touch has none, a frictionless
+ * contact no torques). */
+enum { TERM_NONE, TERM_FORCE, TERM_TORQUE };
+typedef struct {
+  vec3 f, ti, tj;
+  int kind;
+} pair_term;
+
+/* Adds a term to particle i's sums (fi, ti: kept in registers over i's row) and to j. */
+static inline void term_add(pair_term o, size_t j, vec3 *fi, vec3 *ti, double *restrict fx,
+                            double *restrict fy, double *restrict fz, double *restrict tx,
+                            double *restrict ty, double *restrict tz) {
+  if (o.kind == TERM_NONE) return;
+  if (o.kind == TERM_TORQUE) {
+    *ti = add(*ti, o.ti);
+    tx[j] += o.tj.x, ty[j] += o.tj.y, tz[j] += o.tj.z;
+  }
+  *fi = add(*fi, o.f);
+  fx[j] -= o.f.x, fy[j] -= o.f.y, fz[j] -= o.f.z;
+}
+
+/* List entry k's contact between i (at xi0, radius ri, its laws law_row) and nbr[k], every case:
+ * a contact going on, starting or ending, with the edge and kink corrections. Updates the
+ * entry's spring and touch state and records the events. */
+static inline __attribute__((always_inline)) pair_term pair_one(bl_sim *sim, const pair_view *v,
+                                                                size_t k, size_t i, vec3 xi0,
+                                                                double ri, const bl_law *law_row,
+                                                                const int linear) {
+  const double dt = v->dt;
+  const size_t j = v->nbr[k];
+  pair_term o = {.kind = TERM_NONE};
+  /* the image shift was fixed at the list build: no minimum-image branches here */
+  const double dx = v->x[j] + v->shx[v->image[k]] - xi0.x,
+               dy = v->y[j] + v->shy[v->image[k]] - xi0.y, dz = v->z[j] - xi0.z;
+  const double rj = v->rad[j], s = ri + rj, r2 = dx * dx + dy * dy + dz * dz;
+  unsigned char *touch = v->touch;
+  if (r2 >= s * s && !touch[k]) return o; /* (the candidate test's rounding differed) */
+  const bl_law *law = law_row + v->sp[j];
+  const double r = sqrt(r2);
+  const vec3 nrm = scale(v3(dx, dy, dz), 1.0 / r); /* from i to j */
+  const double vn = (v->ex[i] - v->ex[j]) * nrm.x + (v->ey[i] - v->ey[j]) * nrm.y +
+                    (v->ez[i] - v->ez[j]) * nrm.z; /* the overlap rate xi' */
+  const vec3 wi = v3(v->wx[i], v->wy[i], v->wz[i]), wj = v3(v->wx[j], v->wy[j], v->wz[j]);
+  const vec3 vrel = v3(v->vx[i] - v->vx[j], v->vy[i] - v->vy[j], v->vz[i] - v->vz[j]);
+  const int friction = law->mu > 0 && law->kt > 0;
+  if (r2 >= s * s) { /* the contact just ended */
+    const unsigned char state = touch[k];
+    touch[k] = APART;
+    if (v->events) bl_event_push(sim, 0, i, j);
+    if (law->clamp || vn >= 0) { /* the clamped force ends at zero: no jump */
+      v->zx[k] = v->zy[k] = v->zz[k] = 0;
+      return o;
+    }
+    o.kind = TERM_FORCE;
+    o.f = scale(nrm, -edge_force(law, vn, dt + (r - s) / vn, dt, linear));
+    if (friction) {
+      const vec3 slip = pair_slip(nrm, r, vrel, dot(vrel, nrm), wi, wj, ri, rj, dt);
+      const vec3 ft = release_force(law, spring_rotate(v3(v->zx[k], v->zy[k], v->zz[k]), nrm),
+                                    state, slip, s - r, dot(vrel, nrm), vn, dt, linear);
+      const vec3 arm = cross(nrm, ft);
+      const double ai = ri * r / s, aj = rj * r / s;
+      o.kind = TERM_TORQUE, o.ti = scale(arm, ai), o.tj = v3(aj * arm.x, aj * arm.y, aj * arm.z);
+      o.f = add(o.f, ft);
+    }
+    v->zx[k] = v->zy[k] = v->zz[k] = 0;
+    return o;
+  }
+  const double xi = s - r;
+  double kt;
+  double fn = normal_force(law, xi, vn, &kt, linear); /* repulsive when > 0 */
+  if (law->clamp && fn < 0) fn = 0;
+  if (!touch[k]) {
+    if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, linear);
+    if (v->events) bl_event_push(sim, 1, i, j);
+  }
+  o.kind = TERM_FORCE, o.f = scale(nrm, -fn); /* on i */
+  if (!friction) {
+    touch[k] = STICKING;
+    return o;
+  }
+  /* lever arms that split the centre distance, so angular momentum is conserved */
+  const double ai = ri * r / s, aj = rj * r / s;
+  const double vh = dot(vrel, nrm); /* the half-step overlap rate */
+  const vec3 vc = pair_slip(nrm, r, vrel, vh, wi, wj, ri, rj, dt);
+  vec3 zeta = touch[k] ? spring_rotate(v3(v->zx[k], v->zy[k], v->zz[k]), nrm) : v3(0, 0, 0), corr;
+  unsigned char state = touch[k];
+  vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vh, vn, dt, linear, &corr);
+  v->zx[k] = zeta.x, v->zy[k] = zeta.y, v->zz[k] = zeta.z;
+  touch[k] = state;
+  ft = add(ft, corr);
+  const vec3 arm = cross(nrm, ft);
+  o.kind = TERM_TORQUE, o.ti = scale(arm, ai), o.tj = v3(aj * arm.x, aj * arm.y, aj * arm.z);
+  o.f = add(o.f, ft);
+  return o;
+}
+
+/* The pair kernel for any laws: the candidates in list order, grouped by owner, particle i's
+ * forces gathered in registers. */
+static void pair_range_any(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
+                           double *restrict fy, double *restrict fz, double *restrict tx,
+                           double *restrict ty, double *restrict tz) {
+  if (i0 >= i1) return;
+  const pair_view v = pair_view_of(sim);
+  const size_t nc = candidates(sim, i0, i1);
+  const uint32_t *restrict cand = sim->nl.cand + sim->nl.first[i0];
+  for (size_t e = 0; e < nc;) {
+    const size_t i = v.own[cand[e]];
+    const vec3 xi0 = v3(v.x[i], v.y[i], v.z[i]);
+    const bl_law *const law_row = v.laws + v.sp[i] * v.dim;
+    vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
+    for (; e < nc && v.own[cand[e]] == i; e++) {
+      const size_t k = cand[e];
+      const pair_term o = pair_one(sim, &v, k, i, xi0, v.rad[i], law_row, 0);
+      term_add(o, v.nbr[k], &fi, &ti, fx, fy, fz, tx, ty, tz);
+    }
+    fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
+    tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
+  }
+}
+
+/* The linear kernel works on blocks of BATCH candidates in four passes:
+ *  1. gather each pair's inputs into short arrays (the particles' in list order are scattered);
+ *  2. the contacts that go on (touching before and now, with friction), the most of them, in a
+ *     loop without branches that the compiler vectorises: four pairs an instruction with AVX2,
+ *     so that the square roots and divisions of four pairs overlap;
+ *  3. the others (starting, ending, the spring restarting or meeting the cap: the kinks) one by
+ *     one through pair_one, in list order, so that events keep their order;
+ *  4. the springs written back and the forces summed, in list order.
+ * Every pass does a pair's operations in the scalar kernel's order, and the sums are made in
+ * the same order: the results are pair_range_any's, bit for bit (without floating-point
+ * contraction, which -std=c11 leaves off). */
+enum { BATCH = 64 };
+
+typedef struct { /* pass 1's output, pass 2's input */
+  double dx[BATCH], dy[BATCH], dz[BATCH], r2[BATCH], ri[BATCH], rj[BATCH];
+  double vx[BATCH], vy[BATCH], vz[BATCH], ex[BATCH], ey[BATCH], ez[BATCH];
+  double wix[BATCH], wiy[BATCH], wiz[BATCH], wjx[BATCH], wjy[BATCH], wjz[BATCH];
+  double zx[BATCH], zy[BATCH], zz[BATCH], kn[BATCH], gn[BATCH], kt[BATCH], mu[BATCH];
+  unsigned char clamp[BATCH], state[BATCH], going_on[BATCH];
+} batch_in;
+
+typedef struct { /* pass 2 and 3's output */
+  double fx[BATCH], fy[BATCH], fz[BATCH], tix[BATCH], tiy[BATCH], tiz[BATCH];
+  double tjx[BATCH], tjy[BATCH], tjz[BATCH], zx[BATCH], zy[BATCH], zz[BATCH];
+  unsigned char state[BATCH], redo[BATCH], kind[BATCH];
+} batch_out;
+
+static void batch_gather(const pair_view *v, const uint32_t *cand, size_t m, batch_in *b) {
+  for (size_t q = 0; q < m; q++) {
+    const size_t k = cand[q], i = v->own[k], j = v->nbr[k];
+    const double dx = v->x[j] + v->shx[v->image[k]] - v->x[i],
+                 dy = v->y[j] + v->shy[v->image[k]] - v->y[i], dz = v->z[j] - v->z[i];
+    const double s = v->rad[i] + v->rad[j], r2 = dx * dx + dy * dy + dz * dz;
+    const bl_law *law = v->laws + v->sp[i] * v->dim + v->sp[j];
+    b->dx[q] = dx, b->dy[q] = dy, b->dz[q] = dz, b->r2[q] = r2;
+    b->ri[q] = v->rad[i], b->rj[q] = v->rad[j];
+    b->vx[q] = v->vx[i] - v->vx[j], b->vy[q] = v->vy[i] - v->vy[j], b->vz[q] = v->vz[i] - v->vz[j];
+    b->ex[q] = v->ex[i] - v->ex[j], b->ey[q] = v->ey[i] - v->ey[j], b->ez[q] = v->ez[i] - v->ez[j];
+    b->wix[q] = v->wx[i], b->wiy[q] = v->wy[i], b->wiz[q] = v->wz[i];
+    b->wjx[q] = v->wx[j], b->wjy[q] = v->wy[j], b->wjz[q] = v->wz[j];
+    b->zx[q] = v->zx[k], b->zy[q] = v->zy[k], b->zz[q] = v->zz[k];
+    b->kn[q] = law->kn, b->gn[q] = law->gamma_n, b->kt[q] = law->kt, b->mu[q] = law->mu;
+    b->clamp[q] = (unsigned char)law->clamp, b->state[q] = v->touch[k];
+    b->going_on[q] = v->touch[k] != APART && r2 < s * s && law->mu > 0 && law->kt > 0;
+  }
+}
+
+/* Pass 2: pair_one's path for a contact that goes on, with the linear law, for every lane
+ * (lanes that are not such contacts compute values nobody uses); a lane whose spring restarts
+ * or meets the cap (a kink correction) is marked for pass 3. */
+static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batch_out *restrict o) {
+#pragma omp simd
+  for (size_t q = 0; q < m; q++) {
+    const double r = sqrt(b->r2[q]), ri = b->ri[q], rj = b->rj[q], s = ri + rj;
+    const vec3 nrm = scale(v3(b->dx[q], b->dy[q], b->dz[q]), 1.0 / r);
+    const double vn = b->ex[q] * nrm.x + b->ey[q] * nrm.y + b->ez[q] * nrm.z;
+    const double xi = s - r, kt = b->kt[q], mu = b->mu[q];
+    double fn = b->kn[q] * xi + b->gn[q] * vn;
+    const int kinks = !b->clamp[q];
+    fn = !kinks && fn < 0 ? 0 : fn;
+    const vec3 f = scale(nrm, -fn);
+    const double ai = ri * r / s, aj = rj * r / s;
+    const vec3 vrel = v3(b->vx[q], b->vy[q], b->vz[q]);
+    const double vh = dot(vrel, nrm);
+    const vec3 vc = pair_slip(nrm, r, vrel, vh, v3(b->wix[q], b->wiy[q], b->wiz[q]),
+                              v3(b->wjx[q], b->wjy[q], b->wjz[q]), ri, rj, dt);
+    /* spring_rotate() and tangential() for a spring that was there and does not restart, their
+     * branches as selects */
+    const vec3 z0 = v3(b->zx[q], b->zy[q], b->zz[q]);
+    const double zz0 = dot(z0, z0);
+    const vec3 zt = sub(z0, scale(nrm, dot(z0, nrm)));
+    const double zt2 = dot(zt, zt);
+    const vec3 zs = scale(zt, sqrt(zz0 / zt2));
+    const vec3 zr = zz0 == 0 ? z0 : (zt2 > 0 ? zs : zt);
+    const unsigned char state = b->state[q];
+    const int restart = kinks && !(state & PULLING) != (fn > 0);
+    const vec3 zeta = add(zr, scale(vc, dt));
+    const vec3 fk = scale(zeta, -kt);
+    const double fmax = mu * fabs(fn), f2 = dot(fk, fk);
+    const int capped = f2 > fmax * fmax;
+    const vec3 fc = scale(fk, fmax / sqrt(f2)), zc = scale(fc, -1.0 / kt);
+    vec3 ft = capped ? fc : fk;
+    const vec3 zn = capped ? zc : zeta;
+    o->state[q] = (unsigned char)((capped ? SLIPPING : STICKING) | (fn > 0 ? 0 : PULLING));
+    o->redo[q] = (unsigned char)(restart || (kinks && (state & SLIP_MASK) == STICKING && capped));
+    ft = add(ft, v3(0, 0, 0));
+    const vec3 arm = cross(nrm, ft), ftot = add(f, ft);
+    o->zx[q] = zn.x, o->zy[q] = zn.y, o->zz[q] = zn.z;
+    o->tix[q] = arm.x * ai, o->tiy[q] = arm.y * ai, o->tiz[q] = arm.z * ai;
+    o->tjx[q] = aj * arm.x, o->tjy[q] = aj * arm.y, o->tjz[q] = aj * arm.z;
+    o->fx[q] = ftot.x, o->fy[q] = ftot.y, o->fz[q] = ftot.z;
+  }
+}
+
+static void pair_range_linear(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
+                              double *restrict fy, double *restrict fz, double *restrict tx,
+                              double *restrict ty, double *restrict tz) {
+  if (i0 >= i1) return;
+  const pair_view v = pair_view_of(sim);
+  const size_t nc = candidates(sim, i0, i1);
+  if (nc == 0) return;
+  const uint32_t *restrict cand = sim->nl.cand + sim->nl.first[i0];
+  batch_in in;
+  batch_out out;
+  size_t i = v.own[cand[0]];
+  vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
+  for (size_t e0 = 0; e0 < nc; e0 += BATCH) {
+    const size_t m = nc - e0 < BATCH ? nc - e0 : BATCH;
+    const uint32_t *c = cand + e0;
+    batch_gather(&v, c, m, &in);
+    batch_going_on(&in, m, v.dt, &out);
+    for (size_t q = 0; q < m; q++) {
+      if (in.going_on[q] && !out.redo[q]) {
+        const size_t k = c[q];
+        v.zx[k] = out.zx[q], v.zy[k] = out.zy[q], v.zz[k] = out.zz[q];
+        v.touch[k] = out.state[q];
+        out.kind[q] = TERM_TORQUE;
+        continue;
+      }
+      const size_t k = c[q], own = v.own[k];
+      const pair_term o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.rad[own],
+                                   v.laws + v.sp[own] * v.dim, 1);
+      out.kind[q] = (unsigned char)o.kind;
+      out.fx[q] = o.f.x, out.fy[q] = o.f.y, out.fz[q] = o.f.z;
+      out.tix[q] = o.ti.x, out.tiy[q] = o.ti.y, out.tiz[q] = o.ti.z;
+      out.tjx[q] = o.tj.x, out.tjy[q] = o.tj.y, out.tjz[q] = o.tj.z;
+    }
+    for (size_t q = 0; q < m; q++) { /* the sums, in list order */
+      const size_t k = c[q];
+      if (v.own[k] != i) {
+        fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
+        tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
+        i = v.own[k], fi = ti = v3(0, 0, 0);
+      }
+      const pair_term o = {v3(out.fx[q], out.fy[q], out.fz[q]),
+                           v3(out.tix[q], out.tiy[q], out.tiz[q]),
+                           v3(out.tjx[q], out.tjy[q], out.tjz[q]), out.kind[q]};
+      term_add(o, v.nbr[k], &fi, &ti, fx, fy, fz, tx, ty, tz);
+    }
+  }
+  fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
+  tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
+}
+
+/* The kernel for this simulation's laws, chosen once per force evaluation. */
+static void pair_kernel(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy, double *fz,
+                        double *tx, double *ty, double *tz) {
+  (sim->laws_linear ? pair_range_linear : pair_range_any)(sim, i0, i1, fx, fy, fz, tx, ty, tz);
+}
+
+/* The first particle of thread t's share: the one where t/nt of the list entries are done. */
+static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
+  if (t >= nt) return n;
+  size_t target = first[n] / (size_t)nt * (size_t)t, lo = 0, hi = n;
+  while (lo < hi) { /* the smallest i with first[i] >= target */
+    size_t mid = lo + (hi - lo) / 2;
+    if (first[mid] < target)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
+/* Thread t's share of the pair forces, inside the run's parallel region (or alone: t = 0,
+ * nt = 1). Threads take equal shares of the list entries (the dense layer has more per
+ * particle), a deterministic split. Newton's third law writes to j, so with several threads
+ * each accumulates into its own buffers, which bl_pair_reduce then sums in thread order. With
+ * one thread the same kernel works on the particle arrays directly. (Runs that record contact
+ * events use one thread: events are recorded in order.) */
+void bl_pair_forces(bl_sim *sim, int t, int nt) {
+  bl_particles *p = &sim->p;
+  const size_t n = p->n;
+  if (nt <= 1 || n == 0) { /* (no particles: no thread buffers either) */
+    if (t == 0) pair_kernel(sim, 0, n, p->fx, p->fy, p->fz, p->tx, p->ty, p->tz);
+    return;
+  }
+  double *b = sim->tbuf + (size_t)t * 6 * n;
+  /* only mobile particles' entries are zeroed and summed; writes to glued partners land in
+   * entries nobody reads (glued particles follow the plate whatever their forces) */
+  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
+    for (size_t r = 0; r < p->nmobile_runs; r++)
+      memset(b + (size_t)c * n + p->mobile_runs[2 * r], 0,
+             (p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r]) * sizeof *b);
+  const size_t i0 = pair_share(sim->nl.first, n, t, nt),
+               i1 = pair_share(sim->nl.first, n, t + 1, nt);
+  pair_kernel(sim, i0, i1, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n);
+}
+
+/* Adds the threads' buffers to the forces, thread t summing its share of the particles. */
+void bl_pair_reduce(bl_sim *sim, int t, int nt) {
+  if (nt <= 1 || sim->p.n == 0) return;
+  bl_particles *p = &sim->p;
+  const size_t n = p->n;
+  size_t lo, hi;
+  bl_thread_range(sim, t, nt, &lo, &hi);
+  double *const out[6] = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz};
+  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
+    for (int q = 0; q < nt; q++) { /* summed in thread order: deterministic */
+      const double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
+      double *restrict dst = out[c];
+      for (size_t r = 0; r < p->nmobile_runs; r++) { /* the mobile particles of [lo, hi) */
+        size_t a, b;
+        bl_run_clip(p, r, lo, hi, &a, &b);
+#pragma omp simd
+        for (size_t i = a; i < b; i++) dst[i] += src[i];
+      }
+    }
+}
