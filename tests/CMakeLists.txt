@@ -5,6 +5,9 @@ add_test(NAME unit.neighbours COMMAND test_neighbours)
 add_executable(test_layout unit/test_layout.c)
 target_link_libraries(test_layout PRIVATE bilayer_engine)
 add_test(NAME unit.layout COMMAND test_layout)
+add_executable(test_pair_batch unit/test_pair_batch.c)
+target_link_libraries(test_pair_batch PRIVATE bilayer_engine)
+add_test(NAME unit.pair_batch COMMAND test_pair_batch)
 
 # the physics tests run through `bilayer test` (the users' runner), one ctest entry per file
 file(GLOB PHYSICS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*_test.lua)

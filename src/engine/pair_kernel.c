@@ -429,10 +429,12 @@ static void pair_range_linear(bl_sim *sim, size_t i0, size_t i1, double *restric
   tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
 }
 
-/* The kernel for this simulation's laws, chosen once per force evaluation. */
+/* The kernel for this simulation's laws, chosen once per force evaluation (the batched one
+ * and pair_range_any agree bit for bit: tests/unit/test_pair_batch.c). */
 static void pair_kernel(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy, double *fz,
                         double *tx, double *ty, double *tz) {
-  (sim->laws_linear ? pair_range_linear : pair_range_any)(sim, i0, i1, fx, fy, fz, tx, ty, tz);
+  (sim->laws_linear && !sim->pair_by_pair ? pair_range_linear : pair_range_any)(sim, i0, i1, fx, fy,
+                                                                                fz, tx, ty, tz);
 }
 
 /* The first particle of thread t's share: the one where t/nt of the list entries are done. */

@@ -109,6 +109,7 @@ struct bl_sim {
   int forces_valid; /* forces match the current state */
   int rotation;     /* some law has friction: spins are integrated */
   int laws_linear;  /* every law is linear: the pair kernel without calls */
+  int pair_by_pair; /* tests only: the pair-by-pair kernel even where the laws are linear */
   int threads;      /* OpenMP threads of the force loop and the integrator */
   long thread_min;  /* mobile particles per thread below which a run takes one thread */
   double *tbuf;     /* per-thread force and torque buffers, 6 n per thread */
