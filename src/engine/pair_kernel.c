@@ -173,17 +173,34 @@ typedef struct {
   int kind;
 } pair_term;
 
+/* Where a kernel adds its forces and torques: the particles' own arrays for the owners of its
+ * share [i0, i1) and partners among them (`near`), a thread's buffers for the partners beyond
+ * (`far`; with one thread the share is every particle and far is not used). */
+typedef struct {
+  double *fx, *fy, *fz, *tx, *ty, *tz;
+} force_arrays;
+typedef struct {
+  force_arrays near, far;
+  size_t i0, i1;
+} pair_dest;
+
 /* Adds a term to particle i's sums (fi, ti: kept in registers over i's row) and to j. */
-static inline void term_add(pair_term o, size_t j, vec3 *fi, vec3 *ti, double *restrict fx,
-                            double *restrict fy, double *restrict fz, double *restrict tx,
-                            double *restrict ty, double *restrict tz) {
+static inline void term_add(pair_term o, size_t j, vec3 *fi, vec3 *ti, const pair_dest *d) {
   if (o.kind == TERM_NONE) return;
+  const force_arrays a = j - d->i0 < d->i1 - d->i0 ? d->near : d->far;
   if (o.kind == TERM_TORQUE) {
     *ti = add(*ti, o.ti);
-    tx[j] += o.tj.x, ty[j] += o.tj.y, tz[j] += o.tj.z;
+    a.tx[j] += o.tj.x, a.ty[j] += o.tj.y, a.tz[j] += o.tj.z;
   }
   *fi = add(*fi, o.f);
-  fx[j] -= o.f.x, fy[j] -= o.f.y, fz[j] -= o.f.z;
+  a.fx[j] -= o.f.x, a.fy[j] -= o.f.y, a.fz[j] -= o.f.z;
+}
+
+/* Adds owner i's sums to its forces (an owner is always in the share). */
+static inline void owner_add(size_t i, vec3 fi, vec3 ti, const pair_dest *d) {
+  const force_arrays a = d->near;
+  a.fx[i] += fi.x, a.fy[i] += fi.y, a.fz[i] += fi.z;
+  a.tx[i] += ti.x, a.ty[i] += ti.y, a.tz[i] += ti.z;
 }
 
 /* List entry k's contact between i (at xi0, radius ri, its laws law_row) and nbr[k], every case:
@@ -263,9 +280,8 @@ static inline __attribute__((always_inline)) pair_term pair_one(bl_sim *sim, con
 
 /* The pair kernel for any laws: the candidates in list order, grouped by owner, particle i's
  * forces gathered in registers. */
-static void pair_range_any(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
-                           double *restrict fy, double *restrict fz, double *restrict tx,
-                           double *restrict ty, double *restrict tz) {
+static void pair_range_any(bl_sim *sim, const pair_dest *d) {
+  const size_t i0 = d->i0, i1 = d->i1;
   if (i0 >= i1) return;
   const pair_view v = pair_view_of(sim);
   const size_t nc = candidates(sim, i0, i1);
@@ -278,10 +294,9 @@ static void pair_range_any(bl_sim *sim, size_t i0, size_t i1, double *restrict f
     for (; e < nc && v.own[cand[e]] == i; e++) {
       const size_t k = cand[e];
       const pair_term o = pair_one(sim, &v, k, i, xi0, v.rad[i], law_row, 0);
-      term_add(o, v.nbr[k], &fi, &ti, fx, fy, fz, tx, ty, tz);
+      term_add(o, v.nbr[k], &fi, &ti, d);
     }
-    fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
-    tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
+    owner_add(i, fi, ti, d);
   }
 }
 
@@ -312,7 +327,8 @@ typedef struct { /* pass 2 and 3's output */
   unsigned char state[BATCH], redo[BATCH], kind[BATCH];
 } batch_out;
 
-static void batch_gather(const pair_view *v, const uint32_t *cand, size_t m, batch_in *b) {
+static void batch_gather(const pair_view *restrict v, const uint32_t *restrict cand, size_t m,
+                         batch_in *restrict b) {
   for (size_t q = 0; q < m; q++) {
     const size_t k = cand[q], i = v->own[k], j = v->nbr[k];
     const double dx = v->x[j] + v->shx[v->image[k]] - v->x[i],
@@ -379,9 +395,8 @@ static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batc
   }
 }
 
-static void pair_range_linear(bl_sim *sim, size_t i0, size_t i1, double *restrict fx,
-                              double *restrict fy, double *restrict fz, double *restrict tx,
-                              double *restrict ty, double *restrict tz) {
+static void pair_range_linear(bl_sim *sim, const pair_dest *d) {
+  const size_t i0 = d->i0, i1 = d->i1;
   if (i0 >= i1) return;
   const pair_view v = pair_view_of(sim);
   const size_t nc = candidates(sim, i0, i1);
@@ -415,26 +430,22 @@ static void pair_range_linear(bl_sim *sim, size_t i0, size_t i1, double *restric
     for (size_t q = 0; q < m; q++) { /* the sums, in list order */
       const size_t k = c[q];
       if (v.own[k] != i) {
-        fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
-        tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
+        owner_add(i, fi, ti, d);
         i = v.own[k], fi = ti = v3(0, 0, 0);
       }
       const pair_term o = {v3(out.fx[q], out.fy[q], out.fz[q]),
                            v3(out.tix[q], out.tiy[q], out.tiz[q]),
                            v3(out.tjx[q], out.tjy[q], out.tjz[q]), out.kind[q]};
-      term_add(o, v.nbr[k], &fi, &ti, fx, fy, fz, tx, ty, tz);
+      term_add(o, v.nbr[k], &fi, &ti, d);
     }
   }
-  fx[i] += fi.x, fy[i] += fi.y, fz[i] += fi.z;
-  tx[i] += ti.x, ty[i] += ti.y, tz[i] += ti.z;
+  owner_add(i, fi, ti, d);
 }
 
 /* The kernel for this simulation's laws, chosen once per force evaluation (the batched one
  * and pair_range_any agree bit for bit: tests/unit/test_pair_batch.c). */
-static void pair_kernel(bl_sim *sim, size_t i0, size_t i1, double *fx, double *fy, double *fz,
-                        double *tx, double *ty, double *tz) {
-  (sim->laws_linear && !sim->pair_by_pair ? pair_range_linear : pair_range_any)(sim, i0, i1, fx, fy,
-                                                                                fz, tx, ty, tz);
+static void pair_kernel(bl_sim *sim, const pair_dest *d) {
+  (sim->laws_linear && !sim->pair_by_pair ? pair_range_linear : pair_range_any)(sim, d);
 }
 
 /* The first particle of thread t's share: the one where t/nt of the list entries are done. */
@@ -453,30 +464,39 @@ static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
 
 /* Thread t's share of the pair forces, inside the run's parallel region (or alone: t = 0,
  * nt = 1). Threads take equal shares of the list entries (the dense layer has more per
- * particle), a deterministic split. Newton's third law writes to j, so with several threads
- * each accumulates into its own buffers, which bl_pair_reduce then sums in thread order. With
- * one thread the same kernel works on the particle arrays directly. (Runs that record contact
- * events use one thread: events are recorded in order.) */
+ * particle), a deterministic split: share t owns the pairs of the particles [i0, i1). Newton's
+ * third law writes to partners j > i (a pair is owned by its mobile partner of lower index),
+ * which may lie in a later share: those a thread adds into its own buffers, the others (and its
+ * owners' sums) straight into the forces, which no other thread writes until the barrier.
+ * bl_pair_reduce then adds each buffer, in thread order. With one thread the share is every
+ * particle and no buffer is used. (Runs that record contact events use one thread: events are
+ * recorded in order.) */
 void bl_pair_forces(bl_sim *sim, int t, int nt) {
   bl_particles *p = &sim->p;
   const size_t n = p->n;
+  const force_arrays own = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz};
   if (nt <= 1 || n == 0) { /* (no particles: no thread buffers either) */
-    if (t == 0) pair_kernel(sim, 0, n, p->fx, p->fy, p->fz, p->tx, p->ty, p->tz);
+    const pair_dest d = {own, own, 0, n};
+    if (t == 0) pair_kernel(sim, &d);
     return;
   }
   double *b = sim->tbuf + (size_t)t * 6 * n;
-  /* only mobile particles' entries are zeroed and summed; writes to glued partners land in
-   * entries nobody reads (glued particles follow the plate whatever their forces) */
-  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
-    for (size_t r = 0; r < p->nmobile_runs; r++)
-      memset(b + (size_t)c * n + p->mobile_runs[2 * r], 0,
-             (p->mobile_runs[2 * r + 1] - p->mobile_runs[2 * r]) * sizeof *b);
   const size_t i0 = pair_share(sim->nl.first, n, t, nt),
                i1 = pair_share(sim->nl.first, n, t + 1, nt);
-  pair_kernel(sim, i0, i1, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n);
+  /* only the mobile particles beyond the share are zeroed and summed; writes to glued partners
+   * land in entries nobody reads (glued particles follow the plate whatever their forces) */
+  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
+    for (size_t r = 0; r < p->nmobile_runs; r++) {
+      size_t lo, hi;
+      bl_run_clip(p, r, i1, n, &lo, &hi);
+      if (lo < hi) memset(b + (size_t)c * n + lo, 0, (hi - lo) * sizeof *b);
+    }
+  const pair_dest d = {own, {b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n}, i0, i1};
+  pair_kernel(sim, &d);
 }
 
-/* Adds the threads' buffers to the forces, thread t summing its share of the particles. */
+/* Adds the threads' buffers to the forces, thread t summing its share of the particles (the
+ * integrator's, bl_thread_range): buffer q holds the partners beyond q's pair share. */
 void bl_pair_reduce(bl_sim *sim, int t, int nt) {
   if (nt <= 1 || sim->p.n == 0) return;
   bl_particles *p = &sim->p;
@@ -484,15 +504,17 @@ void bl_pair_reduce(bl_sim *sim, int t, int nt) {
   size_t lo, hi;
   bl_thread_range(sim, t, nt, &lo, &hi);
   double *const out[6] = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz};
-  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
-    for (int q = 0; q < nt; q++) { /* summed in thread order: deterministic */
+  for (int q = 0; q < nt; q++) { /* summed in thread order: deterministic */
+    const size_t from = pair_share(sim->nl.first, n, q + 1, nt);
+    for (int c = 0; c < (sim->rotation ? 6 : 3); c++) {
       const double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
       double *restrict dst = out[c];
       for (size_t r = 0; r < p->nmobile_runs; r++) { /* the mobile particles of [lo, hi) */
         size_t a, b;
-        bl_run_clip(p, r, lo, hi, &a, &b);
+        bl_run_clip(p, r, lo > from ? lo : from, hi, &a, &b);
 #pragma omp simd
         for (size_t i = a; i < b; i++) dst[i] += src[i];
       }
     }
+  }
 }
