@@ -35,6 +35,7 @@ static int pairs_reserve(bl_nlist *nl, size_t cap) {
 }
 
 static double wrap(double x, double l) {
+  if (x >= 0 && x < l) return x; /* (fmod's result then, without its cost) */
   x = fmod(x, l);
   return x < 0 ? x + l : (x >= l ? 0 : x);
 }
@@ -63,20 +64,15 @@ static int shift_reserve(bl_nlist *nl, size_t cap) {
   return 1;
 }
 
-/* Appends j to the list with the image shift that makes x[j] + ix lx - x[i] the minimum image
- * (positions are wrapped into the box at the build, so the shift is -1, 0 or 1 box length). */
-static int push(bl_sim *sim, size_t i, size_t j) {
+/* Appends j to the list with the image shift (ix, iy) that makes x[j] + ix lx - x[i] the
+ * minimum image (positions are wrapped into the box at the build, so the shift is -1, 0 or 1
+ * box length). */
+static int push(bl_sim *sim, size_t i, size_t j, int ix, int iy) {
   bl_nlist *nl = &sim->nl;
   if (nl->npairs == nl->cap && !pairs_reserve(nl, nl->cap ? 2 * nl->cap : 1024)) return 0;
   if (nl->npairs >= nl->shift_cap &&
       !shift_reserve(nl, nl->cap > nl->shift_cap ? nl->cap : 2 * nl->shift_cap + 1024))
     return 0;
-  const bl_particles *p = &sim->p;
-  /* -1, 0 or 1 boxes (positions are wrapped); by sign, so that a non-finite position, which
-   * the state check stops within 64 steps, never reaches an int conversion (undefined for NaN) */
-  const double rx = rint((p->x[j] - p->x[i]) / sim->cfg.lx),
-               ry = rint((p->y[j] - p->y[i]) / sim->cfg.ly);
-  const int ix = rx > 0 ? -1 : rx < 0 ? 1 : 0, iy = ry > 0 ? -1 : ry < 0 ? 1 : 0;
   nl->image[nl->npairs] = BL_IMAGE(ix, iy);
   nl->own[nl->npairs] = (uint32_t)i;
   nl->nbr[nl->npairs] = (uint32_t)j;
@@ -117,26 +113,54 @@ static int bin_particles(bl_sim *sim) {
   return 1;
 }
 
+/* The neighbour cell c + o along an axis of n cells (o in {-1, 0, 1}, n >= 3), wrapped, and in
+ * *r the boxes that separate a particle there from cell c (+1: the cell left of the first is
+ * the last, a box to the right): the r of the minimum image d - l rint(d / l) of every pair
+ * within range (a cell is at least the range wide, so |d / l - r| < 1/3 for those, and
+ * rint(d / l) = r). */
+static int neighbour_cell(int c, int o, int n, int *r) {
+  const int m = c + o;
+  *r = m < 0 ? 1 : (m >= n ? -1 : 0);
+  return m < 0 ? m + n : (m >= n ? m - n : m);
+}
+
+/* i's list from the 3 x 3 cells around it. The test is near()'s, d - l rint(d / l) with the
+ * cell's r for rint(d / l) (the same rounding, so the same list), without its divisions. */
 static int list_cells(bl_sim *sim, size_t i) {
   bl_nlist *nl = &sim->nl;
   const bl_particles *p = &sim->p;
-  const int cx = cell_index(p->x[i] / nl->cw_x, nl->ncx),
-            cy = cell_index(p->y[i] / nl->cw_y, nl->ncy);
-  for (int oy = -1; oy <= 1; oy++)
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly, xi = p->x[i], yi = p->y[i], zi = p->z[i];
+  const double ri = p->radius[i], skin = sim->cfg.skin;
+  const int cx = cell_index(xi / nl->cw_x, nl->ncx), cy = cell_index(yi / nl->cw_y, nl->ncy);
+  for (int oy = -1; oy <= 1; oy++) {
+    int ry;
+    const int row = neighbour_cell(cy, oy, nl->ncy, &ry) * nl->ncx;
     for (int ox = -1; ox <= 1; ox++) {
-      int c = ((cy + oy + nl->ncy) % nl->ncy) * nl->ncx + (cx + ox + nl->ncx) % nl->ncx;
+      int rx;
+      const int c = row + neighbour_cell(cx, ox, nl->ncx, &rx);
       for (size_t k = nl->cell_start[c]; k < nl->cell_start[c + 1]; k++) {
-        size_t j = nl->cell_items[k];
-        if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(sim, i, j)) return 0;
+        const size_t j = nl->cell_items[k];
+        if (!owns(p, i, j)) continue;
+        const double dx = (p->x[j] - xi) - lx * rx, dy = (p->y[j] - yi) - ly * ry;
+        const double dz = p->z[j] - zi, s = ri + p->radius[j] + skin;
+        if (dx * dx + dy * dy + dz * dz < s * s && !push(sim, i, j, -rx, -ry)) return 0;
       }
     }
+  }
   return 1;
 }
 
 static int list_brute(bl_sim *sim, size_t i) {
   const bl_particles *p = &sim->p;
-  for (size_t j = 0; j < p->n; j++)
-    if (owns(p, i, j) && near(sim, i, j, sim->cfg.skin) && !push(sim, i, j)) return 0;
+  for (size_t j = 0; j < p->n; j++) {
+    if (!owns(p, i, j) || !near(sim, i, j, sim->cfg.skin)) continue;
+    /* -1, 0 or 1 boxes (positions are wrapped); by sign, so that a non-finite position, which
+     * the state check stops within 64 steps, never reaches an int conversion (undefined for
+     * NaN) */
+    const double rx = rint((p->x[j] - p->x[i]) / sim->cfg.lx),
+                 ry = rint((p->y[j] - p->y[i]) / sim->cfg.ly);
+    if (!push(sim, i, j, rx > 0 ? -1 : rx < 0 ? 1 : 0, ry > 0 ? -1 : ry < 0 ? 1 : 0)) return 0;
+  }
   return 1;
 }
 
