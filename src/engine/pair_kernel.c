@@ -468,7 +468,7 @@ static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
  * third law writes to partners j > i (a pair is owned by its mobile partner of lower index),
  * which may lie in a later share: those a thread adds into its own buffers, the others (and its
  * owners' sums) straight into the forces, which no other thread writes until the barrier.
- * bl_pair_reduce then adds each buffer, in thread order. With one thread the share is every
+ * bl_pair_reduce then adds each buffer, in thread order, and zeroes it. With one thread the share is every
  * particle and no buffer is used. (Runs that record contact events use one thread: events are
  * recorded in order.) */
 void bl_pair_forces(bl_sim *sim, int t, int nt) {
@@ -483,20 +483,17 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   double *b = sim->tbuf + (size_t)t * 6 * n;
   const size_t i0 = pair_share(sim->nl.first, n, t, nt),
                i1 = pair_share(sim->nl.first, n, t + 1, nt);
-  /* only the mobile particles beyond the share are zeroed and summed; writes to glued partners
-   * land in entries nobody reads (glued particles follow the plate whatever their forces) */
-  for (int c = 0; c < (sim->rotation ? 6 : 3); c++)
-    for (size_t r = 0; r < p->nmobile_runs; r++) {
-      size_t lo, hi;
-      bl_run_clip(p, r, i1, n, &lo, &hi);
-      if (lo < hi) memset(b + (size_t)c * n + lo, 0, (hi - lo) * sizeof *b);
-    }
+  /* the buffer is zero for the mobile particles beyond the share (the run's start zeroed it,
+   * and bl_pair_reduce zeroes what it has added); writes to glued partners land in entries
+   * nobody reads (glued particles follow the plate whatever their forces) */
   const pair_dest d = {own, {b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n}, i0, i1};
   pair_kernel(sim, &d);
 }
 
 /* Adds the threads' buffers to the forces, thread t summing its share of the particles (the
- * integrator's, bl_thread_range): buffer q holds the partners beyond q's pair share. */
+ * integrator's, bl_thread_range): buffer q holds the partners beyond q's pair share. What it
+ * adds it zeroes in the same pass, for the next step: the thread whose particles they are does
+ * it, not the one that fills the buffer (thread 0 already has the list builds). */
 void bl_pair_reduce(bl_sim *sim, int t, int nt) {
   if (nt <= 1 || sim->p.n == 0) return;
   bl_particles *p = &sim->p;
@@ -507,13 +504,13 @@ void bl_pair_reduce(bl_sim *sim, int t, int nt) {
   for (int q = 0; q < nt; q++) { /* summed in thread order: deterministic */
     const size_t from = pair_share(sim->nl.first, n, q + 1, nt);
     for (int c = 0; c < (sim->rotation ? 6 : 3); c++) {
-      const double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
+      double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
       double *restrict dst = out[c];
       for (size_t r = 0; r < p->nmobile_runs; r++) { /* the mobile particles of [lo, hi) */
         size_t a, b;
         bl_run_clip(p, r, lo > from ? lo : from, hi, &a, &b);
 #pragma omp simd
-        for (size_t i = a; i < b; i++) dst[i] += src[i];
+        for (size_t i = a; i < b; i++) dst[i] += src[i], src[i] = 0;
       }
     }
   }

@@ -7,6 +7,7 @@
 #include "sim_internal.h"
 
 #include <stdlib.h>
+#include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -66,14 +67,18 @@ int bl_sim_threads_used(bl_sim *sim) {
   return mobile_count(&sim->p) < need ? 1 : sim->threads;
 }
 
-/* Sizes the per-thread buffers for the current particle count (outside the step loop). */
+/* Sizes the per-thread buffers for the current particle count and zeroes them (outside the
+ * step loop, at the start of a run): the pair kernel adds into them and bl_pair_reduce zeroes
+ * what it has read, so that they are zero where the kernel adds at every step (pair_kernel.c). */
 bl_status bl_threads_prepare(bl_sim *sim) {
   if (sim->threads <= 1) return BL_OK;
   size_t need = (size_t)sim->threads * 6 * sim->p.n;
-  if (need <= sim->tbuf_n) return BL_OK;
-  double *b = realloc(sim->tbuf, need * sizeof *b);
-  if (!b) return bl_fail(sim, BL_ENOMEM, "out of memory for the thread buffers");
-  sim->tbuf = b, sim->tbuf_n = need;
+  if (need > sim->tbuf_n) {
+    double *b = realloc(sim->tbuf, need * sizeof *b);
+    if (!b) return bl_fail(sim, BL_ENOMEM, "out of memory for the thread buffers");
+    sim->tbuf = b, sim->tbuf_n = need;
+  }
+  memset(sim->tbuf, 0, need * sizeof *sim->tbuf);
   return BL_OK;
 }
 
