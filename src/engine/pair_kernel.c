@@ -184,10 +184,12 @@ typedef struct {
   size_t i0, i1;
 } pair_dest;
 
-/* Adds a term to particle i's sums (fi, ti: kept in registers over i's row) and to j. */
-static inline void term_add(pair_term o, size_t j, vec3 *fi, vec3 *ti, const pair_dest *d) {
+/* Adds a term to particle i's sums (fi, ti: kept in registers over i's row) and to j; `split`
+ * is a constant, 0 where the share is every particle (one thread: no choice to make). */
+static inline void term_add(pair_term o, size_t j, vec3 *fi, vec3 *ti, const pair_dest *d,
+                            const int split) {
   if (o.kind == TERM_NONE) return;
-  const force_arrays a = j - d->i0 < d->i1 - d->i0 ? d->near : d->far;
+  const force_arrays a = !split || j - d->i0 < d->i1 - d->i0 ? d->near : d->far;
   if (o.kind == TERM_TORQUE) {
     *ti = add(*ti, o.ti);
     a.tx[j] += o.tj.x, a.ty[j] += o.tj.y, a.tz[j] += o.tj.z;
@@ -280,7 +282,8 @@ static inline __attribute__((always_inline)) pair_term pair_one(bl_sim *sim, con
 
 /* The pair kernel for any laws: the candidates in list order, grouped by owner, particle i's
  * forces gathered in registers. */
-static void pair_range_any(bl_sim *sim, const pair_dest *d) {
+static inline __attribute__((always_inline)) void pair_range_any(bl_sim *sim, const pair_dest *d,
+                                                                 const int split) {
   const size_t i0 = d->i0, i1 = d->i1;
   if (i0 >= i1) return;
   const pair_view v = pair_view_of(sim);
@@ -294,20 +297,20 @@ static void pair_range_any(bl_sim *sim, const pair_dest *d) {
     for (; e < nc && v.own[cand[e]] == i; e++) {
       const size_t k = cand[e];
       const pair_term o = pair_one(sim, &v, k, i, xi0, v.rad[i], law_row, 0);
-      term_add(o, v.nbr[k], &fi, &ti, d);
+      term_add(o, v.nbr[k], &fi, &ti, d, split);
     }
     owner_add(i, fi, ti, d);
   }
 }
 
-/* The linear kernel works on blocks of BATCH candidates in four passes:
+/* The linear kernel works on blocks of BATCH candidates in three passes:
  *  1. gather each pair's inputs into short arrays (the particles' in list order are scattered);
  *  2. the contacts that go on (touching before and now, with friction), the most of them, in a
  *     loop without branches that the compiler vectorises: four pairs an instruction with AVX2,
  *     so that the square roots and divisions of four pairs overlap;
- *  3. the others (starting, ending, the spring restarting or meeting the cap: the kinks) one by
- *     one through pair_one, in list order, so that events keep their order;
- *  4. the springs written back and the forces summed, in list order.
+ *  3. in list order, one loop: the others (starting, ending, the spring restarting or meeting
+ *     the cap: the kinks) through pair_one, so that events keep their order, the springs of
+ *     the first kind written back, and every pair's forces summed.
  * Every pass does a pair's operations in the scalar kernel's order, and the sums are made in
  * the same order: the results are pair_range_any's, bit for bit (without floating-point
  * contraction, which -std=c11 leaves off). */
@@ -321,10 +324,10 @@ typedef struct { /* pass 1's output, pass 2's input */
   unsigned char clamp[BATCH], state[BATCH], going_on[BATCH];
 } batch_in;
 
-typedef struct { /* pass 2 and 3's output */
+typedef struct { /* pass 2's output */
   double fx[BATCH], fy[BATCH], fz[BATCH], tix[BATCH], tiy[BATCH], tiz[BATCH];
   double tjx[BATCH], tjy[BATCH], tjz[BATCH], zx[BATCH], zy[BATCH], zz[BATCH];
-  unsigned char state[BATCH], redo[BATCH], kind[BATCH];
+  unsigned char state[BATCH], redo[BATCH];
 } batch_out;
 
 static void batch_gather(const pair_view *restrict v, const uint32_t *restrict cand, size_t m,
@@ -395,7 +398,8 @@ static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batc
   }
 }
 
-static void pair_range_linear(bl_sim *sim, const pair_dest *d) {
+static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim, const pair_dest *d,
+                                                                    const int split) {
   const size_t i0 = d->i0, i1 = d->i1;
   if (i0 >= i1) return;
   const pair_view v = pair_view_of(sim);
@@ -411,32 +415,23 @@ static void pair_range_linear(bl_sim *sim, const pair_dest *d) {
     const uint32_t *c = cand + e0;
     batch_gather(&v, c, m, &in);
     batch_going_on(&in, m, v.dt, &out);
-    for (size_t q = 0; q < m; q++) {
+    for (size_t q = 0; q < m; q++) { /* pass 3 */
+      const size_t k = c[q], own = v.own[k];
+      pair_term o;
       if (in.going_on[q] && !out.redo[q]) {
-        const size_t k = c[q];
         v.zx[k] = out.zx[q], v.zy[k] = out.zy[q], v.zz[k] = out.zz[q];
         v.touch[k] = out.state[q];
-        out.kind[q] = TERM_TORQUE;
-        continue;
+        o = (pair_term){v3(out.fx[q], out.fy[q], out.fz[q]), v3(out.tix[q], out.tiy[q], out.tiz[q]),
+                        v3(out.tjx[q], out.tjy[q], out.tjz[q]), TERM_TORQUE};
+      } else {
+        o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.rad[own],
+                     v.laws + v.sp[own] * v.dim, 1);
       }
-      const size_t k = c[q], own = v.own[k];
-      const pair_term o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.rad[own],
-                                   v.laws + v.sp[own] * v.dim, 1);
-      out.kind[q] = (unsigned char)o.kind;
-      out.fx[q] = o.f.x, out.fy[q] = o.f.y, out.fz[q] = o.f.z;
-      out.tix[q] = o.ti.x, out.tiy[q] = o.ti.y, out.tiz[q] = o.ti.z;
-      out.tjx[q] = o.tj.x, out.tjy[q] = o.tj.y, out.tjz[q] = o.tj.z;
-    }
-    for (size_t q = 0; q < m; q++) { /* the sums, in list order */
-      const size_t k = c[q];
-      if (v.own[k] != i) {
+      if (own != i) {
         owner_add(i, fi, ti, d);
-        i = v.own[k], fi = ti = v3(0, 0, 0);
+        i = own, fi = ti = v3(0, 0, 0);
       }
-      const pair_term o = {v3(out.fx[q], out.fy[q], out.fz[q]),
-                           v3(out.tix[q], out.tiy[q], out.tiz[q]),
-                           v3(out.tjx[q], out.tjy[q], out.tjz[q]), out.kind[q]};
-      term_add(o, v.nbr[k], &fi, &ti, d);
+      term_add(o, v.nbr[k], &fi, &ti, d, split);
     }
   }
   owner_add(i, fi, ti, d);
@@ -444,8 +439,15 @@ static void pair_range_linear(bl_sim *sim, const pair_dest *d) {
 
 /* The kernel for this simulation's laws, chosen once per force evaluation (the batched one
  * and pair_range_any agree bit for bit: tests/unit/test_pair_batch.c). */
-static void pair_kernel(bl_sim *sim, const pair_dest *d) {
-  (sim->laws_linear && !sim->pair_by_pair ? pair_range_linear : pair_range_any)(sim, d);
+static void pair_linear_one(bl_sim *sim, const pair_dest *d) { pair_range_linear(sim, d, 0); }
+static void pair_linear_split(bl_sim *sim, const pair_dest *d) { pair_range_linear(sim, d, 1); }
+static void pair_any_one(bl_sim *sim, const pair_dest *d) { pair_range_any(sim, d, 0); }
+static void pair_any_split(bl_sim *sim, const pair_dest *d) { pair_range_any(sim, d, 1); }
+static void pair_kernel(bl_sim *sim, const pair_dest *d, int split) {
+  if (sim->laws_linear && !sim->pair_by_pair)
+    (split ? pair_linear_split : pair_linear_one)(sim, d);
+  else
+    (split ? pair_any_split : pair_any_one)(sim, d);
 }
 
 /* The first particle of thread t's share: the one where t/nt of the list entries are done. */
@@ -477,7 +479,7 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   const force_arrays own = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz};
   if (nt <= 1 || n == 0) { /* (no particles: no thread buffers either) */
     const pair_dest d = {own, own, 0, n};
-    if (t == 0) pair_kernel(sim, &d);
+    if (t == 0) pair_kernel(sim, &d, 0);
     return;
   }
   double *b = sim->tbuf + (size_t)t * 6 * n;
@@ -487,7 +489,7 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
    * and bl_pair_reduce zeroes what it has added); writes to glued partners land in entries
    * nobody reads (glued particles follow the plate whatever their forces) */
   const pair_dest d = {own, {b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n}, i0, i1};
-  pair_kernel(sim, &d);
+  pair_kernel(sim, &d, 1);
 }
 
 /* Adds the threads' buffers to the forces, thread t summing its share of the particles (the
