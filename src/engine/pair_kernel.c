@@ -98,14 +98,18 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
   const size_t k0 = first[i0], k1 = first[i1];
   uint32_t *out = nl->cand + k0;
   unsigned char *restrict flag = (unsigned char *)(out + (k1 - k0)) - k0 - (k1 - k0);
-  for (size_t i = i0; i < i1; i++) {
-    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-    for (size_t k = first[i], end = first[i + 1]; k < end; k++) {
-      const uint32_t j = nbr[k];
-      const double dx = x[j] + shx[image[k]] - xi;
-      const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
-      const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
-      flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+  for (size_t r = 0; r < p->nmobile_runs; r++) { /* (glued particles own no pairs) */
+    size_t a, b;
+    bl_run_clip(p, r, i0, i1, &a, &b);
+    for (size_t i = a; i < b; i++) {
+      const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+      for (size_t k = first[i], end = first[i + 1]; k < end; k++) {
+        const uint32_t j = nbr[k];
+        const double dx = x[j] + shx[image[k]] - xi;
+        const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
+        const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
+        flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+      }
     }
   }
   flag += k0;
