@@ -47,7 +47,7 @@ elseif(BILAYER_UBSAN_ONLY)
     -fno-sanitize-coverage=trace-cmp)
   add_link_options(-fsanitize=undefined)
 endif()
-# The candidate test of the pair loop with AVX2 gathers (contact.c), off by default: the scalar
+# The candidate test of the pair loop with AVX2 gathers (pair_kernel.c), off by default: the scalar
 # loop measured faster on both machines it was timed on (AMD EPYC with AVX2: 1.43e7 against
 # 1.30e7 particle-steps/s, medians of 7 alternated runs; Zen 5 with AVX-512: no difference
 # resolved; docs/benchmarks.md). tests/physics/many_pairs_test.lua checks either path.
@@ -82,8 +82,10 @@ target_link_libraries(bilayer_engine PUBLIC PkgConfig::GSL OpenMP::OpenMP_C m)
 set_target_properties(bilayer_engine PROPERTIES OUTPUT_NAME bilayer)
 # The kernels never read errno nor trap on floating-point exceptions: without either a square
 # root is one instruction and a division may run for a lane that discards it, so that a loop
-# with selects vectorises (contact.c's batched pair kernel); the IEEE results are the same.
-target_compile_options(bilayer_engine PRIVATE -fno-math-errno -fno-trapping-math)
+# with selects vectorises (pair_kernel.c's batched kernel); the IEEE results are the same. No
+# contraction of a * b + c into one rounding (gcc's default in ISO C mode, not clang's): the
+# batched kernel gives the pair-by-pair kernel's results bit for bit only if neither contracts.
+target_compile_options(bilayer_engine PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 
 # The observers: one file per type, listed in registry.c.
 file(GLOB OBSERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/observers/*.c)

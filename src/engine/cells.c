@@ -222,7 +222,7 @@ static void carry_history(bl_nlist *nl, size_t n, size_t old_n, int had_old) {
       const double sgn = flip ? -1.0 : 1.0;
       nl->zx[k] = sgn * nl->hist_z[3 * s], nl->zy[k] = sgn * nl->hist_z[3 * s + 1];
       nl->zz[k] = sgn * nl->hist_z[3 * s + 2];
-      nl->touch[k] = nl->hist_touch[s]; /* touching, and sticking or slipping (contact.c) */
+      nl->touch[k] = nl->hist_touch[s]; /* touching, and sticking or slipping (contact_terms.h) */
     }
 }
 

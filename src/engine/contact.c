@@ -64,6 +64,11 @@ void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp
   }
 }
 
+int bl_touch_valid(unsigned char t) {
+  return t == APART || t == STICKING || t == SLIPPING || t == (STICKING | PULLING) ||
+         t == (SLIPPING | PULLING);
+}
+
 /* Adds the contact forces to the accumulators, which hold gravity already (one thread). */
 void bl_forces(bl_sim *sim) {
   bl_pair_forces(sim, 0, 1);

@@ -2,12 +2,12 @@
 /* contacts.c: the contacts now, for those who ask (sim:contacts, the contacts and power
  * observers): each one's overlap, forces and powers, re-evaluated from the state the last
  * force evaluation left. Nothing here runs inside the step, so a simulation that never asks
- * pays nothing; the kernel of contact.c stays as it is.
+ * pays nothing; the kernels of pair_kernel.c and contact.c stay as they are.
  *
  * The re-evaluation is exact for what the kernel stores: positions and the dashpot's velocity
  * estimate e are those the forces were computed from, and the tangential force is -k_t zeta
  * with the spring as the kernel left it (capped). What it leaves out is the edge impulse that
- * the kernel adds in the step a contact starts or ends (contact.c: edge_force), a correction of
+ * the kernel adds in the step a contact starts or ends (contact_terms.h: edge_force), a correction of
  * O(gamma xi' dt) spread over that one step.
  *
  * The powers split the work of each contact force exactly (with the velocities and spins now):

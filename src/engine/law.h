@@ -37,7 +37,7 @@ struct bl_law_type {
   /* The normal force at overlap xi > 0 and overlap rate vn (repulsive when > 0, unclamped) and
    * the tangential stiffness there; NULL for the inlined linear law. */
   double (*normal)(const bl_law *law, double xi, double vn, double *kt);
-  /* The impulse Verlet misses at a contact edge, as a force (contact.c); NULL: none. */
+  /* The impulse Verlet misses at a contact edge, as a force (contact_terms.h); NULL: none. */
   double (*edge)(const bl_law *law, double vn, double inside, double dt);
   /* The elastic energy at overlap xi with a tangential spring of squared length zeta2. */
   double (*energy)(const bl_law *law, double xi, double zeta2);

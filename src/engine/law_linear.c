@@ -43,7 +43,7 @@ static int linear_from_user(bl_law *law, const bl_law_option *o, int n, char *er
 }
 
 /* The kernel's normal oscillator over one step h (per unit mass, K = k_n / m, G = gamma / m):
- * velocity Verlet with the dashpot's estimate e = v + a h (contact.c), a linear map of
+ * velocity Verlet with the dashpot's estimate e = v + a h (contact_terms.h), a linear map of
  * (xi, xi', a). Its characteristic polynomial z^3 - c[0] z^2 + c[1] z - c[2] has a complex
  * pair of roots that sets the integrated contact: duration pi h / arg z and restitution
  * |z|^(pi / arg z) (the third root, about -G h / 2, is the estimate's own transient). */

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* law_linear.h: the linear law's force, inlined into the pair and plate kernels (contact.c);
+/* law_linear.h: the linear law's force, inlined into the pair and plate kernels (pair_kernel.c, contact.c);
  * its type object, parameters and inverse questions are in law_linear.c. */
 #ifndef BL_LAW_LINEAR_H
 #define BL_LAW_LINEAR_H

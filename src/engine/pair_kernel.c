@@ -9,9 +9,10 @@
 #include <immintrin.h>
 #endif
 
-/* The candidate test over the list entries [k0, k1): the entries k where the pair overlaps now
- * or touched at the last evaluation, the only pairs the kernel below works on (about one in four
- * of the baseline's), written in order to cand[k0...] without a branch; returns their number.
+/* The candidate test over the list rows of the particles [i0, i1), entries k0 = first[i0] to
+ * first[i1]: the entries k where the pair overlaps now or touched at the last evaluation, the
+ * only pairs the kernel below works on (about one in five of the baseline's), written in order
+ * to cand[k0...] without a branch; returns their number.
  * The kernel then runs over these alone: a test per list entry in its loop was a branch that
  * the CPU could not predict (one in four taken, at random). The test runs over the flat list
  * (the scalar loop by default, row by row of the list; AVX2 gathers four pairs at a time over the
@@ -82,8 +83,8 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
  * flagged pairs: faster than one loop that tests and appends (1.43e7 against 1.02e7
  * particle-steps/s on the baseline, docs/benchmarks.md). The flags run owner by owner (the
  * list's CSR rows), so that particle i's position and radius stay in registers over its row,
- * and through restrict locals, which the byte stores could otherwise alias: 28 instructions an
- * entry instead of 51. (The test is the expression of candidate() above: the same rounding.) */
+ * and through restrict locals, which the byte stores could otherwise alias: 27 instructions an
+ * entry in the loop instead of 43 (the expression is the kernel's: the same rounding). */
 static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
   const bl_particles *p = &sim->p;
   const bl_nlist *nl = &sim->nl;
@@ -97,25 +98,27 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
   const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
   const size_t k0 = first[i0], k1 = first[i1];
   uint32_t *out = nl->cand + k0;
-  unsigned char *restrict flag = (unsigned char *)(out + (k1 - k0)) - k0 - (k1 - k0);
-  for (size_t r = 0; r < p->nmobile_runs; r++) { /* (glued particles own no pairs) */
-    size_t a, b;
-    bl_run_clip(p, r, i0, i1, &a, &b);
-    for (size_t i = a; i < b; i++) {
-      const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-      for (size_t k = first[i], end = first[i + 1]; k < end; k++) {
-        const uint32_t j = nbr[k];
-        const double dx = x[j] + shx[image[k]] - xi;
-        const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
-        const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
-        flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+  unsigned char *const flags = (unsigned char *)(out + (k1 - k0)) - (k1 - k0);
+  { /* (restrict only here: the second loop's stores to out cover flags) */
+    unsigned char *restrict flag = flags - k0;
+    for (size_t r = 0; r < p->nmobile_runs; r++) { /* (glued particles own no pairs) */
+      size_t a, b;
+      bl_run_clip(p, r, i0, i1, &a, &b);
+      for (size_t i = a; i < b; i++) {
+        const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+        for (size_t k = first[i], end = first[i + 1]; k < end; k++) {
+          const uint32_t j = nbr[k];
+          const double dx = x[j] + shx[image[k]] - xi;
+          const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
+          const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
+          flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+        }
       }
     }
   }
-  flag += k0;
   size_t n = 0;
   for (size_t k = k0; k < k1; k++) {
-    const unsigned char f = flag[k - k0]; /* (read before out[n], n <= k - k0, may cover it) */
+    const unsigned char f = flags[k - k0]; /* (read before out[n], n <= k - k0, may cover it) */
     out[n] = (uint32_t)k, n += f != 0;
   }
   return n;
@@ -471,7 +474,8 @@ static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
 /* Thread t's share of the pair forces, inside the run's parallel region (or alone: t = 0,
  * nt = 1). Threads take equal shares of the list entries (the dense layer has more per
  * particle), a deterministic split: share t owns the pairs of the particles [i0, i1). Newton's
- * third law writes to partners j > i (a pair is owned by its mobile partner of lower index),
+ * third law writes to partners j > i (a pair is owned by its mobile partner, of lower index
+ * where both are mobile; a glued partner's force is never read),
  * which may lie in a later share: those a thread adds into its own buffers, the others (and its
  * owners' sums) straight into the forces, which no other thread writes until the barrier.
  * bl_pair_reduce then adds each buffer, in thread order, and zeroes it. With one thread the share is every
@@ -489,7 +493,7 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   double *b = sim->tbuf + (size_t)t * 6 * n;
   const size_t i0 = pair_share(sim->nl.first, n, t, nt),
                i1 = pair_share(sim->nl.first, n, t + 1, nt);
-  /* the buffer is zero for the mobile particles beyond the share (the run's start zeroed it,
+  /* the buffer is zero for the mobile particles beyond the share (bl_threads_prepare zeroed it,
    * and bl_pair_reduce zeroes what it has added); writes to glued partners land in entries
    * nobody reads (glued particles follow the plate whatever their forces) */
   const pair_dest d = {own, {b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n}, i0, i1};

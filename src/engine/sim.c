@@ -345,10 +345,13 @@ bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
     } else {
 #pragma omp parallel num_threads(nt)
       {
-        const int t = bl_thread_id();
+        /* the shares follow the team OpenMP gave (fewer threads than asked where its limits
+         * say so: OMP_THREAD_LIMIT), so that no share is left without a thread */
+        const int t = bl_thread_id(), team = bl_thread_team();
         int stop = 0, kicked = 0;
         for (uint64_t j = 0; j < nsteps; j++) {
-          const bl_status s = sim_step(sim, &sh, t, nt, step0 + j, j + 1 == nsteps, &stop, &kicked);
+          const bl_status s =
+              sim_step(sim, &sh, t, team, step0 + j, j + 1 == nsteps, &stop, &kicked);
           if (s != BL_OK) { /* every thread has the same status, read after the same barrier */
             if (t == 0) st = s;
             break;

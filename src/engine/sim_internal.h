@@ -71,11 +71,12 @@ typedef struct {
   uint32_t *hist_first; /* the touching pairs' springs, by particle (CSR offsets) */
   size_t hist_cap, hist_first_cap;
   uint32_t *hist_nbr;
-  double *hist_z;            /* zx, zy, zz of each */
-  unsigned char *hist_touch; /* and its touch state (contact.c: sticking, slipping, pulling) */
-  double cutoff;             /* max(R_i + R_j) + skin */
-  double plate_z0;           /* plate height at the last build */
-  size_t built_n;            /* particles at the last build */
+  double *hist_z; /* zx, zy, zz of each */
+  unsigned char
+      *hist_touch; /* and its touch state (contact_terms.h: sticking, slipping, pulling) */
+  double cutoff;   /* max(R_i + R_j) + skin */
+  double plate_z0; /* plate height at the last build */
+  size_t built_n;  /* particles at the last build */
   int valid;
 } bl_nlist;
 
@@ -189,13 +190,18 @@ bl_status bl_guards_check(bl_sim *sim);
 
 /* threads.c */
 int bl_thread_id(void);
+int bl_thread_team(void); /* the threads of the enclosing parallel region (1 outside one) */
 bl_status bl_threads_prepare(bl_sim *sim);
+
+/* pair_kernel.c */
+void bl_pair_forces(bl_sim *sim, int t, int nt);
+void bl_pair_reduce(bl_sim *sim, int t, int nt);
 
 /* contact.c */
 void bl_forces(bl_sim *sim);
-void bl_pair_forces(bl_sim *sim, int t, int nt);
-void bl_pair_reduce(bl_sim *sim, int t, int nt);
 void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp);
+/* Whether t is a contact's touch state as the kernels write it (a checkpoint's are checked). */
+int bl_touch_valid(unsigned char t);
 double bl_contact_elastic_energy(bl_sim *sim, int species);
 
 /* integrate.c: thread t of nt does its share (t = 0, nt = 1: everything) */

@@ -2,7 +2,7 @@
 /* threads.c: the threads of a run: their count, the share of particles each owns
  * (bl_thread_range) and the buffers of the threaded force loop. omp.h and the OpenMP runtime
  * calls are here only; the parallel region is the run loop (sim.c, one region per bl_sim_run),
- * and its barriers and worksharing sit in the step (sim.c) and the pair kernel (contact.c).
+ * and its barriers and worksharing sit in the step (sim.c) and the pair kernel (pair_kernel.c).
  * Built without OpenMP, everything runs on one thread. */
 #include "sim_internal.h"
 
@@ -17,6 +17,14 @@ int bl_thread_id(void) {
   return omp_get_thread_num();
 #else
   return 0;
+#endif
+}
+
+int bl_thread_team(void) {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
 #endif
 }
 
@@ -67,9 +75,11 @@ int bl_sim_threads_used(bl_sim *sim) {
   return mobile_count(&sim->p) < need ? 1 : sim->threads;
 }
 
-/* Sizes the per-thread buffers for the current particle count and zeroes them (outside the
- * step loop, at the start of a run): the pair kernel adds into them and bl_pair_reduce zeroes
- * what it has read, so that they are zero where the kernel adds at every step (pair_kernel.c). */
+/* Sizes the per-thread buffers for the current particle count and zeroes them, outside the step
+ * loop (when the forces are evaluated anew: a new particle, a glue change, a new thread count,
+ * a restore). The pair kernel adds into a buffer only for the mobile particles beyond its
+ * share, and every step's bl_pair_reduce adds and zeroes exactly those, so the buffers are zero
+ * there at every step in between (pair_kernel.c). */
 bl_status bl_threads_prepare(bl_sim *sim) {
   if (sim->threads <= 1) return BL_OK;
   size_t need = (size_t)sim->threads * 6 * sim->p.n;

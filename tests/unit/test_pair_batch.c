@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_pair_batch.c: the batched, vectorised pair kernel for linear laws (pair_kernel.c) gives
- * the pair-by-pair kernel's results bit for bit: a vibrated bilayer with friction, at one and
- * two threads, unclamped and clamped, run both ways and every particle's position, velocity and
- * spin compared, and so is every contact's spring. */
+ * the pair-by-pair kernel's results bit for bit: a settling vibrated bilayer with friction, run
+ * both ways (sim->pair_by_pair), at 1, 2 and 3 threads, clamped, with frictionless and
+ * spring-less pairs among the laws, with the heavy layer glued, and glued and unglued between
+ * runs; every particle's position, velocity, spin, force and torque and every pair's spring and
+ * touch state compared. */
 #include "sim_internal.h"
 
 #include <stdio.h>
@@ -15,9 +17,15 @@ static void check(int ok, const char *what) {
   fails += !ok;
 }
 
+typedef struct {
+  int threads, clamp;
+  int glue;  /* 1: the heavy layer glued; 2: glued, then unglued, between runs */
+  int mixed; /* heavy-light frictionless, light-light without a tangential spring */
+} scene;
+
 /* A 12 x 12 heavy lattice near close packing under 60 light spheres on a plate at Gamma = 0.8,
- * 50 Hz: many contacts that go on, sticking and slipping, and collisions. */
-static bl_sim *bilayer(int pair_by_pair, int threads, int clamp) {
+ * 50 Hz, e = 0.5: many contacts that go on, sticking and slipping, and collisions. */
+static bl_sim *bilayer(int pair_by_pair, scene sc) {
   bl_config cfg = {.dt = 1e-5, .gravity = 9.81, .seed = 7};
   bl_sim *sim;
   char err[256];
@@ -28,49 +36,71 @@ static bl_sim *bilayer(int pair_by_pair, int threads, int clamp) {
     return NULL;
   const int s[3] = {heavy, light, BL_PLATE};
   for (int a = 0; a < 2; a++)
-    for (int b = a; b < 3; b++)
-      if (bl_contact_from_restitution(sim, s[a], s[b], 0.5, 2e-4, 0.5, 2.0 / 7, clamp) != BL_OK)
+    for (int b = a; b < 3; b++) {
+      const double mu = sc.mixed && a == 0 && b == 1 ? 0 : 0.5;
+      const double kt_kn = sc.mixed && a == 1 && b == 1 ? 0 : 2.0 / 7;
+      if (bl_contact_from_restitution(sim, s[a], s[b], 0.5, 2e-4, mu, kt_kn, sc.clamp) != BL_OK)
         return NULL;
+    }
   if (bl_sim_lattice(sim, heavy, 12, 12, 0.9) != BL_OK || bl_sim_scatter(sim, light, 60) != BL_OK ||
-      bl_plate_gamma(sim, 0.8, 50, 0) != BL_OK || bl_sim_set_threads(sim, threads) != BL_OK ||
+      bl_plate_gamma(sim, 0.8, 50, 0) != BL_OK || bl_sim_set_threads(sim, sc.threads) != BL_OK ||
       bl_sim_set_thread_min(sim, 0) != BL_OK)
     return NULL;
   sim->pair_by_pair = pair_by_pair;
   return sim;
 }
 
+static int run(bl_sim *sim, scene sc, uint64_t steps) {
+  const int heavy = 0;
+  if (sc.glue == 1 && bl_species_glue(sim, heavy, 1) != BL_OK) return 0;
+  if (bl_sim_run(sim, steps, NULL) != BL_OK) return printf("run: %s\n", sim->err), 0;
+  if (sc.glue != 2) return 1;
+  return bl_species_glue(sim, heavy, 1) == BL_OK && bl_sim_run(sim, steps, NULL) == BL_OK &&
+         bl_species_glue(sim, heavy, 0) == BL_OK && bl_sim_run(sim, steps, NULL) == BL_OK;
+}
+
 static int same(const double *a, const double *b, size_t n) { return !memcmp(a, b, n * sizeof *a); }
 
-static void compare(int threads, int clamp) {
-  bl_sim *batched = bilayer(0, threads, clamp), *single = bilayer(1, threads, clamp);
-  char what[128];
-  if (!batched || !single) {
-    check(0, "set up the bilayer");
-    return;
-  }
-  int ok = bl_sim_run(batched, 20000, NULL) == BL_OK && bl_sim_run(single, 20000, NULL) == BL_OK;
-  if (!ok) printf("run: %s%s\n", batched->err, single->err);
-  const bl_particles *p = &batched->p, *q = &single->p;
-  const bl_nlist *l = &batched->nl, *m = &single->nl;
+static int alike(const bl_sim *a, const bl_sim *b) {
+  const bl_particles *p = &a->p, *q = &b->p;
+  const bl_nlist *l = &a->nl, *m = &b->nl;
+  const size_t n = p->n;
+  if (n != q->n || l->npairs != m->npairs) return 0;
+  int ok = same(p->x, q->x, n) && same(p->y, q->y, n) && same(p->z, q->z, n) &&
+           same(p->vx, q->vx, n) && same(p->vy, q->vy, n) && same(p->vz, q->vz, n) &&
+           same(p->wx, q->wx, n) && same(p->wy, q->wy, n) && same(p->wz, q->wz, n);
+  for (size_t i = 0; ok && i < n; i++) /* (a glued particle's forces are not read) */
+    ok = p->glued[i] || (p->fx[i] == q->fx[i] && p->fy[i] == q->fy[i] && p->fz[i] == q->fz[i] &&
+                         p->tx[i] == q->tx[i] && p->ty[i] == q->ty[i] && p->tz[i] == q->tz[i]);
+  return ok && same(l->zx, m->zx, l->npairs) && same(l->zy, m->zy, l->npairs) &&
+         same(l->zz, m->zz, l->npairs) && !memcmp(l->touch, m->touch, l->npairs);
+}
+
+static void compare(scene sc) {
+  bl_sim *batched = bilayer(0, sc), *single = bilayer(1, sc);
+  char what[160];
+  snprintf(what, sizeof what, "%d thread(s)%s%s%s: alike bit for bit", sc.threads,
+           sc.clamp ? ", clamped" : "",
+           sc.glue == 1 ? ", heavy glued"
+           : sc.glue    ? ", re-glued"
+                        : "",
+           sc.mixed ? ", frictionless and spring-less pairs" : "");
+  const int ok = batched && single && run(batched, sc, 20000) && run(single, sc, 20000);
+  check(ok && alike(batched, single), what);
   size_t touching = 0;
-  for (size_t k = 0; ok && k < l->npairs; k++) touching += l->touch[k] != 0;
-  ok = ok && p->n == q->n && same(p->x, q->x, p->n) && same(p->z, q->z, p->n) &&
-       same(p->vx, q->vx, p->n) && same(p->vz, q->vz, p->n) && same(p->wx, q->wx, p->n) &&
-       same(p->wy, q->wy, p->n) && same(p->wz, q->wz, p->n);
-  ok = ok && l->npairs == m->npairs && same(l->zx, m->zx, l->npairs) &&
-       same(l->zy, m->zy, l->npairs) && !memcmp(l->touch, m->touch, l->npairs);
-  snprintf(what, sizeof what, "%d thread(s), %s: 20000 steps alike bit for bit (%zu particles)",
-           threads, clamp ? "clamped" : "unclamped", p->n);
-  check(ok, what);
-  snprintf(what, sizeof what, "the test has contacts to compare (%zu touching at the end)",
-           touching);
-  check(touching > 100, what);
+  for (size_t k = 0; ok && k < batched->nl.npairs; k++) touching += batched->nl.touch[k] != 0;
+  snprintf(what, sizeof what, "  with contacts to compare (%zu touching at the end)", touching);
+  check(touching > 30, what);
   bl_sim_free(batched), bl_sim_free(single);
 }
 
 int main(void) {
-  compare(1, 0);
-  compare(2, 0);
-  compare(1, 1);
+  compare((scene){1, 0, 0, 0});
+  compare((scene){2, 0, 0, 0});
+  compare((scene){3, 0, 0, 0});
+  compare((scene){1, 1, 0, 0});
+  compare((scene){1, 0, 0, 1});
+  compare((scene){3, 0, 1, 0});
+  compare((scene){2, 1, 2, 1});
   return fails != 0;
 }

@@ -1,0 +1,101 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_checkpoint_list.c: a checkpoint whose neighbour list is not one the build makes is
+ * refused as damaged, not run: a glued particle that owns pairs (the candidate test, which runs
+ * over the mobile particles, would read flags never written), a pair owned by its mobile
+ * partner of higher index (a threaded run would lose its force) and touch states the kernels
+ * never write (the batched kernel and the pair-by-pair one would disagree). The undamaged file
+ * restores and runs. */
+#include "bilayer_io.h"
+#include "sim_internal.h"
+
+#include <hdf5.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static int fails;
+
+static void check(int ok, const char *what) {
+  printf("%s: %s\n", what, ok ? "ok" : "FAILED");
+  fails += !ok;
+}
+
+/* Rewrites dataset `name` of the file (n values of the given type) through edit(values). */
+static int damage(const char *path, const char *name, hid_t type, size_t size, size_t n,
+                  void (*edit)(void *values, const bl_sim *sim), const bl_sim *sim) {
+  void *v = calloc(n, size);
+  hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT),
+        d = f >= 0 ? H5Dopen2(f, name, H5P_DEFAULT) : -1;
+  int ok = v && d >= 0 && H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0;
+  if (ok) edit(v, sim);
+  ok = ok && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0;
+  if (d >= 0) H5Dclose(d);
+  if (f >= 0) H5Fclose(f);
+  free(v);
+  return ok;
+}
+
+static void glue_owners(void *v, const bl_sim *sim) { /* particles 0-9 glued, rows kept */
+  (void)sim;
+  for (int i = 0; i < 10; i++) ((unsigned char *)v)[i] = 1;
+}
+static void touch_eight(void *v, const bl_sim *sim) { /* every touching pair's state 8 */
+  for (size_t k = 0; k < sim->nl.npairs; k++)
+    if (((unsigned char *)v)[k]) ((unsigned char *)v)[k] = 8;
+}
+static void plate_three(void *v, const bl_sim *sim) { ((unsigned char *)v)[sim->p.n - 1] = 3; }
+static void lower_partner(void *v, const bl_sim *sim) { /* a pair of particle 1's row -> 0 */
+  ((uint32_t *)v)[sim->nl.first[1]] = 0;
+}
+
+int main(void) {
+  bl_config cfg = {.dt = 1e-5, .gravity = 9.81, .seed = 7};
+  bl_sim *sim;
+  char err[512], path[64], what[160];
+  if (bl_sim_new(&cfg, &sim, err, sizeof err) != BL_OK) return fprintf(stderr, "%s\n", err), 1;
+  int heavy, light;
+  bl_species_add(sim, "heavy", 9.25e-5, 1.5e-3, &heavy);
+  bl_species_add(sim, "light", 2.29e-5, 1.5e-3, &light);
+  const int s[3] = {heavy, light, BL_PLATE};
+  for (int a = 0; a < 2; a++)
+    for (int b = a; b < 3; b++)
+      bl_contact_from_restitution(sim, s[a], s[b], 0.5, 2e-4, 0.5, 2.0 / 7, 0);
+  if (bl_sim_lattice(sim, heavy, 12, 12, 0.9) != BL_OK || bl_sim_scatter(sim, light, 60) != BL_OK ||
+      bl_plate_gamma(sim, 0.8, 50, 0) != BL_OK || bl_sim_run(sim, 3000, NULL) != BL_OK)
+    return fprintf(stderr, "%s\n", sim->err), 1;
+  if (sim->nl.first[1] == sim->nl.first[2] || sim->nl.first[10] == 0)
+    return fprintf(stderr, "no pairs to damage\n"), 1;
+  snprintf(path, sizeof path, "/tmp/test_checkpoint_list_%d.h5", (int)getpid());
+  struct {
+    const char *name, *what;
+    hid_t type;
+    size_t size, n;
+    void (*edit)(void *, const bl_sim *);
+  } cases[] = {
+      {"particles/glued", "glued particles that own pairs", H5T_NATIVE_UCHAR, 1, sim->p.n,
+       glue_owners},
+      {"neighbours/touch", "touch state 8", H5T_NATIVE_UCHAR, 1, sim->nl.npairs, touch_eight},
+      {"particles/plate_touch", "plate touch state 3", H5T_NATIVE_UCHAR, 1, sim->p.n, plate_three},
+      {"neighbours/nbr", "a pair owned by its partner of higher index", H5T_NATIVE_UINT32, 4,
+       sim->nl.npairs, lower_partner},
+  };
+  for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
+    bl_sim *back = NULL;
+    const int written =
+        bl_sim_checkpoint(sim, path) == BL_OK &&
+        damage(path, cases[c].name, cases[c].type, cases[c].size, cases[c].n, cases[c].edit, sim);
+    const bl_status st = written ? bl_sim_restore(path, &back, err, sizeof err) : BL_OK;
+    snprintf(what, sizeof what, "%s: refused (%s)", cases[c].what, st != BL_OK ? err : "restored");
+    check(written && st == BL_EIO && strstr(err, "damaged"), what);
+    bl_sim_free(back);
+  }
+  bl_sim *back = NULL;
+  const int ok = bl_sim_checkpoint(sim, path) == BL_OK &&
+                 bl_sim_restore(path, &back, err, sizeof err) == BL_OK &&
+                 bl_sim_run(back, 100, NULL) == BL_OK;
+  check(ok, "the undamaged checkpoint restores and runs");
+  bl_sim_free(back), bl_sim_free(sim);
+  remove(path);
+  return fails != 0;
+}
