@@ -88,7 +88,7 @@ bl_status bl_threads_prepare(bl_sim *sim) {
     if (!b) return bl_fail(sim, BL_ENOMEM, "out of memory for the thread buffers");
     sim->tbuf = b, sim->tbuf_n = need;
   }
-  memset(sim->tbuf, 0, need * sizeof *sim->tbuf);
+  if (need) memset(sim->tbuf, 0, need * sizeof *sim->tbuf); /* (no particles: no buffer yet) */
   return BL_OK;
 }
 
