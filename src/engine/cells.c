@@ -40,8 +40,7 @@ static double wrap(double x, double l) {
   return x < 0 ? x + l : (x >= l ? 0 : x);
 }
 
-/* The pair (i, j) belongs in i's list: i mobile, and j glued or a mobile of higher index. */
-static int owns(const bl_particles *p, size_t i, size_t j) {
+int bl_nlist_owns(const bl_particles *p, size_t i, size_t j) {
   return i != j && !p->glued[i] && (p->glued[j] || j > i);
 }
 
@@ -140,7 +139,7 @@ static int list_cells(bl_sim *sim, size_t i) {
       const int c = row + neighbour_cell(cx, ox, nl->ncx, &rx);
       for (size_t k = nl->cell_start[c]; k < nl->cell_start[c + 1]; k++) {
         const size_t j = nl->cell_items[k];
-        if (!owns(p, i, j)) continue;
+        if (!bl_nlist_owns(p, i, j)) continue;
         const double dx = (p->x[j] - xi) - lx * rx, dy = (p->y[j] - yi) - ly * ry;
         const double dz = p->z[j] - zi, s = ri + p->radius[j] + skin;
         if (dx * dx + dy * dy + dz * dz < s * s && !push(sim, i, j, -rx, -ry)) return 0;
@@ -153,7 +152,7 @@ static int list_cells(bl_sim *sim, size_t i) {
 static int list_brute(bl_sim *sim, size_t i) {
   const bl_particles *p = &sim->p;
   for (size_t j = 0; j < p->n; j++) {
-    if (!owns(p, i, j) || !near(sim, i, j, sim->cfg.skin)) continue;
+    if (!bl_nlist_owns(p, i, j) || !near(sim, i, j, sim->cfg.skin)) continue;
     /* -1, 0 or 1 boxes (positions are wrapped); by sign, so that a non-finite position, which
      * the state check stops within 64 steps, never reaches an int conversion (undefined for
      * NaN) */

@@ -365,13 +365,10 @@ static int read_list(hid_t f, bl_sim *sim) {
   for (size_t k = 0; ok && k < np; k++) ok = nl->nbr[k] < n;
   ok = ok && nl->first[0] == 0 && nl->first[n] == np; /* each particle's slice of nbr */
   for (size_t i = 0; ok && i < n; i++) ok = nl->first[i] <= nl->first[i + 1];
-  /* the pairs the build makes (the kernels rely on it): owned by a mobile particle, the partner
-   * glued or a mobile one of higher index, and a touch state the kernels write */
+  /* the pairs the build makes (the kernels rely on it), with touch states the kernels write */
   for (size_t i = 0; ok && i < n; i++)
-    for (size_t k = nl->first[i]; ok && k < nl->first[i + 1]; k++) {
-      const size_t j = nl->nbr[k];
-      ok = !sim->p.glued[i] && j != i && (sim->p.glued[j] || j > i) && bl_touch_valid(nl->touch[k]);
-    }
+    for (size_t k = nl->first[i]; ok && k < nl->first[i + 1]; k++)
+      ok = bl_nlist_owns(&sim->p, i, nl->nbr[k]) && bl_touch_valid(nl->touch[k]);
   if (ok) {
     nl->npairs = np, nl->cap = cap, nl->first_cap = n + 1;
     ok = bl_nlist_adopt(sim, shift, shift + cap); /* owners and image bytes; checks the shifts */

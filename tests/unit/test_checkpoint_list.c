@@ -6,7 +6,7 @@
  * never write (the batched kernel and the pair-by-pair one would disagree). The undamaged file
  * restores and runs. */
 #include "bilayer_io.h"
-#include "sim_internal.h"
+#include "test_bilayer.h"
 
 #include <hdf5.h>
 #include <stdio.h>
@@ -50,20 +50,10 @@ static void lower_partner(void *v, const bl_sim *sim) { /* a pair of particle 1'
 }
 
 int main(void) {
-  bl_config cfg = {.dt = 1e-5, .gravity = 9.81, .seed = 7};
-  bl_sim *sim;
   char err[512], path[64], what[160];
-  if (bl_sim_new(&cfg, &sim, err, sizeof err) != BL_OK) return fprintf(stderr, "%s\n", err), 1;
-  int heavy, light;
-  bl_species_add(sim, "heavy", 9.25e-5, 1.5e-3, &heavy);
-  bl_species_add(sim, "light", 2.29e-5, 1.5e-3, &light);
-  const int s[3] = {heavy, light, BL_PLATE};
-  for (int a = 0; a < 2; a++)
-    for (int b = a; b < 3; b++)
-      bl_contact_from_restitution(sim, s[a], s[b], 0.5, 2e-4, 0.5, 2.0 / 7, 0);
-  if (bl_sim_lattice(sim, heavy, 12, 12, 0.9) != BL_OK || bl_sim_scatter(sim, light, 60) != BL_OK ||
-      bl_plate_gamma(sim, 0.8, 50, 0) != BL_OK || bl_sim_run(sim, 3000, NULL) != BL_OK)
-    return fprintf(stderr, "%s\n", sim->err), 1;
+  bl_sim *sim = test_bilayer(60, 0, 0);
+  if (!sim || bl_sim_run(sim, 3000, NULL) != BL_OK)
+    return fprintf(stderr, "%s\n", sim ? sim->err : "no bilayer"), 1;
   if (sim->nl.first[1] == sim->nl.first[2] || sim->nl.first[10] == 0)
     return fprintf(stderr, "no pairs to damage\n"), 1;
   snprintf(path, sizeof path, "/tmp/test_checkpoint_list_%d.h5", (int)getpid());

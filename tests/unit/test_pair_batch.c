@@ -5,9 +5,8 @@
  * spring-less pairs among the laws, with the heavy layer glued, and glued and unglued between
  * runs; every particle's position, velocity, spin, force and torque and every pair's spring and
  * touch state compared. */
-#include "sim_internal.h"
+#include "test_bilayer.h"
 
-#include <stdio.h>
 #include <string.h>
 
 static int fails;
@@ -23,29 +22,9 @@ typedef struct {
   int mixed; /* heavy-light frictionless, light-light without a tangential spring */
 } scene;
 
-/* A 12 x 12 heavy lattice near close packing under 60 light spheres on a plate at Gamma = 0.8,
- * 50 Hz, e = 0.5: many contacts that go on, sticking and slipping, and collisions. */
 static bl_sim *bilayer(int pair_by_pair, scene sc) {
-  bl_config cfg = {.dt = 1e-5, .gravity = 9.81, .seed = 7};
-  bl_sim *sim;
-  char err[256];
-  if (bl_sim_new(&cfg, &sim, err, sizeof err) != BL_OK) return fprintf(stderr, "%s\n", err), NULL;
-  int heavy, light;
-  if (bl_species_add(sim, "heavy", 9.25e-5, 1.5e-3, &heavy) != BL_OK ||
-      bl_species_add(sim, "light", 2.29e-5, 1.5e-3, &light) != BL_OK)
-    return NULL;
-  const int s[3] = {heavy, light, BL_PLATE};
-  for (int a = 0; a < 2; a++)
-    for (int b = a; b < 3; b++) {
-      const double mu = sc.mixed && a == 0 && b == 1 ? 0 : 0.5;
-      const double kt_kn = sc.mixed && a == 1 && b == 1 ? 0 : 2.0 / 7;
-      if (bl_contact_from_restitution(sim, s[a], s[b], 0.5, 2e-4, mu, kt_kn, sc.clamp) != BL_OK)
-        return NULL;
-    }
-  if (bl_sim_lattice(sim, heavy, 12, 12, 0.9) != BL_OK || bl_sim_scatter(sim, light, 60) != BL_OK ||
-      bl_plate_gamma(sim, 0.8, 50, 0) != BL_OK || bl_sim_set_threads(sim, sc.threads) != BL_OK ||
-      bl_sim_set_thread_min(sim, 0) != BL_OK)
-    return NULL;
+  bl_sim *sim = test_bilayer(60, sc.clamp, sc.mixed);
+  if (!sim || bl_sim_set_threads(sim, sc.threads) != BL_OK) return bl_sim_free(sim), NULL;
   sim->pair_by_pair = pair_by_pair;
   return sim;
 }

@@ -6,7 +6,7 @@
  * after a threaded run and after re-gluing. With OMP_THREAD_LIMIT=1 in the environment it
  * checks instead that a run asked for two threads, given one by OpenMP, is the one-thread run
  * bit for bit (no share left without a thread). */
-#include "sim_internal.h"
+#include "test_bilayer.h"
 
 #include <math.h>
 #include <omp.h>
@@ -21,26 +21,7 @@ static void check(int ok, const char *what) {
   fails += !ok;
 }
 
-static bl_sim *bilayer(void) {
-  bl_config cfg = {.dt = 1e-5, .gravity = 9.81, .seed = 7};
-  bl_sim *sim;
-  char err[256];
-  if (bl_sim_new(&cfg, &sim, err, sizeof err) != BL_OK) return fprintf(stderr, "%s\n", err), NULL;
-  int heavy, light;
-  if (bl_species_add(sim, "heavy", 9.25e-5, 1.5e-3, &heavy) != BL_OK ||
-      bl_species_add(sim, "light", 2.29e-5, 1.5e-3, &light) != BL_OK)
-    return NULL;
-  const int s[3] = {heavy, light, BL_PLATE};
-  for (int a = 0; a < 2; a++)
-    for (int b = a; b < 3; b++)
-      if (bl_contact_from_restitution(sim, s[a], s[b], 0.5, 2e-4, 0.5, 2.0 / 7, 0) != BL_OK)
-        return NULL;
-  if (bl_sim_lattice(sim, heavy, 12, 12, 0.9) != BL_OK ||
-      bl_sim_scatter(sim, light, 100) != BL_OK || bl_plate_gamma(sim, 0.8, 50, 0) != BL_OK ||
-      bl_sim_set_thread_min(sim, 0) != BL_OK)
-    return NULL;
-  return sim;
-}
+static bl_sim *bilayer(void) { return test_bilayer(100, 0, 0); }
 
 /* The pair forces of the current state with nt threads, into f (6 n: forces, torques); the
  * springs and touch states the evaluation changes are put back. */
