@@ -40,10 +40,6 @@ static double wrap(double x, double l) {
   return x < 0 ? x + l : (x >= l ? 0 : x);
 }
 
-int bl_nlist_owns(const bl_particles *p, size_t i, size_t j) {
-  return i != j && !p->glued[i] && (p->glued[j] || j > i);
-}
-
 static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
   const bl_particles *p = &sim->p;
   double dx = bl_min_image(p->x[j] - p->x[i], sim->cfg.lx);

@@ -168,7 +168,9 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
 void bl_nlist_free(bl_nlist *nl);
 /* Whether the pair (i, j) belongs in i's list: i mobile, and j glued or a mobile of higher
  * index (so that each pair is listed once, by a particle whose forces are integrated). */
-int bl_nlist_owns(const bl_particles *p, size_t i, size_t j);
+static inline int bl_nlist_owns(const bl_particles *p, size_t i, size_t j) {
+  return i != j && !p->glued[i] && (p->glued[j] || j > i);
+}
 bl_status bl_nlist_build(bl_sim *sim);
 /* What the rebuild criterion reads of the list, taken before the step's first barrier so that
  * every thread decides alike while the master may already be rebuilding: whether the list is
