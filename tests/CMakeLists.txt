@@ -12,6 +12,9 @@ bl_unit_test(unit.thread_forces test_thread_forces bilayer_engine)
 bl_unit_test(unit.checkpoint_list test_checkpoint_list bilayer_io)
 add_test(NAME unit.thread_limit COMMAND test_thread_forces)
 set_tests_properties(unit.thread_limit PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1")
+if(NOT BILAYER_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release") # (the sanitizers' build is not vectorised)
+add_test(NAME kernel.vectorised COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernel/vectorised.sh $<TARGET_FILE:bilayer>)
+endif()
 
 # the physics tests run through `bilayer test` (the users' runner), one ctest entry per file
 file(GLOB PHYSICS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*_test.lua)
