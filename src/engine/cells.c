@@ -13,6 +13,8 @@ void bl_nlist_free(bl_nlist *nl) {
   free(nl->own), free(nl->image), free(nl->cand);
   free(nl->cell_start), free(nl->cell_items);
   free(nl->hist_first), free(nl->hist_nbr), free(nl->hist_z), free(nl->hist_touch);
+  for (int t = 0; t < nl->parts_cap; t++) free(nl->parts[t].nbr), free(nl->parts[t].image);
+  free(nl->parts);
   memset(nl, 0, sizeof *nl);
 }
 
@@ -77,6 +79,26 @@ static int push(bl_sim *sim, size_t i, size_t j, int ix, int iy) {
   return 1;
 }
 
+/* Appends j to a thread's rows (a shared build): owners, springs and touch states are set when
+ * the rows are copied into the list. */
+static int part_push(bl_list_part *part, size_t j, int ix, int iy) {
+  if (part->n == part->cap) {
+    const size_t cap = part->cap ? 2 * part->cap : 1024;
+    if (!resize((void **)&part->nbr, cap, sizeof(uint32_t)) ||
+        !resize((void **)&part->image, cap, 1))
+      return part->failed = 1, 0;
+    part->cap = cap;
+  }
+  part->nbr[part->n] = (uint32_t)j, part->image[part->n] = BL_IMAGE(ix, iy);
+  part->n++;
+  return 1;
+}
+
+/* Appends pair (i, j) to the list, or to a thread's rows when part is set. */
+static int list_push(bl_sim *sim, bl_list_part *part, size_t i, size_t j, int ix, int iy) {
+  return part ? part_push(part, j, ix, iy) : push(sim, i, j, ix, iy);
+}
+
 /* The cell index along one axis, clamped to [0, n); a NaN coordinate gives 0 (see push). */
 static int cell_index(double u, int n) { return u >= 1 ? (u < n ? (int)u : n - 1) : 0; }
 
@@ -121,7 +143,7 @@ static int neighbour_cell(int c, int o, int n, int *r) {
 
 /* i's list from the 3 x 3 cells around it. The test is near()'s, d - l rint(d / l) with the
  * cell's r for rint(d / l) (the same rounding, so the same list), without its divisions. */
-static int list_cells(bl_sim *sim, size_t i) {
+static int list_cells(bl_sim *sim, bl_list_part *part, size_t i) {
   bl_nlist *nl = &sim->nl;
   const bl_particles *p = &sim->p;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly, xi = p->x[i], yi = p->y[i], zi = p->z[i];
@@ -138,14 +160,14 @@ static int list_cells(bl_sim *sim, size_t i) {
         if (!bl_nlist_owns(p, i, j)) continue;
         const double dx = (p->x[j] - xi) - lx * rx, dy = (p->y[j] - yi) - ly * ry;
         const double dz = p->z[j] - zi, s = ri + p->radius[j] + skin;
-        if (dx * dx + dy * dy + dz * dz < s * s && !push(sim, i, j, -rx, -ry)) return 0;
+        if (dx * dx + dy * dy + dz * dz < s * s && !list_push(sim, part, i, j, -rx, -ry)) return 0;
       }
     }
   }
   return 1;
 }
 
-static int list_brute(bl_sim *sim, size_t i) {
+static int list_brute(bl_sim *sim, bl_list_part *part, size_t i) {
   const bl_particles *p = &sim->p;
   for (size_t j = 0; j < p->n; j++) {
     if (!bl_nlist_owns(p, i, j) || !near(sim, i, j, sim->cfg.skin)) continue;
@@ -154,7 +176,8 @@ static int list_brute(bl_sim *sim, size_t i) {
      * NaN) */
     const double rx = rint((p->x[j] - p->x[i]) / sim->cfg.lx),
                  ry = rint((p->y[j] - p->y[i]) / sim->cfg.ly);
-    if (!push(sim, i, j, rx > 0 ? -1 : rx < 0 ? 1 : 0, ry > 0 ? -1 : ry < 0 ? 1 : 0)) return 0;
+    if (!list_push(sim, part, i, j, rx > 0 ? -1 : rx < 0 ? 1 : 0, ry > 0 ? -1 : ry < 0 ? 1 : 0))
+      return 0;
   }
   return 1;
 }
@@ -204,24 +227,23 @@ static size_t old_slot(const bl_nlist *nl, size_t old_n, size_t a, size_t b) {
   return SIZE_MAX;
 }
 
-static void carry_history(bl_nlist *nl, size_t n, size_t old_n, int had_old) {
-  if (!had_old) return;
-  for (size_t i = 0; i < n; i++)
-    for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) {
-      size_t j = nl->nbr[k], s = old_slot(nl, old_n, i, j);
-      int flip = 0;
-      if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i), flip = 1;
-      if (s == SIZE_MAX) continue;
-      /* the pair may come back the other way round (a particle glued or unglued changes which
+/* The kept springs back on particle i's pairs, list entries [k0, k1). */
+static void carry_history(bl_nlist *nl, size_t i, size_t k0, size_t k1, size_t old_n) {
+  for (size_t k = k0; k < k1; k++) {
+    size_t j = nl->nbr[k], s = old_slot(nl, old_n, i, j);
+    int flip = 0;
+    if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i), flip = 1;
+    if (s == SIZE_MAX) continue;
+    /* the pair may come back the other way round (a particle glued or unglued changes which
        * one owns it): the spring is j's displacement relative to i, so it changes sign */
-      const double sgn = flip ? -1.0 : 1.0;
-      nl->zx[k] = sgn * nl->hist_z[3 * s], nl->zy[k] = sgn * nl->hist_z[3 * s + 1];
-      nl->zz[k] = sgn * nl->hist_z[3 * s + 2];
-      nl->touch[k] = nl->hist_touch[s]; /* touching, and sticking or slipping (contact_terms.h) */
-    }
+    const double sgn = flip ? -1.0 : 1.0;
+    nl->zx[k] = sgn * nl->hist_z[3 * s], nl->zy[k] = sgn * nl->hist_z[3 * s + 1];
+    nl->zz[k] = sgn * nl->hist_z[3 * s + 2];
+    nl->touch[k] = nl->hist_touch[s]; /* touching, and sticking or slipping (contact_terms.h) */
+  }
 }
 
-bl_status bl_nlist_build(bl_sim *sim) {
+bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
   bl_nlist *nl = &sim->nl;
   bl_particles *p = &sim->p;
   double lx = sim->cfg.lx, ly = sim->cfg.ly;
@@ -234,12 +256,18 @@ bl_status bl_nlist_build(bl_sim *sim) {
                    "the box (%g x %g m) must be at least twice the interaction range %g m", lx, ly,
                    nl->cutoff);
   for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
-  int had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
-  size_t old_n = had_old ? nl->built_n : 0;
-  if (had_old && !keep_history(nl, old_n)) goto oom;
+  nl->had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
+  nl->old_n = nl->had_old ? nl->built_n : 0;
+  if (nl->had_old && !keep_history(nl, nl->old_n)) goto oom;
   if (p->n + 1 > nl->first_cap) {
     if (!resize((void **)&nl->first, p->n + 1, sizeof(size_t))) goto oom;
     nl->first_cap = p->n + 1;
+  }
+  if (nt > nl->parts_cap) {
+    bl_list_part *parts = realloc(nl->parts, (size_t)nt * sizeof *parts);
+    if (!parts) goto oom;
+    memset(parts + nl->parts_cap, 0, (size_t)(nt - nl->parts_cap) * sizeof *parts);
+    nl->parts = parts, nl->parts_cap = nt;
   }
   /* cells at least one interaction range wide, and not more of them than about 4 per particle
    * (a huge sparse box would otherwise allocate a huge grid; larger cells stay correct) */
@@ -252,29 +280,109 @@ bl_status bl_nlist_build(bl_sim *sim) {
     fx *= shrink, fy *= shrink;
   }
   nl->ncx = (int)fx, nl->ncy = (int)fy;
-  int cells = nl->ncx >= 3 && nl->ncy >= 3;
-  if (cells) {
+  if (nl->ncx >= 3 && nl->ncy >= 3) {
     nl->cw_x = lx / nl->ncx, nl->cw_y = ly / nl->ncy;
     if (!bin_particles(sim)) goto oom;
   }
-  if (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap)) goto oom;
-  nl->npairs = 0;
-  for (size_t i = 0; i < p->n; i++) {
-    nl->first[i] = nl->npairs;
-    if (!p->glued[i] && !(cells ? list_cells(sim, i) : list_brute(sim, i))) goto oom;
+  /* one thread writes its rows straight into the list */
+  if (nt <= 1 && (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap))) goto oom;
+  nl->npairs = 0, nl->failed = 0;
+  return BL_OK;
+oom:
+  return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+}
+
+/* Thread t's rows: first[i] for each of its particles i (an offset within its part where
+ * threads share the build) and the pairs. */
+void bl_nlist_build_rows(bl_sim *sim, int t, int nt) {
+  bl_nlist *nl = &sim->nl;
+  const bl_particles *p = &sim->p;
+  const int cells = nl->ncx >= 3 && nl->ncy >= 3;
+  /* a thread's part in a local copy while it grows: the parts of the threads lie side by side,
+   * in the same cache lines */
+  bl_list_part local = nt > 1 ? nl->parts[t] : (bl_list_part){0};
+  bl_list_part *part = nt > 1 ? &local : NULL;
+  size_t lo, hi;
+  bl_thread_range(sim, t, nt, &lo, &hi);
+  local.n = 0, local.failed = 0;
+  for (size_t i = lo; i < hi; i++) {
+    nl->first[i] = part ? part->n : nl->npairs;
+    if (!p->glued[i] && !(cells ? list_cells(sim, part, i) : list_brute(sim, part, i))) {
+      if (part) /* (join reports it) */
+        local.failed = 1;
+      else
+        nl->failed = 1;
+      break;
+    }
+  }
+  if (part) nl->parts[t] = local;
+}
+
+bl_status bl_nlist_build_join(bl_sim *sim, int nt) {
+  bl_nlist *nl = &sim->nl;
+  bl_particles *p = &sim->p;
+  if (nt > 1) {
+    size_t total = 0;
+    for (int t = 0; t < nt; t++) {
+      if (nl->parts[t].failed) goto oom;
+      nl->parts[t].base = total;
+      total += nl->parts[t].n;
+    }
+    if (!pairs_reserve(nl, total) || !shift_reserve(nl, nl->cap)) goto oom;
+    nl->npairs = total;
+  } else if (nl->failed) {
+    goto oom;
   }
   nl->first[p->n] = nl->npairs;
-  carry_history(nl, p->n, old_n, had_old);
-  memcpy(p->x0, p->x, p->n * sizeof(double));
-  memcpy(p->y0, p->y, p->n * sizeof(double));
-  memcpy(p->z0, p->z, p->n * sizeof(double));
   nl->plate_z0 = sim->plate.z;
   nl->built_n = p->n;
   nl->valid = 1;
   sim->stats.rebuilds++;
   return BL_OK;
 oom:
+  nl->valid = 0;
   return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+}
+
+/* Thread t's rows into the list (where they were apart), their springs carried over, and the
+ * positions of its particles noted for the rebuild criterion. */
+void bl_nlist_build_finish(bl_sim *sim, int t, int nt) {
+  bl_nlist *nl = &sim->nl;
+  bl_particles *p = &sim->p;
+  size_t lo, hi;
+  bl_thread_range(sim, t, nt, &lo, &hi);
+  const int carry = nl->had_old;
+  if (nt > 1) {
+    const bl_list_part *part = &nl->parts[t];
+    const size_t b = part->base;
+    memcpy(nl->nbr + b, part->nbr, part->n * sizeof *nl->nbr);
+    memcpy(nl->image + b, part->image, part->n);
+    memset(nl->zx + b, 0, part->n * sizeof *nl->zx),
+        memset(nl->zy + b, 0, part->n * sizeof *nl->zy);
+    memset(nl->zz + b, 0, part->n * sizeof *nl->zz), memset(nl->touch + b, 0, part->n);
+    for (size_t i = lo; i < hi; i++) {
+      /* (first[hi] is the next thread's, which may be adding its base to it now) */
+      const size_t end = b + (i + 1 < hi ? nl->first[i + 1] : part->n); /* (offsets in the part) */
+      nl->first[i] += b;
+      for (size_t k = nl->first[i]; k < end; k++) nl->own[k] = (uint32_t)i;
+      if (carry) carry_history(nl, i, nl->first[i], end, nl->old_n);
+    }
+  } else if (carry) {
+    for (size_t i = lo; i < hi; i++)
+      carry_history(nl, i, nl->first[i], nl->first[i + 1], nl->old_n);
+  }
+  memcpy(p->x0 + lo, p->x + lo, (hi - lo) * sizeof(double));
+  memcpy(p->y0 + lo, p->y + lo, (hi - lo) * sizeof(double));
+  memcpy(p->z0 + lo, p->z + lo, (hi - lo) * sizeof(double));
+}
+
+bl_status bl_nlist_build(bl_sim *sim) {
+  bl_status st = bl_nlist_build_begin(sim, 1);
+  if (st != BL_OK) return st;
+  bl_nlist_build_rows(sim, 0, 1);
+  if ((st = bl_nlist_build_join(sim, 1)) != BL_OK) return st;
+  bl_nlist_build_finish(sim, 0, 1);
+  return BL_OK;
 }
 
 void bl_nlist_shift(const bl_sim *sim, size_t k, double *ox, double *oy) {

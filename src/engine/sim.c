@@ -238,11 +238,26 @@ static int step_serial_needed(const bl_sim *sim, const run_shared *sh, double di
   return !(disp2 < 1e300) || step % 64 == 0 || bl_nlist_needs_rebuild(sim, disp2, sh->list);
 }
 
-/* The serial middle, on the master, between two barriers: the checks and the list rebuild. */
-static bl_status step_serial(bl_sim *sim, const run_shared *sh, double disp2) {
+/* The serial middle, on the master, between two barriers: the checks, and the start of the
+ * list rebuild where there is one (the team does the rest: step_rebuild). */
+static bl_status step_serial(bl_sim *sim, double disp2, int rebuild, int nt) {
   if (!(disp2 < 1e300) || (sim->step % 64 == 0 && !bl_state_finite(sim))) return nonfinite(sim);
-  if (bl_nlist_needs_rebuild(sim, disp2, sh->list)) return bl_nlist_build(sim);
-  return BL_OK;
+  return rebuild ? bl_nlist_build_begin(sim, nt) : BL_OK;
+}
+
+/* The rest of a list rebuild, shared by the team (cells.c): each thread builds its particles'
+ * rows, the master sizes the list, each thread copies its rows in and carries their springs
+ * over. Two barriers more, every ~90 steps, where the master alone had built the whole list
+ * while the others waited (about 4 % of a step at 3000 particles). */
+static bl_status step_rebuild(bl_sim *sim, run_shared *sh, int t, int nt) {
+  bl_nlist_build_rows(sim, t, nt);
+#pragma omp barrier
+#pragma omp master
+  sh->st = bl_nlist_build_join(sim, nt);
+#pragma omp barrier
+  if (sh->st != BL_OK) return sh->st;
+  bl_nlist_build_finish(sim, t, nt);
+  return BL_OK; /* (the caller's barrier follows) */
 }
 
 /* After a step, on the master thread (Lua lives there): events, observers, the caller's hooks
@@ -303,10 +318,16 @@ static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t s
   if (sh->plate_st != BL_OK) return sh->plate_st;
   const double disp2 = largest(sh, nt);
   if (step_serial_needed(sim, sh, disp2, step + 1)) {
+    const int rebuild = bl_nlist_needs_rebuild(sim, disp2, sh->list); /* (alike in every thread) */
 #pragma omp master
-    sh->st = step_serial(sim, sh, disp2);
+    sh->st = step_serial(sim, disp2, rebuild, nt);
 #pragma omp barrier
     if (sh->st != BL_OK) return sh->st;
+    if (rebuild) {
+      const bl_status st = step_rebuild(sim, sh, t, nt);
+#pragma omp barrier
+      if (st != BL_OK) return st;
+    }
   }
   bl_pair_forces(sim, t, nt);
 #pragma omp barrier

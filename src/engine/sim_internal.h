@@ -54,6 +54,14 @@ typedef struct {
  * is most of the memory of a large system. */
 #define BL_NLIST_MAX INT32_MAX /* (the vector candidate test gathers with signed 32-bit indices) */
 #define BL_IMAGE(ix, iy) ((unsigned char)((ix) + 1 + 3 * ((iy) + 1))) /* ix, iy in {-1, 0, 1} */
+/* A thread's rows in a build shared by a run's threads (bl_nlist_build_rows), in arrays of its
+ * own until the list's size is known; base: where they go in the list. */
+typedef struct {
+  uint32_t *nbr;
+  unsigned char *image;
+  size_t n, cap, base;
+  int failed; /* out of memory */
+} bl_list_part;
 typedef struct {
   size_t *first; /* n + 1 */
   uint32_t *nbr, *own;
@@ -73,10 +81,15 @@ typedef struct {
   uint32_t *hist_nbr;
   double *hist_z; /* zx, zy, zz of each */
   unsigned char
-      *hist_touch; /* and its touch state (contact_terms.h: sticking, slipping, pulling) */
-  double cutoff;   /* max(R_i + R_j) + skin */
-  double plate_z0; /* plate height at the last build */
-  size_t built_n;  /* particles at the last build */
+      *hist_touch;     /* and its touch state (contact_terms.h: sticking, slipping, pulling) */
+  double cutoff;       /* max(R_i + R_j) + skin */
+  double plate_z0;     /* plate height at the last build */
+  bl_list_part *parts; /* one per thread of a shared build (none for a build on one thread) */
+  int parts_cap;
+  int had_old; /* the build in progress carries the springs of a list of old_n particles */
+  int failed;  /* the build on one thread ran out of memory (a shared one: its parts say) */
+  size_t old_n;
+  size_t built_n; /* particles at the last build */
   int valid;
 } bl_nlist;
 
@@ -172,6 +185,15 @@ static inline int bl_nlist_owns(const bl_particles *p, size_t i, size_t j) {
   return i != j && !p->glued[i] && (p->glued[j] || j > i);
 }
 bl_status bl_nlist_build(bl_sim *sim);
+/* The same build in four parts, so that the nt threads of a run share it, between barriers:
+ * begin (one thread: the checks, the springs kept, the cells), rows (each thread t its own
+ * particles', bl_thread_range), join (one thread: the list's size and offsets), finish (each
+ * thread its rows into the list, and their springs carried over). bl_nlist_build is the four on
+ * one thread; either way the list is the same, entry for entry. */
+bl_status bl_nlist_build_begin(bl_sim *sim, int nt);
+void bl_nlist_build_rows(bl_sim *sim, int t, int nt);
+bl_status bl_nlist_build_join(bl_sim *sim, int nt);
+void bl_nlist_build_finish(bl_sim *sim, int t, int nt);
 /* What the rebuild criterion reads of the list, taken before the step's first barrier so that
  * every thread decides alike while the master may already be rebuilding: whether the list is
  * valid, and how far the plate moved since it was built. */
