@@ -223,6 +223,9 @@ bl_status bl_threads_prepare(bl_sim *sim);
 /* pair_kernel.c */
 void bl_pair_forces(bl_sim *sim, int t, int nt);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
+/* The entries k0 + e of the nonzero flags[e], e < len, in order, into out; returns their
+ * number. flags may be the last len bytes of out's 4 len bytes (the candidate test's layout). */
+size_t bl_pair_compact(uint32_t *out, const unsigned char *flags, size_t k0, size_t len);
 
 /* contact.c */
 void bl_forces(bl_sim *sim);
