@@ -187,8 +187,9 @@ static int list_brute(bl_sim *sim, bl_list_part *part, size_t i) {
  * last build): a few entries per particle where a copy of the whole old list would be about
  * three times more memory. */
 static int keep_history(bl_nlist *nl, size_t old_n) {
-  size_t m = 0;
-  for (size_t k = 0; k < nl->npairs; k++) m += nl->touch[k] != 0;
+  size_t m = 0; /* (counted over the rows it copies below) */
+  for (size_t i = 0; i < old_n; i++)
+    for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) m += nl->touch[k] != 0;
   /* 32-bit offsets: 4e9 touching pairs would need some 1e9 particles (400 GB) */
   if (m > UINT32_MAX) return 0;
   if (old_n + 1 > nl->hist_first_cap) {
@@ -256,14 +257,16 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
                    "the box (%g x %g m) must be at least twice the interaction range %g m", lx, ly,
                    nl->cutoff);
   for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
-  nl->had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
-  nl->old_n = nl->had_old ? nl->built_n : 0;
-  if (nl->had_old && !keep_history(nl, nl->old_n)) goto oom;
+  if (!nl->hist_pending) { /* (else a build that failed after keeping them left them kept) */
+    nl->had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
+    nl->old_n = nl->had_old ? nl->built_n : 0;
+    if (nl->had_old && !keep_history(nl, nl->old_n)) goto oom;
+  }
   if (p->n + 1 > nl->first_cap) {
     if (!resize((void **)&nl->first, p->n + 1, sizeof(size_t))) goto oom;
     nl->first_cap = p->n + 1;
   }
-  if (nt > nl->parts_cap) {
+  if (nt > 1 && nt > nl->parts_cap) {
     bl_list_part *parts = realloc(nl->parts, (size_t)nt * sizeof *parts);
     if (!parts) goto oom;
     memset(parts + nl->parts_cap, 0, (size_t)(nt - nl->parts_cap) * sizeof *parts);
@@ -337,10 +340,17 @@ bl_status bl_nlist_build_join(bl_sim *sim, int nt) {
   nl->plate_z0 = sim->plate.z;
   nl->built_n = p->n;
   nl->valid = 1;
+  nl->hist_pending = 0;
   sim->stats.rebuilds++;
   return BL_OK;
 oom:
-  nl->valid = 0;
+  /* the rows written so far are neither the old list nor the new one: an empty, consistent list
+   * instead, invalid, and the springs kept for the next build (which begins without keeping
+   * them from this one) */
+  memset(nl->first, 0, (p->n + 1) * sizeof *nl->first);
+  nl->npairs = 0, nl->valid = 0, nl->built_n = p->n;
+  nl->hist_pending = nl->had_old;
+  sim->forces_valid = 0;
   return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
 }
 
@@ -355,11 +365,14 @@ void bl_nlist_build_finish(bl_sim *sim, int t, int nt) {
   if (nt > 1) {
     const bl_list_part *part = &nl->parts[t];
     const size_t b = part->base;
-    memcpy(nl->nbr + b, part->nbr, part->n * sizeof *nl->nbr);
-    memcpy(nl->image + b, part->image, part->n);
-    memset(nl->zx + b, 0, part->n * sizeof *nl->zx),
-        memset(nl->zy + b, 0, part->n * sizeof *nl->zy);
-    memset(nl->zz + b, 0, part->n * sizeof *nl->zz), memset(nl->touch + b, 0, part->n);
+    if (part->n) { /* (a part that never grew has no arrays: no copies from NULL) */
+      memcpy(nl->nbr + b, part->nbr, part->n * sizeof *nl->nbr);
+      memcpy(nl->image + b, part->image, part->n);
+      memset(nl->zx + b, 0, part->n * sizeof *nl->zx);
+      memset(nl->zy + b, 0, part->n * sizeof *nl->zy);
+      memset(nl->zz + b, 0, part->n * sizeof *nl->zz);
+      memset(nl->touch + b, 0, part->n);
+    }
     for (size_t i = lo; i < hi; i++) {
       /* (first[hi] is the next thread's, which may be adding its base to it now) */
       const size_t end = b + (i + 1 < hi ? nl->first[i + 1] : part->n); /* (offsets in the part) */
@@ -371,9 +384,11 @@ void bl_nlist_build_finish(bl_sim *sim, int t, int nt) {
     for (size_t i = lo; i < hi; i++)
       carry_history(nl, i, nl->first[i], nl->first[i + 1], nl->old_n);
   }
-  memcpy(p->x0 + lo, p->x + lo, (hi - lo) * sizeof(double));
-  memcpy(p->y0 + lo, p->y + lo, (hi - lo) * sizeof(double));
-  memcpy(p->z0 + lo, p->z + lo, (hi - lo) * sizeof(double));
+  if (hi > lo) { /* (no particles: perhaps no arrays) */
+    memcpy(p->x0 + lo, p->x + lo, (hi - lo) * sizeof(double));
+    memcpy(p->y0 + lo, p->y + lo, (hi - lo) * sizeof(double));
+    memcpy(p->z0 + lo, p->z + lo, (hi - lo) * sizeof(double));
+  }
 }
 
 bl_status bl_nlist_build(bl_sim *sim) {

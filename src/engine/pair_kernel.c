@@ -536,7 +536,7 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
 /* Adds the threads' buffers to the forces, thread t summing its share of the particles (the
  * integrator's, bl_thread_range): buffer q holds the partners beyond q's pair share. What it
  * adds it zeroes in the same pass, for the next step: the thread whose particles they are does
- * it, not the one that fills the buffer (thread 0 already has the list builds). */
+ * it, not the one that fills the buffer: the lines are in its cache, just read. */
 void bl_pair_reduce(bl_sim *sim, int t, int nt) {
   if (nt <= 1 || sim->p.n == 0) return;
   bl_particles *p = &sim->p;

@@ -247,8 +247,9 @@ static bl_status step_serial(bl_sim *sim, double disp2, int rebuild, int nt) {
 
 /* The rest of a list rebuild, shared by the team (cells.c): each thread builds its particles'
  * rows, the master sizes the list, each thread copies its rows in and carries their springs
- * over. Two barriers more, every ~90 steps, where the master alone had built the whole list
- * while the others waited (about 4 % of a step at 3000 particles). */
+ * over. Three barriers more (two here, the caller's after it: the pair shares read the whole
+ * list), every ~90 steps, where the master alone had built the whole list while the others
+ * waited (about 4 % of a step at 3000 particles). */
 static bl_status step_rebuild(bl_sim *sim, run_shared *sh, int t, int nt) {
   bl_nlist_build_rows(sim, t, nt);
 #pragma omp barrier

@@ -84,9 +84,11 @@ typedef struct {
       *hist_touch;     /* and its touch state (contact_terms.h: sticking, slipping, pulling) */
   double cutoff;       /* max(R_i + R_j) + skin */
   double plate_z0;     /* plate height at the last build */
-  bl_list_part *parts; /* one per thread of a shared build (none for a build on one thread) */
+  bl_list_part *parts; /* one per thread of a shared build (none for a build on one thread); kept
+                        * from build to build, about 5 bytes a pair (threaded runs only) */
   int parts_cap;
   int had_old; /* the build in progress carries the springs of a list of old_n particles */
+  int hist_pending; /* a build failed after keeping them: the next one carries those */
   int failed;  /* the build on one thread ran out of memory (a shared one: its parts say) */
   size_t old_n;
   size_t built_n; /* particles at the last build */
@@ -224,7 +226,9 @@ bl_status bl_threads_prepare(bl_sim *sim);
 void bl_pair_forces(bl_sim *sim, int t, int nt);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
 /* The entries k0 + e of the nonzero flags[e], e < len, in order, into out; returns their
- * number. flags may be the last len bytes of out's 4 len bytes (the candidate test's layout). */
+ * number. out must hold len entries whatever the number (entries past it are written, with
+ * other values); flags may be the last len bytes of out's 4 len bytes (the candidate test's
+ * layout). */
 size_t bl_pair_compact(uint32_t *out, const unsigned char *flags, size_t k0, size_t len);
 
 /* contact.c */

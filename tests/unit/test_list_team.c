@@ -58,16 +58,16 @@ static bl_status team_build(bl_sim *sim, int nt) {
   bl_status st = BL_OK;
 #pragma omp parallel num_threads(nt)
   {
-    const int t = omp_get_thread_num();
+    const int t = omp_get_thread_num(), team = omp_get_num_threads(); /* (as sim_step) */
 #pragma omp master
-    st = bl_nlist_build_begin(sim, nt);
+    st = bl_nlist_build_begin(sim, team);
 #pragma omp barrier
-    if (st == BL_OK) bl_nlist_build_rows(sim, t, nt);
+    if (st == BL_OK) bl_nlist_build_rows(sim, t, team);
 #pragma omp barrier
 #pragma omp master
-    if (st == BL_OK) st = bl_nlist_build_join(sim, nt);
+    if (st == BL_OK) st = bl_nlist_build_join(sim, team);
 #pragma omp barrier
-    if (st == BL_OK) bl_nlist_build_finish(sim, t, nt);
+    if (st == BL_OK) bl_nlist_build_finish(sim, t, team);
   }
   return st;
 }
@@ -101,6 +101,47 @@ static void compare(bl_sim *sim, const char *state) {
   copy_free(&old), copy_free(&one);
 }
 
+/* A shared build that fails in join (a thread's part out of memory, set by hand): the list is
+ * left empty, consistent and invalid, with the springs kept, and the next build carries them
+ * over: the list of a build that had not failed. */
+static void failed_build(bl_sim *sim) {
+  bl_nlist *nl = &sim->nl;
+  list_copy old = copy_of(sim);
+  bl_nlist_build(sim);
+  list_copy want = copy_of(sim);
+  /* back to the old list */
+  memcpy(nl->first, old.first, (old.n + 1) * sizeof *old.first);
+  nl->npairs = old.np;
+  memcpy(nl->nbr, old.nbr, old.np * sizeof *old.nbr), memcpy(nl->own, old.own, old.np * 4);
+  memcpy(nl->image, old.image, old.np), memcpy(nl->touch, old.touch, old.np);
+  memcpy(nl->zx, old.z, old.np * sizeof *old.z), memcpy(nl->zy, old.z + old.np, old.np * 8);
+  memcpy(nl->zz, old.z + 2 * old.np, old.np * sizeof *old.z);
+  bl_status st = BL_OK;
+#pragma omp parallel num_threads(2)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+#pragma omp master
+    st = bl_nlist_build_begin(sim, team);
+#pragma omp barrier
+    if (st == BL_OK) bl_nlist_build_rows(sim, t, team);
+#pragma omp barrier
+#pragma omp master
+    {
+      if (st == BL_OK) nl->parts[team - 1].failed = 1; /* as if it had run out of memory */
+      if (st == BL_OK) st = bl_nlist_build_join(sim, team);
+    }
+  }
+  int flat = 1;
+  for (size_t i = 0; i <= sim->p.n; i++) flat &= nl->first[i] == 0;
+  check(st == BL_ENOMEM && !nl->valid && nl->npairs == 0 && flat && nl->hist_pending,
+        "a shared build failed: an empty, consistent, invalid list, the springs kept");
+  const bl_status again = bl_nlist_build(sim);
+  list_copy got = copy_of(sim);
+  check(again == BL_OK && nl->valid && !nl->hist_pending && same(&want, &got),
+        "the next build: the list of a build that had not failed, springs carried over");
+  copy_free(&old), copy_free(&want), copy_free(&got);
+}
+
 int main(void) {
   bl_sim *sim = test_bilayer(100, 0, 0);
   if (!sim || bl_sim_run(sim, 20000, NULL) != BL_OK || bl_particles_runs(&sim->p) != BL_OK)
@@ -110,6 +151,7 @@ int main(void) {
   if (bl_sim_prepare(sim) != BL_OK || bl_sim_run(sim, 2000, NULL) != BL_OK)
     return fprintf(stderr, "%s\n", sim->err), 1;
   compare(sim, "every fifth heavy glued");
+  failed_build(sim);
   bl_sim_free(sim);
 
   /* whole runs: the same rebuilds and the same final list at 1 and 3 threads */
