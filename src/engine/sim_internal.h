@@ -87,9 +87,9 @@ typedef struct {
   bl_list_part *parts; /* one per thread of a shared build (none for a build on one thread); kept
                         * from build to build, about 5 bytes a pair (threaded runs only) */
   int parts_cap;
-  int had_old; /* the build in progress carries the springs of a list of old_n particles */
+  int had_old;      /* the build in progress carries the springs of a list of old_n particles */
   int hist_pending; /* a build failed after keeping them: the next one carries those */
-  int failed;  /* the build on one thread ran out of memory (a shared one: its parts say) */
+  int failed;       /* the build on one thread ran out of memory (a shared one: its parts say) */
   size_t old_n;
   size_t built_n; /* particles at the last build */
   int valid;
