@@ -236,7 +236,7 @@ static void carry_history(bl_nlist *nl, size_t i, size_t k0, size_t k1, size_t o
     if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i), flip = 1;
     if (s == SIZE_MAX) continue;
     /* the pair may come back the other way round (a particle glued or unglued changes which
-       * one owns it): the spring is j's displacement relative to i, so it changes sign */
+     * one owns it): the spring is j's displacement relative to i, so it changes sign */
     const double sgn = flip ? -1.0 : 1.0;
     nl->zx[k] = sgn * nl->hist_z[3 * s], nl->zy[k] = sgn * nl->hist_z[3 * s + 1];
     nl->zz[k] = sgn * nl->hist_z[3 * s + 2];

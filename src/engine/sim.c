@@ -233,9 +233,8 @@ static bl_status step_plate(bl_sim *sim, run_shared *sh) {
 /* Whether the step needs its serial middle (and a second barrier): a non-finite displacement,
  * the whole-state check every 64 steps, or a list rebuild. Every thread asks, after the first
  * barrier, and gets the same answer from the same shared values. */
-static int step_serial_needed(const bl_sim *sim, const run_shared *sh, double disp2,
-                              uint64_t step) {
-  return !(disp2 < 1e300) || step % 64 == 0 || bl_nlist_needs_rebuild(sim, disp2, sh->list);
+static int step_serial_needed(double disp2, uint64_t step, int rebuild) {
+  return !(disp2 < 1e300) || step % 64 == 0 || rebuild;
 }
 
 /* The serial middle, on the master, between two barriers: the checks, and the start of the
@@ -318,8 +317,8 @@ static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t s
   *stop = sh->stop; /* read now: the master may set it for the next step after the next barrier */
   if (sh->plate_st != BL_OK) return sh->plate_st;
   const double disp2 = largest(sh, nt);
-  if (step_serial_needed(sim, sh, disp2, step + 1)) {
-    const int rebuild = bl_nlist_needs_rebuild(sim, disp2, sh->list); /* (alike in every thread) */
+  const int rebuild = bl_nlist_needs_rebuild(sim, disp2, sh->list); /* (alike in every thread) */
+  if (step_serial_needed(disp2, step + 1, rebuild)) {
 #pragma omp master
     sh->st = step_serial(sim, disp2, rebuild, nt);
 #pragma omp barrier

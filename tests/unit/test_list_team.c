@@ -53,8 +53,20 @@ static int same(const list_copy *a, const list_copy *b) {
          !memcmp(a->touch, b->touch, a->np) && !memcmp(a->z, b->z, 3 * a->np * sizeof *a->z);
 }
 
-/* The team build as a run's step does it (sim.c: step_serial, step_rebuild). */
-static bl_status team_build(bl_sim *sim, int nt) {
+/* Puts a copied list back (the springs a build carries over come from it). */
+static void restore(bl_sim *sim, const list_copy *c) {
+  bl_nlist *nl = &sim->nl;
+  memcpy(nl->first, c->first, (c->n + 1) * sizeof *c->first);
+  nl->npairs = c->np;
+  memcpy(nl->nbr, c->nbr, c->np * sizeof *c->nbr), memcpy(nl->own, c->own, c->np * 4);
+  memcpy(nl->image, c->image, c->np), memcpy(nl->touch, c->touch, c->np);
+  memcpy(nl->zx, c->z, c->np * sizeof *c->z), memcpy(nl->zy, c->z + c->np, c->np * 8);
+  memcpy(nl->zz, c->z + 2 * c->np, c->np * sizeof *c->z);
+}
+
+/* The team build as a run's step does it (sim.c: step_serial, step_rebuild); with `fail`, the
+ * last thread's part is marked out of memory before the join, as if it had run out. */
+static bl_status team_build(bl_sim *sim, int nt, int fail) {
   bl_status st = BL_OK;
 #pragma omp parallel num_threads(nt)
   {
@@ -65,7 +77,10 @@ static bl_status team_build(bl_sim *sim, int nt) {
     if (st == BL_OK) bl_nlist_build_rows(sim, t, team);
 #pragma omp barrier
 #pragma omp master
-    if (st == BL_OK) st = bl_nlist_build_join(sim, team);
+    {
+      if (st == BL_OK && fail) sim->nl.parts[team - 1].failed = 1;
+      if (st == BL_OK) st = bl_nlist_build_join(sim, team);
+    }
 #pragma omp barrier
     if (st == BL_OK) bl_nlist_build_finish(sim, t, team);
   }
@@ -75,7 +90,6 @@ static bl_status team_build(bl_sim *sim, int nt) {
 /* Builds on one thread and on nt, from the same list (the springs carried over come from it):
  * the two lists must be the same. */
 static void compare(bl_sim *sim, const char *state) {
-  bl_nlist *nl = &sim->nl;
   list_copy old = copy_of(sim);
   const int counts[] = {2, 3, 4, 5};
   bl_nlist_build(sim);
@@ -83,14 +97,8 @@ static void compare(bl_sim *sim, const char *state) {
   int touching = 0;
   for (size_t k = 0; k < one.np; k++) touching += one.touch[k] != 0;
   for (size_t s = 0; s < sizeof counts / sizeof *counts; s++) {
-    /* back to the old list, which carries the springs */
-    memcpy(nl->first, old.first, (old.n + 1) * sizeof *old.first);
-    nl->npairs = old.np;
-    memcpy(nl->nbr, old.nbr, old.np * sizeof *old.nbr), memcpy(nl->own, old.own, old.np * 4);
-    memcpy(nl->image, old.image, old.np), memcpy(nl->touch, old.touch, old.np);
-    memcpy(nl->zx, old.z, old.np * sizeof *old.z), memcpy(nl->zy, old.z + old.np, old.np * 8);
-    memcpy(nl->zz, old.z + 2 * old.np, old.np * sizeof *old.z);
-    const bl_status st = team_build(sim, counts[s]);
+    restore(sim, &old);
+    const bl_status st = team_build(sim, counts[s], 0);
     list_copy team = copy_of(sim);
     char what[160];
     snprintf(what, sizeof what, "%s, %d threads: the list of one thread (%zu pairs, %d touching)",
@@ -109,28 +117,8 @@ static void failed_build(bl_sim *sim) {
   list_copy old = copy_of(sim);
   bl_nlist_build(sim);
   list_copy want = copy_of(sim);
-  /* back to the old list */
-  memcpy(nl->first, old.first, (old.n + 1) * sizeof *old.first);
-  nl->npairs = old.np;
-  memcpy(nl->nbr, old.nbr, old.np * sizeof *old.nbr), memcpy(nl->own, old.own, old.np * 4);
-  memcpy(nl->image, old.image, old.np), memcpy(nl->touch, old.touch, old.np);
-  memcpy(nl->zx, old.z, old.np * sizeof *old.z), memcpy(nl->zy, old.z + old.np, old.np * 8);
-  memcpy(nl->zz, old.z + 2 * old.np, old.np * sizeof *old.z);
-  bl_status st = BL_OK;
-#pragma omp parallel num_threads(2)
-  {
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-#pragma omp master
-    st = bl_nlist_build_begin(sim, team);
-#pragma omp barrier
-    if (st == BL_OK) bl_nlist_build_rows(sim, t, team);
-#pragma omp barrier
-#pragma omp master
-    {
-      if (st == BL_OK) nl->parts[team - 1].failed = 1; /* as if it had run out of memory */
-      if (st == BL_OK) st = bl_nlist_build_join(sim, team);
-    }
-  }
+  restore(sim, &old);
+  const bl_status st = team_build(sim, 2, 1);
   int flat = 1;
   for (size_t i = 0; i <= sim->p.n; i++) flat &= nl->first[i] == 0;
   check(st == BL_ENOMEM && !nl->valid && nl->npairs == 0 && flat && nl->hist_pending,
