@@ -361,13 +361,16 @@ typedef struct { /* pass 1's output, pass 2's input */
   double vx[BATCH], vy[BATCH], vz[BATCH], ex[BATCH], ey[BATCH], ez[BATCH];
   double wix[BATCH], wiy[BATCH], wiz[BATCH], wjx[BATCH], wjy[BATCH], wjz[BATCH];
   double zx[BATCH], zy[BATCH], zz[BATCH], kn[BATCH], gn[BATCH], kt[BATCH], mu[BATCH];
-  unsigned char clamp[BATCH], state[BATCH], going_on[BATCH];
+  /* the flags pass 2 reads, as doubles 0 or 1 (see batch_going_on): the law clamps F_n, the
+   * spring was pulling, it was sticking */
+  double clamp[BATCH], pulling[BATCH], sticking[BATCH];
+  unsigned char going_on[BATCH];
 } batch_in;
 
 typedef struct { /* pass 2's output */
   double fx[BATCH], fy[BATCH], fz[BATCH], tix[BATCH], tiy[BATCH], tiz[BATCH];
   double tjx[BATCH], tjy[BATCH], tjz[BATCH], zx[BATCH], zy[BATCH], zz[BATCH];
-  unsigned char state[BATCH], redo[BATCH];
+  double state[BATCH], redo[BATCH]; /* (integers, as doubles) */
 } batch_out;
 
 static void batch_gather(const pair_view *restrict v, const uint32_t *restrict cand, size_t m,
@@ -386,14 +389,19 @@ static void batch_gather(const pair_view *restrict v, const uint32_t *restrict c
     b->wjx[q] = v->wx[j], b->wjy[q] = v->wy[j], b->wjz[q] = v->wz[j];
     b->zx[q] = v->zx[k], b->zy[q] = v->zy[k], b->zz[q] = v->zz[k];
     b->kn[q] = law->kn, b->gn[q] = law->gamma_n, b->kt[q] = law->kt, b->mu[q] = law->mu;
-    b->clamp[q] = (unsigned char)law->clamp, b->state[q] = v->touch[k];
+    b->clamp[q] = law->clamp ? 1 : 0, b->pulling[q] = v->touch[k] & PULLING ? 1 : 0;
+    b->sticking[q] = (v->touch[k] & SLIP_MASK) == STICKING ? 1 : 0;
     b->going_on[q] = v->touch[k] != APART && r2 < s * s && law->mu > 0 && law->kt > 0;
   }
 }
 
 /* Pass 2: pair_one's path for a contact that goes on, with the linear law, for every lane
  * (lanes that are not such contacts compute values nobody uses); a lane whose spring restarts
- * or meets the cap (a kink correction) is marked for pass 3. */
+ * or meets the cap (a kink correction) is marked for pass 3. Every value in the loop is a
+ * double, its flags too (0 or 1, and small integers for the states: exact): gcc 12 sizes the
+ * vector loop by its narrowest type, and the bytes the flags were made it handle 32 pairs an
+ * iteration, in eight registers a variable, most of them spilled to the stack (243.5 against
+ * 243.7 instructions per particle-step, but about 1.04 times the one-core rate). */
 static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batch_out *restrict o) {
 #pragma omp simd
   for (size_t q = 0; q < m; q++) {
@@ -402,8 +410,8 @@ static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batc
     const double vn = b->ex[q] * nrm.x + b->ey[q] * nrm.y + b->ez[q] * nrm.z;
     const double xi = s - r, kt = b->kt[q], mu = b->mu[q];
     double fn = b->kn[q] * xi + b->gn[q] * vn;
-    const int kinks = !b->clamp[q];
-    fn = !kinks && fn < 0 ? 0 : fn;
+    const double kinks = 1 - b->clamp[q];
+    fn = kinks == 0 && fn < 0 ? 0 : fn;
     const vec3 f = scale(nrm, -fn);
     const double ai = ri * r / s, aj = rj * r / s;
     const vec3 vrel = v3(b->vx[q], b->vy[q], b->vz[q]);
@@ -418,17 +426,17 @@ static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batc
     const double zt2 = dot(zt, zt);
     const vec3 zs = scale(zt, sqrt(zz0 / zt2));
     const vec3 zr = zz0 == 0 ? z0 : (zt2 > 0 ? zs : zt);
-    const unsigned char state = b->state[q];
-    const int restart = kinks && !(state & PULLING) != (fn > 0);
+    const double pushing = fn > 0 ? 1 : 0;
+    const double restart = 1 - b->pulling[q] != pushing ? kinks : 0;
     const vec3 zeta = add(zr, scale(vc, dt));
     const vec3 fk = scale(zeta, -kt);
     const double fmax = mu * fabs(fn), f2 = dot(fk, fk);
-    const int capped = f2 > fmax * fmax;
+    const double capped = f2 > fmax * fmax ? 1 : 0;
     const vec3 fc = scale(fk, fmax / sqrt(f2)), zc = scale(fc, -1.0 / kt);
-    vec3 ft = capped ? fc : fk;
-    const vec3 zn = capped ? zc : zeta;
-    o->state[q] = (unsigned char)((capped ? SLIPPING : STICKING) | (fn > 0 ? 0 : PULLING));
-    o->redo[q] = (unsigned char)(restart || (kinks && (state & SLIP_MASK) == STICKING && capped));
+    vec3 ft = capped != 0 ? fc : fk;
+    const vec3 zn = capped != 0 ? zc : zeta;
+    o->state[q] = STICKING + capped * (SLIPPING - STICKING) + (1 - pushing) * PULLING;
+    o->redo[q] = restart + kinks * b->sticking[q] * capped; /* 0 or more */
     ft = add(ft, v3(0, 0, 0));
     const vec3 arm = cross(nrm, ft), ftot = add(f, ft);
     o->zx[q] = zn.x, o->zy[q] = zn.y, o->zz[q] = zn.z;
@@ -438,43 +446,68 @@ static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batc
   }
 }
 
+/* The kernel runs block by block of list rows: the candidate test over a block, then the
+ * kernel over its candidates, so that what the test loaded (the rows, the partners' positions)
+ * is still in the core's caches when the kernel loads it again. BLOCK list entries a block. */
+enum { BLOCK = 4096 };
+
+/* The end of the block that starts at row c0: the first row whose entries end BLOCK or more
+ * entries after first[c0], at most i1 (rows are never cut: an owner's pairs are in one block). */
+static size_t block_end(const size_t *first, size_t c0, size_t i1) {
+  const size_t limit = first[c0] + BLOCK;
+  if (first[i1] <= limit) return i1;
+  size_t lo = c0 + 1, hi = i1;
+  while (lo < hi) { /* the smallest c > c0 with first[c] >= limit */
+    const size_t mid = lo + (hi - lo) / 2;
+    if (first[mid] < limit)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
 static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim, const pair_dest *d,
                                                                     const int split) {
   const size_t i0 = d->i0, i1 = d->i1;
   if (i0 >= i1) return;
   const pair_view v = pair_view_of(sim);
-  const size_t nc = candidates(sim, i0, i1);
-  if (nc == 0) return;
-  const uint32_t *restrict cand = sim->nl.cand + sim->nl.first[i0];
   batch_in in;
   batch_out out;
-  size_t i = v.own[cand[0]];
+  size_t i = SIZE_MAX; /* the owner whose sums fi, ti hold (none yet) */
   vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
-  for (size_t e0 = 0; e0 < nc; e0 += BATCH) {
-    const size_t m = nc - e0 < BATCH ? nc - e0 : BATCH;
-    const uint32_t *c = cand + e0;
-    batch_gather(&v, c, m, &in);
-    batch_going_on(&in, m, v.dt, &out);
-    for (size_t q = 0; q < m; q++) { /* pass 3 */
-      const size_t k = c[q], own = v.own[k];
-      pair_term o;
-      if (in.going_on[q] && !out.redo[q]) {
-        v.zx[k] = out.zx[q], v.zy[k] = out.zy[q], v.zz[k] = out.zz[q];
-        v.touch[k] = out.state[q];
-        o = (pair_term){v3(out.fx[q], out.fy[q], out.fz[q]), v3(out.tix[q], out.tiy[q], out.tiz[q]),
-                        v3(out.tjx[q], out.tjy[q], out.tjz[q]), TERM_TORQUE};
-      } else {
-        o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.rad[own],
-                     v.laws + v.sp[own] * v.dim, 1);
+  for (size_t c0 = i0; c0 < i1;) { /* a block of rows: see BLOCK */
+    const size_t c1 = block_end(sim->nl.first, c0, i1);
+    const size_t nc = candidates(sim, c0, c1);
+    const uint32_t *restrict cand = sim->nl.cand + sim->nl.first[c0];
+    c0 = c1;
+    for (size_t e0 = 0; e0 < nc; e0 += BATCH) {
+      const size_t m = nc - e0 < BATCH ? nc - e0 : BATCH;
+      const uint32_t *c = cand + e0;
+      batch_gather(&v, c, m, &in);
+      batch_going_on(&in, m, v.dt, &out);
+      for (size_t q = 0; q < m; q++) { /* pass 3 */
+        const size_t k = c[q], own = v.own[k];
+        pair_term o;
+        if (in.going_on[q] && out.redo[q] == 0) {
+          v.zx[k] = out.zx[q], v.zy[k] = out.zy[q], v.zz[k] = out.zz[q];
+          v.touch[k] = (unsigned char)out.state[q];
+          o = (pair_term){v3(out.fx[q], out.fy[q], out.fz[q]),
+                          v3(out.tix[q], out.tiy[q], out.tiz[q]),
+                          v3(out.tjx[q], out.tjy[q], out.tjz[q]), TERM_TORQUE};
+        } else {
+          o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.rad[own],
+                       v.laws + v.sp[own] * v.dim, 1);
+        }
+        if (own != i) {
+          if (i != SIZE_MAX) owner_add(i, fi, ti, d);
+          i = own, fi = ti = v3(0, 0, 0);
+        }
+        term_add(o, v.nbr[k], &fi, &ti, d, split);
       }
-      if (own != i) {
-        owner_add(i, fi, ti, d);
-        i = own, fi = ti = v3(0, 0, 0);
-      }
-      term_add(o, v.nbr[k], &fi, &ti, d, split);
     }
   }
-  owner_add(i, fi, ti, d);
+  if (i != SIZE_MAX) owner_add(i, fi, ti, d);
 }
 
 /* The kernel for this simulation's laws, chosen once per force evaluation (the batched one
