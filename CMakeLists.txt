@@ -37,6 +37,13 @@ if(BILAYER_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link
     -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/coverage_ignore.txt)
 endif()
+# BL_CHECKS: invariants checked at run time in the sanitizers' build (the candidate test's copy
+# of the positions, at every force evaluation: pair_kernel.c)
+if(BILAYER_SANITIZE)
+  add_compile_definitions(BL_CHECKS=1)
+else()
+  add_compile_definitions(BL_CHECKS=0)
+endif()
 if(BILAYER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -257,6 +257,7 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
                    "the box (%g x %g m) must be at least twice the interaction range %g m", lx, ly,
                    nl->cutoff);
   for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
+  bl_xyzr_sync(p, 0, p->n);
   if (!nl->hist_pending) { /* (else a build that failed after keeping them left them kept) */
     nl->had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
     nl->old_n = nl->had_old ? nl->built_n : 0;

@@ -47,6 +47,14 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
   return worst;
 }
 
+/* The first half, and the new positions copied for the candidate test (in the end's chunks
+ * they are still in L1: a few instructions a particle). */
+static double first_half_synced(bl_sim *sim, size_t a, size_t b) {
+  const double worst = first_half_range(sim, a, b);
+  bl_xyzr_sync(&sim->p, a, b);
+  return worst;
+}
+
 /* v += (h / m) f over [a, b): the half kick, for velocities (inv = 1/m) or spins (1/I). */
 static void kick(double *restrict vx, double *restrict vy, double *restrict vz,
                  const double *restrict fx, const double *restrict fy, const double *restrict fz,
@@ -75,7 +83,7 @@ double bl_integrate_first_half(bl_sim *sim, int t, int nt) {
   for (size_t r = 0; r < p->nmobile_runs; r++) {
     size_t lo, hi;
     bl_run_clip(p, r, tlo, thi, &lo, &hi);
-    const double w = lo < hi ? first_half_range(sim, lo, hi) : 0;
+    const double w = lo < hi ? first_half_synced(sim, lo, hi) : 0;
     worst = w > worst ? w : worst;
   }
   return worst;
@@ -101,7 +109,7 @@ double bl_integrate_step_end(bl_sim *sim, int t, int nt, double zp, double vp, i
       bl_plate_forces_range(sim, a, b, zp, vp);
       second_half_range(sim, a, b);
       if (!next) continue;
-      const double w = first_half_range(sim, a, b);
+      const double w = first_half_synced(sim, a, b);
       worst = w > worst ? w : worst;
     }
   }
@@ -124,7 +132,7 @@ void bl_glued_follow_plate(bl_sim *sim) {
   bl_particles *p = &sim->p;
   const double zp = sim->plate.z, vp = sim->plate.vz;
   BL_FOR_RUNS(p->glued_runs, p->nglued_runs, i) {
-    p->z[i] = zp + p->glue_dz[i];
+    p->z[i] = p->xyzr[4 * i + 2] = zp + p->glue_dz[i];
     p->vz[i] = vp, p->ez[i] = vp;
   }
 }

@@ -5,11 +5,20 @@
 #include "observer_type.h"
 
 #include <string.h>
+#if BL_CHECKS
+#include <stdio.h>
+#include <stdlib.h>
+#endif
 #if defined(__AVX2__)
 #include <immintrin.h>
 #endif
 
 #if defined(__AVX2__)
+static const uint32_t spread4[16] = {/* bit q of a 4-bit mask -> byte q */
+                                     0x00000000, 0x00000001, 0x00000100, 0x00000101,
+                                     0x00010000, 0x00010001, 0x00010100, 0x00010101,
+                                     0x01000000, 0x01000001, 0x01000100, 0x01000101,
+                                     0x01010000, 0x01010001, 0x01010100, 0x01010101};
 /* Where the set bits of a byte are: pack[m][q] is the position of the q-th set bit of m. */
 static unsigned char pack[256][8];
 __attribute__((constructor)) static void pack_init(void) {
@@ -52,11 +61,13 @@ size_t bl_pair_compact(uint32_t *out, const unsigned char *flags, size_t k0, siz
  * only pairs the kernel below works on (about one in five of the baseline's), written in order
  * to cand[k0...] without a branch; returns their number.
  * The kernel then runs over these alone: a test per list entry in its loop was a branch that
- * the CPU could not predict (one in four taken, at random). The test runs over the flat list
- * (the scalar loop by default, row by row of the list; AVX2 gathers four pairs at a time over the
- * flat list with -DBILAYER_SIMD=ON, slower on the machines measured, kept for others). The kernel
- * repeats the test with the same expression, so where the two roundings could differ the
- * kernel's is the one that counts. */
+ * the CPU could not predict (one in four taken, at random). Three versions, chosen at build
+ * time: with AVX2, four pairs at a time over the flat list from the packed positions (the
+ * default); without (the sanitizers' build, valgrind's reference), row by row from the particle
+ * arrays; with -DBILAYER_SIMD=ON, four pairs at a time with AVX2 gathers from the arrays (slower
+ * than the row loop on the machines measured, kept for others). All three compute the kernel's
+ * expression with its rounding (tests/unit/test_candidates.c), and the kernel repeats the test:
+ * where the roundings could differ, the kernel's counts. */
 #if BL_SIMD && defined(__AVX2__)
 /* One pair's test, the vector loop's tail (own[k] is the pair's first particle). */
 static inline unsigned char candidate(const bl_sim *sim, const double *shx, const double *shy,
@@ -83,11 +94,6 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
   const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
   const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
-  static const uint32_t spread[16] = {/* bit q of the mask -> byte q */
-                                      0x00000000, 0x00000001, 0x00000100, 0x00000101,
-                                      0x00010000, 0x00010001, 0x00010100, 0x00010101,
-                                      0x01000000, 0x01000001, 0x01000100, 0x01000101,
-                                      0x01010000, 0x01010001, 0x01010100, 0x01010101};
   size_t k = k0;
   for (; k + 4 <= k1; k += 4) {
     const __m128i i = _mm_loadu_si128((const __m128i *)(nl->own + k));
@@ -108,12 +114,64 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
     const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
                                      _mm256_mul_pd(dz, dz));
     const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(s, s), _CMP_NGE_UQ));
-    const uint32_t flags = spread[near] | touch;
+    const uint32_t flags = spread4[near] | touch;
     for (int q = 0; q < 4; q++)
       out[n] = (uint32_t)(k + (size_t)q), n += ((flags >> (8 * q)) & 0xff) != 0;
   }
   for (; k < k1; k++) out[n] = (uint32_t)k, n += candidate(sim, shx, shy, k) != 0;
   return n;
+}
+#elif defined(__AVX2__)
+/* Four pairs at a time over the flat list, from the packed positions (bl_particles.xyzr): a
+ * vector load per particle where the row loop below loads four doubles, the image's shift
+ * (sx, sy, 0, 0) added as one vector and i's (-x, -y, -z, r) as another, which gives (dx, dy, dz,
+ * s) with the kernel's rounding (a + (-b) is a - b exactly, and 0 added to z[j] or r[j] changes
+ * no square); the four rows transposed, the test four-wide. 215.5 instructions per
+ * particle-step against 243.5 with the row loop (bench/instructions.sh). */
+static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
+  const bl_nlist *nl = &sim->nl;
+  const double lx = sim->cfg.lx, ly = sim->cfg.ly;
+  __m256d shift[9];
+  for (int c = 0; c < 9; c++) shift[c] = _mm256_setr_pd((c % 3 - 1) * lx, (c / 3 - 1) * ly, 0, 0);
+  const double *restrict h = sim->p.xyzr;
+  const uint32_t *restrict own = nl->own, *restrict nbr = nl->nbr;
+  const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
+  const size_t k0 = nl->first[i0], k1 = nl->first[i1];
+  uint32_t *out = nl->cand + k0;
+  unsigned char *const flags = (unsigned char *)(out + (k1 - k0)) - (k1 - k0);
+  unsigned char *restrict flag = flags - k0;
+  const __m256d neg = _mm256_setr_pd(-0.0, -0.0, -0.0, 0.0);
+  size_t k = k0;
+  for (; k + 4 <= k1; k += 4) {
+    __m256d d[4];
+    for (int q = 0; q < 4; q++) {
+      const __m256d pi = _mm256_xor_pd(_mm256_load_pd(h + 4 * (size_t)own[k + q]), neg);
+      const __m256d pj = _mm256_load_pd(h + 4 * (size_t)nbr[k + q]);
+      d[q] = _mm256_add_pd(_mm256_add_pd(pj, shift[image[k + q]]), pi);
+    }
+    /* transpose: rows (dx, dy, dz, s) of four pairs -> dx, dy, dz, s of the four */
+    const __m256d t0 = _mm256_unpacklo_pd(d[0], d[1]), t1 = _mm256_unpackhi_pd(d[0], d[1]);
+    const __m256d t2 = _mm256_unpacklo_pd(d[2], d[3]), t3 = _mm256_unpackhi_pd(d[2], d[3]);
+    const __m256d dx = _mm256_permute2f128_pd(t0, t2, 0x20),
+                  dy = _mm256_permute2f128_pd(t1, t3, 0x20);
+    const __m256d dz = _mm256_permute2f128_pd(t0, t2, 0x31),
+                  sv = _mm256_permute2f128_pd(t1, t3, 0x31);
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                     _mm256_mul_pd(dz, dz));
+    const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(sv, sv), _CMP_NGE_UQ));
+    uint32_t t;
+    memcpy(&t, touch + k, 4);
+    t |= spread4[near];
+    memcpy(flag + k, &t, 4);
+  }
+  for (; k < k1; k++) {
+    const double *a = h + 4 * (size_t)own[k], *b = h + 4 * (size_t)nbr[k];
+    const double *sh = (const double *)&shift[image[k]];
+    const double dx = b[0] + sh[0] - a[0], dy = b[1] + sh[1] - a[1], dz = b[2] - a[2];
+    const double s = a[3] + b[3], r2 = dx * dx + dy * dy + dz * dz;
+    flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+  }
+  return bl_pair_compact(out, flags, k0, k1 - k0);
 }
 #else
 /* The flags first, in a loop without a carried dependency, into the upper bytes of cand's own
@@ -157,6 +215,8 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
   return bl_pair_compact(out, flags, k0, k1 - k0);
 }
 #endif
+
+size_t bl_pair_candidates(bl_sim *sim, size_t i0, size_t i1) { return candidates(sim, i0, i1); }
 
 /* The arrays the pair kernel reads and writes, copied once per call. */
 typedef struct {
@@ -551,6 +611,14 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   bl_particles *p = &sim->p;
   const size_t n = p->n;
   const force_arrays own = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz};
+#if BL_CHECKS
+  const size_t stale = t == 0 ? bl_xyzr_stale(p) : n;
+  if (stale < n) {
+    fprintf(stderr, "bl_pair_forces: xyzr of particle %zu is stale at step %llu\n", stale + 1,
+            (unsigned long long)sim->step);
+    abort();
+  }
+#endif
   if (nt <= 1 || n == 0) { /* (no particles: no thread buffers either) */
     const pair_dest d = {own, own, 0, n};
     if (t == 0) pair_kernel(sim, &d, 0);

@@ -50,9 +50,30 @@ static int grow_doubles(bl_particles *p, size_t cap) {
   return 1;
 }
 
+/* xyzr grown to cap particles, its contents kept; the new part is left as it comes (pages of a
+ * large block that nothing has touched yet cost no memory): bl_xyzr_sync writes a particle's
+ * entry before a force evaluation reads it. */
+static int grow_xyzr(bl_particles *p, size_t cap) {
+  double *h = aligned_alloc(32, cap * 4 * sizeof(double)); /* (cap * 32: a multiple of 32) */
+  if (!h) return 0;
+  if (p->cap) memcpy(h, p->xyzr, p->cap * 4 * sizeof(double));
+  free(p->xyzr);
+  p->xyzr = h;
+  return 1;
+}
+
+size_t bl_xyzr_stale(const bl_particles *p) {
+  for (size_t i = 0; i < p->n; i++) {
+    const double *h = p->xyzr + 4 * i;
+    if (memcmp(h, (double[4]){p->x[i], p->y[i], p->z[i], p->radius[i]}, sizeof(double[4])))
+      return i;
+  }
+  return p->n;
+}
+
 bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
   if (cap <= p->cap) return BL_OK;
-  int ok = grow_doubles(p, cap);
+  int ok = grow_doubles(p, cap) && grow_xyzr(p, cap);
   ok = ok && grow((void **)&p->species, cap, sizeof(int), p->cap);
   ok = ok && grow((void **)&p->glued, cap, 1, p->cap);
   ok = ok && grow((void **)&p->plate_touch, cap, 1, p->cap);
@@ -63,6 +84,7 @@ bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
 
 void bl_particles_free(bl_particles *p) {
   free(p->doubles);
+  free(p->xyzr);
   free(p->species);
   free(p->glued);
   free(p->plate_touch);

@@ -173,6 +173,7 @@ bl_status bl_sim_prepare(bl_sim *sim) {
   if (st != BL_OK) return st;
   if (bl_particles_runs(&sim->p) != BL_OK) return bl_fail(sim, BL_ENOMEM, "out of memory");
   if ((st = bl_threads_prepare(sim)) != BL_OK) return st;
+  bl_xyzr_sync(&sim->p, 0, sim->p.n); /* (anything may have changed since the last run) */
   bl_glued_follow_plate(sim);
   st = bl_nlist_build(sim);
   if (st != BL_OK) return st;

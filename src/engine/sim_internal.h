@@ -29,6 +29,12 @@ typedef struct {
   double *x0, *y0, *z0; /* positions at the last list build */
   double *px, *py;      /* plate-contact tangential spring (plate normal is z) */
   double *mass;
+  /* x, y, z and radius of each particle side by side, 32-byte aligned (particle i at 4 i): what
+   * the candidate test reads, one vector load a particle (pair_kernel.c). Kept equal to the
+   * arrays wherever a force evaluation reads it: bl_xyzr_sync after each change of position
+   * (the first half's drift, the glued ones' ride, the list build's wrap) and of the whole state
+   * (bl_sim_prepare, a restore); checked at each evaluation in the sanitizers' build. */
+  double *xyzr;
   unsigned char *plate_touch;
   void *doubles; /* the block that holds every double array above (particles.c) */
   /* contiguous index ranges [run[2k], run[2k+1]) of mobile and of glued particles, so that the
@@ -175,6 +181,15 @@ static inline void bl_run_clip(const bl_particles *p, size_t r, size_t lo, size_
   *a = p->mobile_runs[2 * r] > lo ? p->mobile_runs[2 * r] : lo;
   *b = p->mobile_runs[2 * r + 1] < hi ? p->mobile_runs[2 * r + 1] : hi;
 }
+/* Copies the positions and radii of the particles [a, b) into xyzr. */
+static inline void bl_xyzr_sync(bl_particles *p, size_t a, size_t b) {
+  for (size_t i = a; i < b; i++) {
+    double *h = p->xyzr + 4 * i;
+    h[0] = p->x[i], h[1] = p->y[i], h[2] = p->z[i], h[3] = p->radius[i];
+  }
+}
+/* The index of the first particle whose xyzr differs from its arrays (n where none does). */
+size_t bl_xyzr_stale(const bl_particles *p);
 /* Appends without the overlap check, for generators that guarantee it. */
 bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],
                              size_t *index);
@@ -224,6 +239,10 @@ bl_status bl_threads_prepare(bl_sim *sim);
 
 /* pair_kernel.c */
 void bl_pair_forces(bl_sim *sim, int t, int nt);
+/* The candidate test over the list rows of the particles [i0, i1): the entries k of those rows
+ * where the pair overlaps (r2 < s^2, the kernel's expression) or touch[k] is set, in order, at
+ * nl.cand + first[i0]; returns their number (the pair kernel's first step, for the tests). */
+size_t bl_pair_candidates(bl_sim *sim, size_t i0, size_t i1);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
 /* The entries k0 + e of the nonzero flags[e], e < len, in order, into out; returns their
  * number. out must hold len entries whatever the number (entries past it are written, with

@@ -400,6 +400,7 @@ static bl_status restore_from(hid_t f, const char *path, bl_sim **out, char *err
     bl_sim_free(sim);
     return BL_EIO;
   }
+  bl_xyzr_sync(&sim->p, 0, sim->p.n);
   sim->forces_valid = 1;
   *out = sim;
   return BL_OK;
@@ -477,6 +478,7 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   if (bl_laws_check(sim) != BL_OK || bl_particles_runs(&sim->p) != BL_OK ||
       bl_threads_prepare(sim) != BL_OK)
     return BL_EINVAL;
+  bl_xyzr_sync(&sim->p, 0, sim->p.n);
   sim->forces_valid = 1;
   return BL_OK;
 }
