@@ -10,7 +10,7 @@
 
 void bl_nlist_free(bl_nlist *nl) {
   free(nl->first), free(nl->nbr), free(nl->zx), free(nl->zy), free(nl->zz), free(nl->touch);
-  free(nl->own), free(nl->image), free(nl->cand);
+  free(nl->own), free(nl->image);
   free(nl->cell_start), free(nl->cell_items);
   free(nl->hist_first), free(nl->hist_nbr), free(nl->hist_z), free(nl->hist_touch);
   for (int t = 0; t < nl->parts_cap; t++) free(nl->parts[t].nbr), free(nl->parts[t].image);
@@ -50,12 +50,10 @@ static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
   return dx * dx + dy * dy + dz * dz < s * s;
 }
 
-/* The arrays of the current list only (not carried across a rebuild): owners, images and the
- * force loop's candidate entries. */
+/* The arrays of the current list only (not carried across a rebuild): owners and images. */
 static int shift_reserve(bl_nlist *nl, size_t cap) {
   if (cap <= nl->shift_cap) return 1;
-  if (!resize((void **)&nl->own, cap, sizeof(uint32_t)) || !resize((void **)&nl->image, cap, 1) ||
-      !resize((void **)&nl->cand, cap, sizeof(uint32_t)))
+  if (!resize((void **)&nl->own, cap, sizeof(uint32_t)) || !resize((void **)&nl->image, cap, 1))
     return 0;
   nl->shift_cap = cap;
   return 1;

@@ -85,11 +85,9 @@ static inline unsigned char candidate(const bl_sim *sim, const double *shx, cons
  * stored as bytes; the gathers take signed 32-bit indices (hence BL_NLIST_MAX). (gcc 12 does
  * not use gathers for the plain loop on this tuning and emulates them with scalar loads, which
  * costs more instructions than the scalar loop.) */
-static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
+static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *restrict out) {
   const bl_particles *p = &sim->p;
-  bl_nlist *nl = &sim->nl;
-  const size_t k0 = nl->first[i0], k1 = nl->first[i1];
-  uint32_t *restrict out = nl->cand + k0;
+  const bl_nlist *nl = &sim->nl;
   size_t n = 0;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
   const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
@@ -128,7 +126,7 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
  * s) with the kernel's rounding (a + (-b) is a - b exactly, and 0 added to z[j] or r[j] changes
  * no square); the four rows transposed, the test four-wide. 215.5 instructions per
  * particle-step against 243.5 with the row loop (bench/instructions.sh). */
-static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
+static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out) {
   const bl_nlist *nl = &sim->nl;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
   __m256d shift[9];
@@ -136,8 +134,6 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
   const double *restrict h = sim->p.xyzr;
   const uint32_t *restrict own = nl->own, *restrict nbr = nl->nbr;
   const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
-  const size_t k0 = nl->first[i0], k1 = nl->first[i1];
-  uint32_t *out = nl->cand + k0;
   unsigned char *const flags = (unsigned char *)(out + (k1 - k0)) - (k1 - k0);
   unsigned char *restrict flag = flags - k0;
   const __m256d neg = _mm256_setr_pd(-0.0, -0.0, -0.0, 0.0);
@@ -181,7 +177,7 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
  * list's CSR rows), so that particle i's position and radius stay in registers over its row,
  * and through restrict locals, which the byte stores could otherwise alias: 27 instructions an
  * entry in the loop instead of 43 (the expression is the kernel's: the same rounding). */
-static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
+static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out) {
   const bl_particles *p = &sim->p;
   const bl_nlist *nl = &sim->nl;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
@@ -190,25 +186,20 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
   const double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
   const double *restrict rad = p->radius;
   const size_t *restrict first = nl->first;
-  const uint32_t *restrict nbr = nl->nbr;
+  const uint32_t *restrict nbr = nl->nbr, *restrict own = nl->own;
   const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
-  const size_t k0 = first[i0], k1 = first[i1];
-  uint32_t *out = nl->cand + k0;
   unsigned char *const flags = (unsigned char *)(out + (k1 - k0)) - (k1 - k0);
   { /* (restrict only here: the second loop's stores to out cover flags) */
     unsigned char *restrict flag = flags - k0;
-    for (size_t r = 0; r < p->nmobile_runs; r++) { /* (glued particles own no pairs) */
-      size_t a, b;
-      bl_run_clip(p, r, i0, i1, &a, &b);
-      for (size_t i = a; i < b; i++) {
-        const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-        for (size_t k = first[i], end = first[i + 1]; k < end; k++) {
-          const uint32_t j = nbr[k];
-          const double dx = x[j] + shx[image[k]] - xi;
-          const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
-          const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
-          flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
-        }
+    for (size_t k = k0; k < k1;) { /* row by row (the first and last may be cut) */
+      const size_t i = own[k], end = first[i + 1] < k1 ? first[i + 1] : k1;
+      const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+      for (; k < end; k++) {
+        const uint32_t j = nbr[k];
+        const double dx = x[j] + shx[image[k]] - xi;
+        const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
+        const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
+        flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
       }
     }
   }
@@ -216,7 +207,9 @@ static size_t candidates(bl_sim *sim, size_t i0, size_t i1) {
 }
 #endif
 
-size_t bl_pair_candidates(bl_sim *sim, size_t i0, size_t i1) { return candidates(sim, i0, i1); }
+size_t bl_pair_candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out) {
+  return candidates(sim, k0, k1, out);
+}
 
 /* The arrays the pair kernel reads and writes, copied once per call. */
 typedef struct {
@@ -380,6 +373,14 @@ static inline __attribute__((always_inline)) pair_term pair_one(bl_sim *sim, con
   return o;
 }
 
+/* Both kernels run block by block of BLOCK list entries: the candidate test over a block, into
+ * a buffer on the stack (16 kB), then the kernel over its candidates, so that what the test
+ * loaded (the entries, the partners' positions) is still in the core's caches when the kernel
+ * loads it again, and the candidates need no array the size of the list (4 bytes an entry,
+ * 11 a particle of the baseline). An owner's sums go on from one block to the next: the same
+ * sums, in the same order, as over the whole share at once. */
+enum { BLOCK = 4096 };
+
 /* The pair kernel for any laws: the candidates in list order, grouped by owner, particle i's
  * forces gathered in registers. */
 static inline __attribute__((always_inline)) void pair_range_any(bl_sim *sim, const pair_dest *d,
@@ -387,20 +388,24 @@ static inline __attribute__((always_inline)) void pair_range_any(bl_sim *sim, co
   const size_t i0 = d->i0, i1 = d->i1;
   if (i0 >= i1) return;
   const pair_view v = pair_view_of(sim);
-  const size_t nc = candidates(sim, i0, i1);
-  const uint32_t *restrict cand = sim->nl.cand + sim->nl.first[i0];
-  for (size_t e = 0; e < nc;) {
-    const size_t i = v.own[cand[e]];
-    const vec3 xi0 = v3(v.x[i], v.y[i], v.z[i]);
-    const bl_law *const law_row = v.laws + v.sp[i] * v.dim;
-    vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
-    for (; e < nc && v.own[cand[e]] == i; e++) {
-      const size_t k = cand[e];
+  uint32_t cand[BLOCK];
+  size_t i = SIZE_MAX; /* the owner whose sums fi, ti hold (none yet): kept across blocks */
+  vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0), xi0 = fi;
+  const bl_law *law_row = NULL;
+  for (size_t kb = sim->nl.first[i0], k1 = sim->nl.first[i1]; kb < k1; kb += BLOCK) {
+    const size_t nc = candidates(sim, kb, k1 - kb < BLOCK ? k1 : kb + BLOCK, cand);
+    for (size_t e = 0; e < nc; e++) {
+      const size_t k = cand[e], own = v.own[k];
+      if (own != i) {
+        if (i != SIZE_MAX) owner_add(i, fi, ti, d);
+        i = own, fi = ti = v3(0, 0, 0);
+        xi0 = v3(v.x[i], v.y[i], v.z[i]), law_row = v.laws + v.sp[i] * v.dim;
+      }
       const pair_term o = pair_one(sim, &v, k, i, xi0, v.rad[i], law_row, 0);
       term_add(o, v.nbr[k], &fi, &ti, d, split);
     }
-    owner_add(i, fi, ti, d);
   }
+  if (i != SIZE_MAX) owner_add(i, fi, ti, d);
 }
 
 /* The linear kernel works on blocks of BATCH candidates in three passes:
@@ -506,27 +511,6 @@ static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batc
   }
 }
 
-/* The kernel runs block by block of list rows: the candidate test over a block, then the
- * kernel over its candidates, so that what the test loaded (the rows, the partners' positions)
- * is still in the core's caches when the kernel loads it again. BLOCK list entries a block. */
-enum { BLOCK = 4096 };
-
-/* The end of the block that starts at row c0: the first row whose entries end BLOCK or more
- * entries after first[c0], at most i1 (rows are never cut: an owner's pairs are in one block). */
-static size_t block_end(const size_t *first, size_t c0, size_t i1) {
-  const size_t limit = first[c0] + BLOCK;
-  if (first[i1] <= limit) return i1;
-  size_t lo = c0 + 1, hi = i1;
-  while (lo < hi) { /* the smallest c > c0 with first[c] >= limit */
-    const size_t mid = lo + (hi - lo) / 2;
-    if (first[mid] < limit)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  return lo;
-}
-
 static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim, const pair_dest *d,
                                                                     const int split) {
   const size_t i0 = d->i0, i1 = d->i1;
@@ -536,11 +520,9 @@ static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim,
   batch_out out;
   size_t i = SIZE_MAX; /* the owner whose sums fi, ti hold (none yet) */
   vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
-  for (size_t c0 = i0; c0 < i1;) { /* a block of rows: see BLOCK */
-    const size_t c1 = block_end(sim->nl.first, c0, i1);
-    const size_t nc = candidates(sim, c0, c1);
-    const uint32_t *restrict cand = sim->nl.cand + sim->nl.first[c0];
-    c0 = c1;
+  uint32_t cand[BLOCK];
+  for (size_t kb = sim->nl.first[i0], k1 = sim->nl.first[i1]; kb < k1; kb += BLOCK) {
+    const size_t nc = candidates(sim, kb, k1 - kb < BLOCK ? k1 : kb + BLOCK, cand);
     for (size_t e0 = 0; e0 < nc; e0 += BATCH) {
       const size_t m = nc - e0 < BATCH ? nc - e0 : BATCH;
       const uint32_t *c = cand + e0;

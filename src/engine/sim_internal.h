@@ -74,7 +74,6 @@ typedef struct {
   double *zx, *zy, *zz;
   unsigned char *image; /* BL_IMAGE: x[nbr[k]] + ix lx is the image of nbr[k] seen from i */
   unsigned char *touch;
-  uint32_t *cand; /* scratch of the force loop: the entries that may touch (candidates) */
   size_t npairs, cap, first_cap, shift_cap;
   /* cell grid over xy */
   int ncx, ncy;
@@ -239,10 +238,11 @@ bl_status bl_threads_prepare(bl_sim *sim);
 
 /* pair_kernel.c */
 void bl_pair_forces(bl_sim *sim, int t, int nt);
-/* The candidate test over the list rows of the particles [i0, i1): the entries k of those rows
- * where the pair overlaps (r2 < s^2, the kernel's expression) or touch[k] is set, in order, at
- * nl.cand + first[i0]; returns their number (the pair kernel's first step, for the tests). */
-size_t bl_pair_candidates(bl_sim *sim, size_t i0, size_t i1);
+/* The candidate test over the list entries [k0, k1): the entries k where the pair overlaps
+ * (r2 < s^2, the kernel's expression) or touch[k] is set, in order, into out (room for k1 - k0
+ * entries; it holds the flags meanwhile); returns their number (the pair kernel's first step,
+ * for the tests). */
+size_t bl_pair_candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
 /* The entries k0 + e of the nonzero flags[e], e < len, in order, into out; returns their
  * number. out must hold len entries whatever the number (entries past it are written, with

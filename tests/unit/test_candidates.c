@@ -2,7 +2,7 @@
 /* test_candidates.c: the candidate test (bl_pair_candidates, pair_kernel.c: four pairs at a
  * time from the packed positions with AVX2, row by row from the arrays without) keeps exactly
  * the list entries whose pair overlaps or touched, in order, over the whole list and over
- * ranges that end anywhere; and the packed positions it reads (xyzr) equal the particle arrays
+ * ranges that start and end anywhere (within rows too); and the packed positions it reads (xyzr) equal the particle arrays
  * after runs on one and two threads with list rebuilds, with glued particles riding the plate,
  * and after a particle is moved by hand. The staleness check itself is checked too. */
 #include "contact_terms.h"
@@ -19,12 +19,12 @@ static void check(int ok, const char *what) {
   fails += !ok;
 }
 
-/* The entries of the rows [i0, i1) that the kernel would look at, by the kernel's expression. */
-static size_t reference(const bl_sim *sim, size_t i0, size_t i1, uint32_t *want) {
+/* The entries of [k0, k1) that the kernel would look at, by the kernel's expression. */
+static size_t reference(const bl_sim *sim, size_t k0, size_t k1, uint32_t *want) {
   const bl_particles *p = &sim->p;
   const bl_nlist *nl = &sim->nl;
   size_t n = 0;
-  for (size_t k = nl->first[i0]; k < nl->first[i1]; k++) {
+  for (size_t k = k0; k < k1; k++) {
     double ox, oy;
     bl_nlist_shift(sim, k, &ox, &oy);
     const size_t i = nl->own[k], j = nl->nbr[k];
@@ -35,26 +35,27 @@ static size_t reference(const bl_sim *sim, size_t i0, size_t i1, uint32_t *want)
   return n;
 }
 
-/* The candidate test against the reference over the whole list and 40 ranges; returns the
+/* The candidate test against the reference over the whole list and 60 ranges; returns the
  * number of candidates over the whole list. */
 static size_t candidates_agree(bl_sim *sim, const char *what) {
-  const size_t n = sim->p.n;
-  uint32_t *want = malloc((sim->nl.npairs + 1) * sizeof *want);
-  int ok = want != NULL;
+  const size_t np = sim->nl.npairs;
+  uint32_t *want = malloc((np + 1) * sizeof *want), *got = malloc((np + 1) * sizeof *got);
+  int ok = want && got && np > 100;
   size_t whole = 0;
   unsigned seed = 99;
-  for (int r = 0; ok && r <= 40; r++) {
-    size_t i0 = 0, i1 = n;
-    if (r > 0) { /* a range that starts and ends anywhere (lengths not multiples of 4) */
-      seed = seed * 1103515245u + 12345u, i0 = (seed >> 8) % n;
-      seed = seed * 1103515245u + 12345u, i1 = i0 + 1 + (seed >> 8) % (n - i0);
+  for (int r = 0; ok && r <= 60; r++) {
+    size_t k0 = 0, k1 = np;
+    if (r > 0) { /* a range that starts and ends anywhere, in a row or at its ends */
+      seed = seed * 1103515245u + 12345u, k0 = (seed >> 8) % np;
+      seed = seed * 1103515245u + 12345u, k1 = k0 + 1 + (seed >> 8) % (r < 30 ? 13 : np - k0);
+      k1 = k1 < np ? k1 : np;
     }
-    const size_t nwant = reference(sim, i0, i1, want);
-    const size_t got = bl_pair_candidates(sim, i0, i1);
-    ok = got == nwant && !memcmp(sim->nl.cand + sim->nl.first[i0], want, got * sizeof *want);
-    if (r == 0) whole = got;
+    const size_t nwant = reference(sim, k0, k1, want);
+    const size_t ngot = bl_pair_candidates(sim, k0, k1, got);
+    ok = ngot == nwant && !memcmp(got, want, ngot * sizeof *want);
+    if (r == 0) whole = ngot;
   }
-  free(want);
+  free(want), free(got);
   char line[160];
   snprintf(line, sizeof line, "%s: the candidate test keeps the pairs that overlap or touched",
            what);
