@@ -46,7 +46,7 @@ static int near(const bl_sim *sim, size_t i, size_t j, double margin) {
   const bl_particles *p = &sim->p;
   double dx = bl_min_image(p->x[j] - p->x[i], sim->cfg.lx);
   double dy = bl_min_image(p->y[j] - p->y[i], sim->cfg.ly);
-  double dz = p->z[j] - p->z[i], s = p->radius[i] + p->radius[j] + margin;
+  double dz = p->z[j] - p->z[i], s = bl_radius(p, i) + bl_radius(p, j) + margin;
   return dx * dx + dy * dy + dz * dz < s * s;
 }
 
@@ -145,7 +145,7 @@ static int list_cells(bl_sim *sim, bl_list_part *part, size_t i) {
   bl_nlist *nl = &sim->nl;
   const bl_particles *p = &sim->p;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly, xi = p->x[i], yi = p->y[i], zi = p->z[i];
-  const double ri = p->radius[i], skin = sim->cfg.skin;
+  const double ri = bl_radius(p, i), skin = sim->cfg.skin;
   const int cx = cell_index(xi / nl->cw_x, nl->ncx), cy = cell_index(yi / nl->cw_y, nl->ncy);
   for (int oy = -1; oy <= 1; oy++) {
     int ry;
@@ -157,7 +157,7 @@ static int list_cells(bl_sim *sim, bl_list_part *part, size_t i) {
         const size_t j = nl->cell_items[k];
         if (!bl_nlist_owns(p, i, j)) continue;
         const double dx = (p->x[j] - xi) - lx * rx, dy = (p->y[j] - yi) - ly * ry;
-        const double dz = p->z[j] - zi, s = ri + p->radius[j] + skin;
+        const double dz = p->z[j] - zi, s = ri + bl_radius(p, j) + skin;
         if (dx * dx + dy * dy + dz * dz < s * s && !list_push(sim, part, i, j, -rx, -ry)) return 0;
       }
     }
@@ -452,7 +452,7 @@ static int near_listed(const bl_sim *sim, size_t k, double margin) {
   double ox, oy;
   bl_nlist_shift(sim, k, &ox, &oy);
   double dx = p->x[j] + ox - p->x[i], dy = p->y[j] + oy - p->y[i], dz = p->z[j] - p->z[i];
-  double s = p->radius[i] + p->radius[j] + margin;
+  double s = bl_radius(p, i) + bl_radius(p, j) + margin;
   return dx * dx + dy * dy + dz * dz < s * s;
 }
 

@@ -14,7 +14,7 @@ void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp
   const double dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
   for (size_t i = a; i < b; i++) {
-    const double h = p->z[i] - zp, xi = p->radius[i] - h;
+    const double h = p->z[i] - zp, xi = bl_radius(p, i) - h;
     if (xi <= 0) {
       if (!p->plate_touch[i]) continue;
       const unsigned char state = p->plate_touch[i];
@@ -91,14 +91,14 @@ double bl_contact_elastic_energy(bl_sim *sim, int species) {
       if (species >= 0 && p->species[i] != species && p->species[j] != species) continue;
       double dx = p->x[j] - p->x[i], dy = p->y[j] - p->y[i], dz = p->z[j] - p->z[i];
       dx = bl_min_image(dx, lx), dy = bl_min_image(dy, ly);
-      double s = p->radius[i] + p->radius[j], r = sqrt(dx * dx + dy * dy + dz * dz);
+      double s = bl_radius(p, i) + bl_radius(p, j), r = sqrt(dx * dx + dy * dy + dz * dz);
       if (r >= s) continue;
       const bl_law *law = &sim->laws[p->species[i] * dim + p->species[j]];
       double z2 = nl->zx[k] * nl->zx[k] + nl->zy[k] * nl->zy[k] + nl->zz[k] * nl->zz[k];
       e += law->type->energy(law, s - r, z2);
     }
   for (size_t i = 0; i < p->n; i++) {
-    double xi = p->radius[i] - (p->z[i] - sim->plate.z);
+    double xi = bl_radius(p, i) - (p->z[i] - sim->plate.z);
     if (xi <= 0 || p->glued[i] || (species >= 0 && p->species[i] != species)) continue;
     const bl_law *law = &sim->laws[p->species[i] * dim + dim - 1];
     e += law->type->energy(law, xi, p->px[i] * p->px[i] + p->py[i] * p->py[i]);

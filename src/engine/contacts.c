@@ -47,7 +47,7 @@ static int pair_contact(const bl_sim *sim, size_t i, size_t k, bl_contact *c) {
   const double dx = p->x[j] + (im % 3 - 1) * sim->cfg.lx - p->x[i];
   const double dy = p->y[j] + (im / 3 - 1) * sim->cfg.ly - p->y[i];
   const double dz = p->z[j] - p->z[i];
-  const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
+  const double s = bl_radius(p, i) + bl_radius(p, j), r2 = dx * dx + dy * dy + dz * dz;
   if (r2 >= s * s) return 0;
   const double r = sqrt(r2), n[3] = {dx / r, dy / r, dz / r};
   const bl_law *law = bl_law_at_const(sim, p->species[i], p->species[j]);
@@ -57,7 +57,7 @@ static int pair_contact(const bl_sim *sim, size_t i, size_t k, bl_contact *c) {
   const double fn = normal_now(law, s - r, ve, &elastic, &kt);
   const double dv[3] = {p->vx[i] - p->vx[j], p->vy[i] - p->vy[j], p->vz[i] - p->vz[j]};
   const double rate = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2]; /* xi' now */
-  const double ai = p->radius[i] * r / s, aj = p->radius[j] * r / s;
+  const double ai = bl_radius(p, i) * r / s, aj = bl_radius(p, j) * r / s;
   const double w[3] = {ai * p->wx[i] + aj * p->wx[j], ai * p->wy[i] + aj * p->wy[j],
                        ai * p->wz[i] + aj * p->wz[j]};
   /* the contact point's relative velocity, as the kernel forms it: dv + w x n */
@@ -82,7 +82,7 @@ static int pair_contact(const bl_sim *sim, size_t i, size_t k, bl_contact *c) {
 /* The plate contact of mobile particle i, if it touches; 0 otherwise. */
 static int plate_contact(const bl_sim *sim, size_t i, bl_contact *c) {
   const bl_particles *p = &sim->p;
-  const double h = p->z[i] - sim->plate.z, xi = p->radius[i] - h, vp = sim->plate.vz;
+  const double h = p->z[i] - sim->plate.z, xi = bl_radius(p, i) - h, vp = sim->plate.vz;
   if (xi <= 0) return 0;
   const bl_law *law = bl_law_at_const(sim, p->species[i], BL_PLATE);
   double elastic, kt;

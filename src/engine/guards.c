@@ -33,12 +33,12 @@ static double worst_overlap(const bl_sim *sim, size_t *wi, size_t *wj) {
       size_t j = nl->nbr[k];
       double dx = bl_min_image(p->x[j] - p->x[i], sim->cfg.lx);
       double dy = bl_min_image(p->y[j] - p->y[i], sim->cfg.ly), dz = p->z[j] - p->z[i];
-      double s = p->radius[i] + p->radius[j], r = sqrt(dx * dx + dy * dy + dz * dz);
-      double f = (s - r) / fmin(p->radius[i], p->radius[j]);
+      double s = bl_radius(p, i) + bl_radius(p, j), r = sqrt(dx * dx + dy * dy + dz * dz);
+      double f = (s - r) / fmin(bl_radius(p, i), bl_radius(p, j));
       if (f > worst) worst = f, *wi = i, *wj = j;
     }
   for (size_t i = 0; i < p->n; i++) {
-    double f = (p->radius[i] - (p->z[i] - sim->plate.z)) / p->radius[i];
+    double f = (bl_radius(p, i) - (p->z[i] - sim->plate.z)) / bl_radius(p, i);
     if (!p->glued[i] && f > worst) worst = f, *wi = i, *wj = SIZE_MAX;
   }
   return worst;

@@ -89,7 +89,7 @@ static void grid_insert(plane_grid *g, double x, double y) {
 static double top_of_everything(const bl_sim *sim) {
   double top = sim->plate.z;
   for (size_t i = 0; i < sim->p.n; i++)
-    if (sim->p.z[i] + sim->p.radius[i] > top) top = sim->p.z[i] + sim->p.radius[i];
+    if (sim->p.z[i] + bl_radius(&sim->p, i) > top) top = sim->p.z[i] + bl_radius(&sim->p, i);
   return top;
 }
 

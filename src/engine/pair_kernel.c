@@ -77,7 +77,7 @@ static inline unsigned char candidate(const bl_sim *sim, const double *shx, cons
   const uint32_t i = nl->own[k], j = nl->nbr[k];
   const double dx = p->x[j] + shx[nl->image[k]] - p->x[i];
   const double dy = p->y[j] + shy[nl->image[k]] - p->y[i], dz = p->z[j] - p->z[i];
-  const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
+  const double s = bl_radius(p, i) + bl_radius(p, j), r2 = dx * dx + dy * dy + dz * dz;
   return (unsigned char)((r2 >= s * s ? 0 : 1) | nl->touch[k]);
 }
 
@@ -107,8 +107,9 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *rest
         _mm256_i32gather_pd(p->y, i, 8));
     const __m256d dz =
         _mm256_sub_pd(_mm256_i32gather_pd(p->z, j, 8), _mm256_i32gather_pd(p->z, i, 8));
-    const __m256d s =
-        _mm256_add_pd(_mm256_i32gather_pd(p->radius, i, 8), _mm256_i32gather_pd(p->radius, j, 8));
+    const __m256d s = _mm256_add_pd(
+        _mm256_i64gather_pd(p->xyzr + 3, _mm256_slli_epi64(_mm256_cvtepu32_epi64(i), 2), 8),
+        _mm256_i64gather_pd(p->xyzr + 3, _mm256_slli_epi64(_mm256_cvtepu32_epi64(j), 2), 8));
     const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
                                      _mm256_mul_pd(dz, dz));
     const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(s, s), _CMP_NGE_UQ));
@@ -184,7 +185,7 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out)
   const double shx[9] = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx};
   const double shy[9] = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly};
   const double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
-  const double *restrict rad = p->radius;
+  const double *restrict rad = p->xyzr + 3; /* (particle i's at rad[4 i]) */
   const size_t *restrict first = nl->first;
   const uint32_t *restrict nbr = nl->nbr, *restrict own = nl->own;
   const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
@@ -193,12 +194,12 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out)
     unsigned char *restrict flag = flags - k0;
     for (size_t k = k0; k < k1;) { /* row by row (the first and last may be cut) */
       const size_t i = own[k], end = first[i + 1] < k1 ? first[i + 1] : k1;
-      const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+      const double xi = x[i], yi = y[i], zi = z[i], ri = rad[4 * i];
       for (; k < end; k++) {
         const uint32_t j = nbr[k];
         const double dx = x[j] + shx[image[k]] - xi;
         const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
-        const double s = ri + rad[j], r2 = dx * dx + dy * dy + dz * dz;
+        const double s = ri + rad[4 * (size_t)j], r2 = dx * dx + dy * dy + dz * dz;
         flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
       }
     }
@@ -213,7 +214,7 @@ size_t bl_pair_candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out
 
 /* The arrays the pair kernel reads and writes, copied once per call. */
 typedef struct {
-  const double *x, *y, *z, *vx, *vy, *vz, *ex, *ey, *ez, *wx, *wy, *wz, *rad;
+  const double *x, *y, *z, *vx, *vy, *vz, *ex, *ey, *ez, *wx, *wy, *wz, *xyzr;
   const int *sp;
   const uint32_t *nbr, *own;
   const unsigned char *image;
@@ -240,7 +241,7 @@ static pair_view pair_view_of(bl_sim *sim) {
                      .wx = p->wx,
                      .wy = p->wy,
                      .wz = p->wz,
-                     .rad = p->radius,
+                     .xyzr = p->xyzr,
                      .sp = p->species,
                      .nbr = nl->nbr,
                      .own = nl->own,
@@ -311,7 +312,7 @@ static inline __attribute__((always_inline)) pair_term pair_one(bl_sim *sim, con
   /* the image shift was fixed at the list build: no minimum-image branches here */
   const double dx = v->x[j] + v->shx[v->image[k]] - xi0.x,
                dy = v->y[j] + v->shy[v->image[k]] - xi0.y, dz = v->z[j] - xi0.z;
-  const double rj = v->rad[j], s = ri + rj, r2 = dx * dx + dy * dy + dz * dz;
+  const double rj = v->xyzr[4 * j + 3], s = ri + rj, r2 = dx * dx + dy * dy + dz * dz;
   unsigned char *touch = v->touch;
   if (r2 >= s * s && !touch[k]) return o; /* (the candidate test's rounding differed) */
   const bl_law *law = law_row + v->sp[j];
@@ -401,7 +402,7 @@ static inline __attribute__((always_inline)) void pair_range_any(bl_sim *sim, co
         i = own, fi = ti = v3(0, 0, 0);
         xi0 = v3(v.x[i], v.y[i], v.z[i]), law_row = v.laws + v.sp[i] * v.dim;
       }
-      const pair_term o = pair_one(sim, &v, k, i, xi0, v.rad[i], law_row, 0);
+      const pair_term o = pair_one(sim, &v, k, i, xi0, v.xyzr[4 * i + 3], law_row, 0);
       term_add(o, v.nbr[k], &fi, &ti, d, split);
     }
   }
@@ -444,10 +445,10 @@ static void batch_gather(const pair_view *restrict v, const uint32_t *restrict c
     const size_t k = cand[q], i = v->own[k], j = v->nbr[k];
     const double dx = v->x[j] + v->shx[v->image[k]] - v->x[i],
                  dy = v->y[j] + v->shy[v->image[k]] - v->y[i], dz = v->z[j] - v->z[i];
-    const double s = v->rad[i] + v->rad[j], r2 = dx * dx + dy * dy + dz * dz;
+    const double s = v->xyzr[4 * i + 3] + v->xyzr[4 * j + 3], r2 = dx * dx + dy * dy + dz * dz;
     const bl_law *law = v->laws + v->sp[i] * v->dim + v->sp[j];
     b->dx[q] = dx, b->dy[q] = dy, b->dz[q] = dz, b->r2[q] = r2;
-    b->ri[q] = v->rad[i], b->rj[q] = v->rad[j];
+    b->ri[q] = v->xyzr[4 * i + 3], b->rj[q] = v->xyzr[4 * j + 3];
     b->vx[q] = v->vx[i] - v->vx[j], b->vy[q] = v->vy[i] - v->vy[j], b->vz[q] = v->vz[i] - v->vz[j];
     b->ex[q] = v->ex[i] - v->ex[j], b->ey[q] = v->ey[i] - v->ey[j], b->ez[q] = v->ez[i] - v->ez[j];
     b->wix[q] = v->wx[i], b->wiy[q] = v->wy[i], b->wiz[q] = v->wz[i];
@@ -538,7 +539,7 @@ static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim,
                           v3(out.tix[q], out.tiy[q], out.tiz[q]),
                           v3(out.tjx[q], out.tjy[q], out.tjz[q]), TERM_TORQUE};
         } else {
-          o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.rad[own],
+          o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.xyzr[4 * own + 3],
                        v.laws + v.sp[own] * v.dim, 1);
         }
         if (own != i) {

@@ -65,8 +65,7 @@ static int grow_xyzr(bl_particles *p, size_t cap) {
 size_t bl_xyzr_stale(const bl_particles *p) {
   for (size_t i = 0; i < p->n; i++) {
     const double *h = p->xyzr + 4 * i;
-    if (memcmp(h, (double[4]){p->x[i], p->y[i], p->z[i], p->radius[i]}, sizeof(double[4])))
-      return i;
+    if (memcmp(h, (double[3]){p->x[i], p->y[i], p->z[i]}, sizeof(double[3]))) return i;
   }
   return p->n;
 }
@@ -104,7 +103,7 @@ bl_status bl_particle_check_free(bl_sim *sim, const double r[3], double radius) 
     double dx = r[0] - p->x[j], dy = r[1] - p->y[j], dz = r[2] - p->z[j];
     if (lx > 0) dx = bl_min_image(dx, lx);
     if (ly > 0) dy = bl_min_image(dy, ly);
-    double s = radius + p->radius[j];
+    double s = radius + bl_radius(p, j);
     if (dx * dx + dy * dy + dz * dz < s * s * (1 - 1e-9))
       return bl_fail(sim, BL_EOVERLAP,
                      "a particle at (%g, %g, %g) would overlap particle %zu at (%g, %g, %g)", r[0],
@@ -124,7 +123,7 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
   p->vx[i] = v[0], p->vy[i] = v[1], p->vz[i] = v[2];
   p->wx[i] = p->wy[i] = p->wz[i] = 0;
   p->fx[i] = p->fy[i] = p->fz[i] = p->tx[i] = p->ty[i] = p->tz[i] = 0;
-  p->radius[i] = s->radius;
+  p->xyzr[4 * i + 3] = s->radius; /* (the radius lives in xyzr) */
   p->inv_mass[i] = 1.0 / s->mass;
   p->mass[i] = s->mass;
   p->inv_inertia[i] = 1.0 / s->inertia;

@@ -22,18 +22,19 @@ typedef struct {
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   double *fx, *fy, *fz, *tx, *ty, *tz; /* force and torque at the last evaluation */
   double *ex, *ey, *ez;                /* second-order estimate of v(t + dt) for the dashpot */
-  double *radius, *inv_mass, *inv_inertia;
+  double *inv_mass, *inv_inertia;      /* (the radii: in xyzr) */
   int *species;
   unsigned char *glued;
   double *glue_dz;      /* height above the plate while glued */
   double *x0, *y0, *z0; /* positions at the last list build */
   double *px, *py;      /* plate-contact tangential spring (plate normal is z) */
   double *mass;
-  /* x, y, z and radius of each particle side by side, 32-byte aligned (particle i at 4 i): what
-   * the candidate test reads, one vector load a particle (pair_kernel.c). Kept equal to the
-   * arrays wherever a force evaluation reads it: bl_xyzr_sync after each change of position
-   * (the first half's drift, the glued ones' ride, the list build's wrap) and of the whole state
-   * (bl_sim_prepare, a restore); checked at each evaluation in the sanitizers' build. */
+  /* x, y, z and the radius of each particle side by side, 32-byte aligned (particle i at 4 i):
+   * what the candidate test reads, one vector load a particle (pair_kernel.c). The radius lives
+   * here only (bl_radius); the positions are copies of x, y, z, kept equal wherever a force
+   * evaluation reads them: bl_xyzr_sync after each change of position (the first half's drift,
+   * the glued ones' ride, the list build's wrap) and of the whole state (bl_sim_prepare, a
+   * restore); checked at each evaluation in the sanitizers' build. */
   double *xyzr;
   unsigned char *plate_touch;
   void *doubles; /* the block that holds every double array above (particles.c) */
@@ -49,7 +50,7 @@ typedef struct {
 // clang-format off
 #define BL_DOUBLE_FIELDS(X) \
   X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz) X(ex) \
-  X(ey) X(ez) X(radius) X(inv_mass) X(inv_inertia) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py) \
+  X(ey) X(ez) X(inv_mass) X(inv_inertia) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py) \
   X(mass)
 // clang-format on
 
@@ -180,14 +181,16 @@ static inline void bl_run_clip(const bl_particles *p, size_t r, size_t lo, size_
   *a = p->mobile_runs[2 * r] > lo ? p->mobile_runs[2 * r] : lo;
   *b = p->mobile_runs[2 * r + 1] < hi ? p->mobile_runs[2 * r + 1] : hi;
 }
-/* Copies the positions and radii of the particles [a, b) into xyzr. */
+/* Particle i's radius. */
+static inline double bl_radius(const bl_particles *p, size_t i) { return p->xyzr[4 * i + 3]; }
+/* Copies the positions of the particles [a, b) into xyzr. */
 static inline void bl_xyzr_sync(bl_particles *p, size_t a, size_t b) {
   for (size_t i = a; i < b; i++) {
     double *h = p->xyzr + 4 * i;
-    h[0] = p->x[i], h[1] = p->y[i], h[2] = p->z[i], h[3] = p->radius[i];
+    h[0] = p->x[i], h[1] = p->y[i], h[2] = p->z[i];
   }
 }
-/* The index of the first particle whose xyzr differs from its arrays (n where none does). */
+/* The index of the first particle whose xyzr position differs from x, y, z (n where none). */
 size_t bl_xyzr_stale(const bl_particles *p);
 /* Appends without the overlap check, for generators that guarantee it. */
 bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],

@@ -15,10 +15,10 @@ static void count_contacts(const bl_sim *sim, size_t *pairs, size_t *plate) {
       size_t j = nl->nbr[k];
       double dx = bl_min_image(p->x[j] - p->x[i], sim->cfg.lx);
       double dy = bl_min_image(p->y[j] - p->y[i], sim->cfg.ly), dz = p->z[j] - p->z[i];
-      double s = p->radius[i] + p->radius[j];
+      double s = bl_radius(p, i) + bl_radius(p, j);
       np += dx * dx + dy * dy + dz * dz < s * s;
     }
-  for (size_t i = 0; i < p->n; i++) nw += !p->glued[i] && p->z[i] - sim->plate.z < p->radius[i];
+  for (size_t i = 0; i < p->n; i++) nw += !p->glued[i] && p->z[i] - sim->plate.z < bl_radius(p, i);
   *pairs = np, *plate = nw;
 }
 

@@ -140,7 +140,7 @@ static bl_status particle_data(bl_output *o, int s, hid_t g) {
   for (size_t i = 0; e >= 0 && i < p->n && k < n; i++)
     if (p->species[i] == s)
       id[k] = (long long)i + 1, species[k] = s + 1, mass[k] = p->mass[i],
-      radius[k++] = p->radius[i];
+      radius[k++] = bl_radius(p, i);
   static const char *const names[4] = {"id", "species", "mass", "radius"};
   const hid_t types[4] = {H5T_NATIVE_LLONG, H5T_NATIVE_INT, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE};
   const void *data[4] = {id, species, mass, radius};

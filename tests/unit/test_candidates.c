@@ -29,7 +29,7 @@ static size_t reference(const bl_sim *sim, size_t k0, size_t k1, uint32_t *want)
     bl_nlist_shift(sim, k, &ox, &oy);
     const size_t i = nl->own[k], j = nl->nbr[k];
     const double dx = p->x[j] + ox - p->x[i], dy = p->y[j] + oy - p->y[i], dz = p->z[j] - p->z[i];
-    const double s = p->radius[i] + p->radius[j], r2 = dx * dx + dy * dy + dz * dz;
+    const double s = bl_radius(p, i) + bl_radius(p, j), r2 = dx * dx + dy * dy + dz * dz;
     if (!(r2 >= s * s) || nl->touch[k]) want[n++] = (uint32_t)k;
   }
   return n;
