@@ -20,7 +20,9 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
   double *restrict ex = p->ex, *restrict ey = p->ey, *restrict ez = p->ez;
   double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
   const double *restrict x0 = p->x0, *restrict y0 = p->y0, *restrict z0 = p->z0;
-  const double *restrict inv_m = p->inv_mass, *restrict m = p->mass;
+  const double *restrict inv_m = p->inv_mass;
+  const bl_species *restrict species = sim->species; /* (masses by species: 8 B a particle less) */
+  const int *restrict sp = p->species;
   double worst = 0;
 #pragma omp simd reduction(max : worst)
   for (size_t i = a; i < b; i++) {
@@ -29,7 +31,7 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
     vx[i] += ax, vy[i] += ay, vz[i] += az;
     x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
     ex[i] = vx[i] + ax, ey[i] = vy[i] + ay, ez[i] = vz[i] + az;
-    fx[i] = 0, fy[i] = 0, fz[i] = -g * m[i];
+    fx[i] = 0, fy[i] = 0, fz[i] = -g * species[sp[i]].mass;
     const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
     const double d2 = dx * dx + dy * dy + dz * dz;
     worst = d2 > worst ? d2 : worst;
@@ -37,10 +39,10 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
   if (!sim->rotation) return worst;
   double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
-  const double *restrict inv_i = p->inv_inertia;
+
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
-    const double ii = h * inv_i[i];
+    const double ii = h * species[sp[i]].inv_inertia;
     wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
     tx[i] = 0, ty[i] = 0, tz[i] = 0;
   }
@@ -55,22 +57,29 @@ static double first_half_synced(bl_sim *sim, size_t a, size_t b) {
   return worst;
 }
 
-/* v += (h / m) f over [a, b): the half kick, for velocities (inv = 1/m) or spins (1/I). */
-static void kick(double *restrict vx, double *restrict vy, double *restrict vz,
-                 const double *restrict fx, const double *restrict fy, const double *restrict fz,
-                 const double *restrict inv, double h, size_t a, size_t b) {
-#pragma omp simd
-  for (size_t i = a; i < b; i++) {
-    const double k = h * inv[i];
-    vx[i] += k * fx[i], vy[i] += k * fy[i], vz[i] += k * fz[i];
-  }
-}
-
+/* The half kicks over [a, b): v += (h / m) f, and w += (h / I) t where there is rotation (the
+ * inertia by species: a table of a few entries in L1, 8 B a particle less than an array). */
 static void second_half_range(bl_sim *sim, size_t a, size_t b) {
   bl_particles *p = &sim->p;
   const double h = 0.5 * sim->cfg.dt;
-  kick(p->vx, p->vy, p->vz, p->fx, p->fy, p->fz, p->inv_mass, h, a, b);
-  if (sim->rotation) kick(p->wx, p->wy, p->wz, p->tx, p->ty, p->tz, p->inv_inertia, h, a, b);
+  double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+  const double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
+  const double *restrict inv_m = p->inv_mass;
+#pragma omp simd
+  for (size_t i = a; i < b; i++) {
+    const double k = h * inv_m[i];
+    vx[i] += k * fx[i], vy[i] += k * fy[i], vz[i] += k * fz[i];
+  }
+  if (!sim->rotation) return;
+  double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
+  const double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
+  const bl_species *restrict species = sim->species;
+  const int *restrict sp = p->species;
+#pragma omp simd
+  for (size_t i = a; i < b; i++) {
+    const double k = h * species[sp[i]].inv_inertia;
+    wx[i] += k * tx[i], wy[i] += k * ty[i], wz[i] += k * tz[i];
+  }
 }
 
 /* The first half over the mobile runs within thread t's particles; returns the largest
@@ -122,7 +131,8 @@ void bl_forces_reset(bl_sim *sim) {
   size_t bytes = p->n * sizeof(double);
   memset(p->fx, 0, bytes), memset(p->fy, 0, bytes);
   memset(p->tx, 0, bytes), memset(p->ty, 0, bytes), memset(p->tz, 0, bytes);
-  for (size_t i = 0; i < p->n; i++) p->fz[i] = p->glued[i] ? 0 : -sim->cfg.gravity * p->mass[i];
+  for (size_t i = 0; i < p->n; i++)
+    p->fz[i] = p->glued[i] ? 0 : -sim->cfg.gravity * sim->species[p->species[i]].mass;
 }
 
 /* Glued particles sit at a fixed height above the plate and move with it: only z, vz and the

@@ -14,6 +14,7 @@
 typedef struct {
   char name[BL_NAME_MAX];
   double mass, radius, inertia;
+  double inv_inertia; /* 1 / inertia: the spins' kick (integrate.c) */
 } bl_species;
 
 /* Particles as structure of arrays; index i is stable. */
@@ -22,13 +23,12 @@ typedef struct {
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   double *fx, *fy, *fz, *tx, *ty, *tz; /* force and torque at the last evaluation */
   double *ex, *ey, *ez;                /* second-order estimate of v(t + dt) for the dashpot */
-  double *inv_mass, *inv_inertia;      /* (the radii: in xyzr) */
+  double *inv_mass; /* (the radii: in xyzr; the masses and inertias: the species') */
   int *species;
   unsigned char *glued;
   double *glue_dz;      /* height above the plate while glued */
   double *x0, *y0, *z0; /* positions at the last list build */
   double *px, *py;      /* plate-contact tangential spring (plate normal is z) */
-  double *mass;
   /* x, y, z and the radius of each particle side by side, 32-byte aligned (particle i at 4 i):
    * what the candidate test reads, one vector load a particle (pair_kernel.c). The radius lives
    * here only (bl_radius); the positions are copies of x, y, z, kept equal wherever a force
@@ -50,8 +50,7 @@ typedef struct {
 // clang-format off
 #define BL_DOUBLE_FIELDS(X) \
   X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz) X(ex) \
-  X(ey) X(ez) X(inv_mass) X(inv_inertia) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py) \
-  X(mass)
+  X(ey) X(ez) X(inv_mass) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py)
 // clang-format on
 
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the

@@ -35,7 +35,7 @@ void bl_sim_thermo(bl_sim *sim, bl_thermo *t) {
     int s = p->species[i];
     if (s >= t->nspecies) continue;
     t->count[s]++;
-    t->temperature[s] += 0.5 * p->mass[i] * (p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i]);
+    t->temperature[s] += 0.5 * sim->species[s].mass * (p->vx[i] * p->vx[i] + p->vy[i] * p->vy[i]);
     t->height[s] += p->z[i];
   }
   for (int s = 0; s < t->nspecies; s++) {

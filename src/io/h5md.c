@@ -139,7 +139,7 @@ static bl_status particle_data(bl_output *o, int s, hid_t g) {
   herr_t e = id && species && mass && radius ? 0 : -1;
   for (size_t i = 0; e >= 0 && i < p->n && k < n; i++)
     if (p->species[i] == s)
-      id[k] = (long long)i + 1, species[k] = s + 1, mass[k] = p->mass[i],
+      id[k] = (long long)i + 1, species[k] = s + 1, mass[k] = o->sim->species[s].mass,
       radius[k++] = bl_radius(p, i);
   static const char *const names[4] = {"id", "species", "mass", "radius"};
   const hid_t types[4] = {H5T_NATIVE_LLONG, H5T_NATIVE_INT, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE};

@@ -46,7 +46,8 @@ static void sample(bl_observer *o, bl_sim *sim) {
     if (q->glued[i] || !(h >= 0) || h >= p->zmax || q->species[i] >= p->nspecies) continue;
     size_t k = (size_t)q->species[i] * (size_t)p->bins + (size_t)(h / w);
     p->count[k] += 1;
-    p->energy[k] += 0.5 * q->mass[i] * (q->vx[i] * q->vx[i] + q->vy[i] * q->vy[i]);
+    p->energy[k] +=
+        0.5 * sim->species[q->species[i]].mass * (q->vx[i] * q->vx[i] + q->vy[i] * q->vy[i]);
   }
   p->samples += 1;
 }
