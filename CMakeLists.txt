@@ -54,12 +54,14 @@ elseif(BILAYER_UBSAN_ONLY)
     -fno-sanitize-coverage=trace-cmp)
   add_link_options(-fsanitize=undefined)
 endif()
-# The candidate test of the pair loop with AVX2 gathers (pair_kernel.c), off by default: the scalar
-# loop measured faster on both machines it was timed on (AMD EPYC with AVX2: 1.43e7 against
-# 1.30e7 particle-steps/s, medians of 7 alternated runs; Zen 5 with AVX-512: no difference
-# resolved; docs/benchmarks.md). tests/physics/many_pairs_test.lua checks either path.
+# The candidate test of the pair loop with AVX2 gathers from the particle arrays (pair_kernel.c),
+# off by default: they measured slower than the scalar row loop on both machines they were timed
+# on (AMD EPYC with AVX2: 1.30e7 against 1.43e7 particle-steps/s, medians of 7 alternated runs;
+# Zen 5 with AVX-512: no difference resolved; docs/benchmarks.md). OFF: with AVX2, four pairs at
+# a time from the packed positions (no gathers; the eighth round), without it the row loop.
+# tests/unit/test_candidates.c and tests/physics/many_pairs_test.lua check every path.
 set(BILAYER_SIMD_DEFAULT OFF)
-option(BILAYER_SIMD "vectorise the pair loop's candidate test (OFF: the scalar path)" ${BILAYER_SIMD_DEFAULT})
+option(BILAYER_SIMD "the pair loop's candidate test with AVX2 gathers (OFF: from packed positions with AVX2, else the row loop)" ${BILAYER_SIMD_DEFAULT})
 if(BILAYER_SIMD)
   add_compile_definitions(BL_SIMD=1)
 else()

@@ -56,15 +56,16 @@ size_t bl_pair_compact(uint32_t *out, const unsigned char *flags, size_t k0, siz
   return n;
 }
 
-/* The candidate test over the list rows of the particles [i0, i1), entries k0 = first[i0] to
- * first[i1]: the entries k where the pair overlaps now or touched at the last evaluation, the
- * only pairs the kernel below works on (about one in five of the baseline's), written in order
- * to cand[k0...] without a branch; returns their number.
+/* The candidate test over the list entries [k0, k1) (a block: see BLOCK): the entries k where
+ * the pair overlaps now or touched at the last evaluation, the only pairs the kernel below works
+ * on (about one in five of the baseline's), written in order to out (k1 - k0 entries of room,
+ * the flags in its last bytes meanwhile: bl_pair_compact) without a branch; returns their
+ * number.
  * The kernel then runs over these alone: a test per list entry in its loop was a branch that
  * the CPU could not predict (one in four taken, at random). Three versions, chosen at build
  * time: with AVX2, four pairs at a time over the flat list from the packed positions (the
- * default); without (the sanitizers' build, valgrind's reference), row by row from the particle
- * arrays; with -DBILAYER_SIMD=ON, four pairs at a time with AVX2 gathers from the arrays (slower
+ * default, and that of the x86-64-v3 build valgrind counts); without (the sanitizers' build),
+ * row by row from the particle arrays; with -DBILAYER_SIMD=ON, four pairs at a time with AVX2 gathers from the arrays (slower
  * than the row loop on the machines measured, kept for others). All three compute the kernel's
  * expression with its rounding (tests/unit/test_candidates.c), and the kernel repeats the test:
  * where the roundings could differ, the kernel's counts. */
@@ -125,8 +126,9 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *rest
  * vector load per particle where the row loop below loads four doubles, the image's shift
  * (sx, sy, 0, 0) added as one vector and i's (-x, -y, -z, r) as another, which gives (dx, dy, dz,
  * s) with the kernel's rounding (a + (-b) is a - b exactly, and 0 added to z[j] or r[j] changes
- * no square); the four rows transposed, the test four-wide. 215.5 instructions per
- * particle-step against 243.5 with the row loop (bench/instructions.sh). */
+ * no square); the four rows transposed, the test four-wide: 46.6 instructions a particle-step
+ * in the test against 85.9 with the row loop (callgrind; 243.5 -> 216.0 in all, the copies'
+ * stores included). */
 static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out) {
   const bl_nlist *nl = &sim->nl;
   const double lx = sim->cfg.lx, ly = sim->cfg.ly;
@@ -136,42 +138,44 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out)
   const uint32_t *restrict own = nl->own, *restrict nbr = nl->nbr;
   const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
   unsigned char *const flags = (unsigned char *)(out + (k1 - k0)) - (k1 - k0);
-  unsigned char *restrict flag = flags - k0;
   const __m256d neg = _mm256_setr_pd(-0.0, -0.0, -0.0, 0.0);
-  size_t k = k0;
-  for (; k + 4 <= k1; k += 4) {
-    __m256d d[4];
-    for (int q = 0; q < 4; q++) {
-      const __m256d pi = _mm256_xor_pd(_mm256_load_pd(h + 4 * (size_t)own[k + q]), neg);
-      const __m256d pj = _mm256_load_pd(h + 4 * (size_t)nbr[k + q]);
-      d[q] = _mm256_add_pd(_mm256_add_pd(pj, shift[image[k + q]]), pi);
+  { /* (restrict only here: the compaction's stores to out cover the flags) */
+    unsigned char *restrict flag = flags; /* entry k's at flag[k - k0] */
+    size_t k = k0;
+    for (; k + 4 <= k1; k += 4) {
+      __m256d d[4];
+      for (int q = 0; q < 4; q++) {
+        const __m256d pi = _mm256_xor_pd(_mm256_load_pd(h + 4 * (size_t)own[k + q]), neg);
+        const __m256d pj = _mm256_load_pd(h + 4 * (size_t)nbr[k + q]);
+        d[q] = _mm256_add_pd(_mm256_add_pd(pj, shift[image[k + q]]), pi);
+      }
+      /* transpose: rows (dx, dy, dz, s) of four pairs -> dx, dy, dz, s of the four */
+      const __m256d t0 = _mm256_unpacklo_pd(d[0], d[1]), t1 = _mm256_unpackhi_pd(d[0], d[1]);
+      const __m256d t2 = _mm256_unpacklo_pd(d[2], d[3]), t3 = _mm256_unpackhi_pd(d[2], d[3]);
+      const __m256d dx = _mm256_permute2f128_pd(t0, t2, 0x20),
+                    dy = _mm256_permute2f128_pd(t1, t3, 0x20);
+      const __m256d dz = _mm256_permute2f128_pd(t0, t2, 0x31),
+                    sv = _mm256_permute2f128_pd(t1, t3, 0x31);
+      const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                       _mm256_mul_pd(dz, dz));
+      const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(sv, sv), _CMP_NGE_UQ));
+      uint32_t t;
+      memcpy(&t, touch + k, 4);
+      t |= spread4[near];
+      memcpy(flag + (k - k0), &t, 4);
     }
-    /* transpose: rows (dx, dy, dz, s) of four pairs -> dx, dy, dz, s of the four */
-    const __m256d t0 = _mm256_unpacklo_pd(d[0], d[1]), t1 = _mm256_unpackhi_pd(d[0], d[1]);
-    const __m256d t2 = _mm256_unpacklo_pd(d[2], d[3]), t3 = _mm256_unpackhi_pd(d[2], d[3]);
-    const __m256d dx = _mm256_permute2f128_pd(t0, t2, 0x20),
-                  dy = _mm256_permute2f128_pd(t1, t3, 0x20);
-    const __m256d dz = _mm256_permute2f128_pd(t0, t2, 0x31),
-                  sv = _mm256_permute2f128_pd(t1, t3, 0x31);
-    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
-                                     _mm256_mul_pd(dz, dz));
-    const int near = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(sv, sv), _CMP_NGE_UQ));
-    uint32_t t;
-    memcpy(&t, touch + k, 4);
-    t |= spread4[near];
-    memcpy(flag + k, &t, 4);
-  }
-  for (; k < k1; k++) {
-    const double *a = h + 4 * (size_t)own[k], *b = h + 4 * (size_t)nbr[k];
-    const double *sh = (const double *)&shift[image[k]];
-    const double dx = b[0] + sh[0] - a[0], dy = b[1] + sh[1] - a[1], dz = b[2] - a[2];
-    const double s = a[3] + b[3], r2 = dx * dx + dy * dy + dz * dz;
-    flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+    for (; k < k1; k++) {
+      const double *a = h + 4 * (size_t)own[k], *b = h + 4 * (size_t)nbr[k];
+      const double *sh = (const double *)&shift[image[k]];
+      const double dx = b[0] + sh[0] - a[0], dy = b[1] + sh[1] - a[1], dz = b[2] - a[2];
+      const double s = a[3] + b[3], r2 = dx * dx + dy * dy + dz * dz;
+      flag[k - k0] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+    }
   }
   return bl_pair_compact(out, flags, k0, k1 - k0);
 }
 #else
-/* The flags first, in a loop without a carried dependency, into the upper bytes of cand's own
+/* The flags first, in a loop without a carried dependency, into the upper bytes of out's own
  * storage (a quarter of it, read before the entries overwrite them), then the entries of the
  * flagged pairs: faster than one loop that tests and appends (1.43e7 against 1.02e7
  * particle-steps/s on the baseline, docs/benchmarks.md). The flags run owner by owner (the
@@ -191,8 +195,8 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out)
   const unsigned char *restrict image = nl->image, *restrict touch = nl->touch;
   unsigned char *const flags = (unsigned char *)(out + (k1 - k0)) - (k1 - k0);
   { /* (restrict only here: the second loop's stores to out cover flags) */
-    unsigned char *restrict flag = flags - k0;
-    for (size_t k = k0; k < k1;) { /* row by row (the first and last may be cut) */
+    unsigned char *restrict flag = flags; /* entry k's at flag[k - k0] */
+    for (size_t k = k0; k < k1;) {        /* row by row (the first and last may be cut) */
       const size_t i = own[k], end = first[i + 1] < k1 ? first[i + 1] : k1;
       const double xi = x[i], yi = y[i], zi = z[i], ri = rad[4 * i];
       for (; k < end; k++) {
@@ -200,7 +204,7 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out)
         const double dx = x[j] + shx[image[k]] - xi;
         const double dy = y[j] + shy[image[k]] - yi, dz = z[j] - zi;
         const double s = ri + rad[4 * (size_t)j], r2 = dx * dx + dy * dy + dz * dz;
-        flag[k] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
+        flag[k - k0] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
       }
     }
   }
@@ -466,8 +470,8 @@ static void batch_gather(const pair_view *restrict v, const uint32_t *restrict c
  * or meets the cap (a kink correction) is marked for pass 3. Every value in the loop is a
  * double, its flags too (0 or 1, and small integers for the states: exact): gcc 12 sizes the
  * vector loop by its narrowest type, and the bytes the flags were made it handle 32 pairs an
- * iteration, in eight registers a variable, most of them spilled to the stack (243.5 against
- * 243.7 instructions per particle-step, but about 1.04 times the one-core rate). */
+ * iteration, in eight registers a variable, most of them spilled to the stack (the loop: 43.5
+ * instructions a particle-step then, 28.8 now; about 1.04 times the one-core rate). */
 static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batch_out *restrict o) {
 #pragma omp simd
   for (size_t q = 0; q < m; q++) {

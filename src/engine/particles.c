@@ -3,6 +3,7 @@
 #include "sim_internal.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,10 +18,10 @@ static int grow(void **ptr, size_t cap, size_t size, size_t old) {
 /* The double arrays live in one block, each BL_FIELD_STAGGER bytes further from a page
  * boundary than the one before. Allocated apart, large arrays are each mmap'd on their own
  * pages, all at the same offset within a page: the x[i], y[i], ... of one particle then fall in
- * the same cache set, and a loop over 17 of them (the integrator's first half) evicts its own
+ * the same cache set, and a loop over 16 of them (the integrator's first half) evicts its own
  * lines from an 8-way L1 on every particle (it ran 7 times slower per array than the second
  * half at 3e5 particles, docs/benchmarks.md). */
-#define BL_FIELD_STAGGER 192 /* three cache lines: 28 fields spread over 5376 bytes of offset */
+#define BL_FIELD_STAGGER 192 /* three cache lines: 25 fields spread over 4800 bytes of offset */
 #define ONE(f) +1
 enum { BL_NFIELDS = 0 BL_DOUBLE_FIELDS(ONE) };
 #undef ONE
@@ -30,11 +31,14 @@ static size_t field_stride(size_t cap) {
   return bytes + BL_FIELD_STAGGER;                                  /* ...then staggered */
 }
 
+/* The block: the double fields, then xyzr (4 doubles a particle, 32-byte aligned), one calloc:
+ * a large block comes as fresh zero pages that nothing touches until used, so the peak while the
+ * old block is copied stays near the particles in use; and one allocation, freed as one (an
+ * xyzr allocated apart, below malloc's mmap threshold once a large block had been freed, stayed
+ * in the heap after each growth: 10 B a particle more at 1e6 particles). */
 static int grow_doubles(bl_particles *p, size_t cap) {
-  const size_t stride = field_stride(cap);
-  /* calloc: a large block comes as fresh zero pages that nothing touches until used, so the
-   * peak while the old block is copied stays near the particles in use */
-  char *block = calloc(BL_NFIELDS, stride);
+  const size_t stride = field_stride(cap), fields = BL_NFIELDS * stride;
+  char *block = calloc(1, fields + 32 + cap * 4 * sizeof(double));
   if (!block) return 0;
   size_t f = 0;
 #define MOVE(name)                                                                                 \
@@ -45,20 +49,11 @@ static int grow_doubles(bl_particles *p, size_t cap) {
   }
   BL_DOUBLE_FIELDS(MOVE)
 #undef MOVE
+  double *xyzr = (double *)(block + fields + (32 - (uintptr_t)(block + fields) % 32) % 32);
+  if (p->cap) memcpy(xyzr, p->xyzr, p->cap * 4 * sizeof(double));
+  p->xyzr = xyzr;
   free(p->doubles);
   p->doubles = block;
-  return 1;
-}
-
-/* xyzr grown to cap particles, its contents kept; the new part is left as it comes (pages of a
- * large block that nothing has touched yet cost no memory): bl_xyzr_sync writes a particle's
- * entry before a force evaluation reads it. */
-static int grow_xyzr(bl_particles *p, size_t cap) {
-  double *h = aligned_alloc(32, cap * 4 * sizeof(double)); /* (cap * 32: a multiple of 32) */
-  if (!h) return 0;
-  if (p->cap) memcpy(h, p->xyzr, p->cap * 4 * sizeof(double));
-  free(p->xyzr);
-  p->xyzr = h;
   return 1;
 }
 
@@ -72,7 +67,7 @@ size_t bl_xyzr_stale(const bl_particles *p) {
 
 bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
   if (cap <= p->cap) return BL_OK;
-  int ok = grow_doubles(p, cap) && grow_xyzr(p, cap);
+  int ok = grow_doubles(p, cap);
   ok = ok && grow((void **)&p->species, cap, sizeof(int), p->cap);
   ok = ok && grow((void **)&p->glued, cap, 1, p->cap);
   ok = ok && grow((void **)&p->plate_touch, cap, 1, p->cap);
@@ -82,8 +77,7 @@ bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
 }
 
 void bl_particles_free(bl_particles *p) {
-  free(p->doubles);
-  free(p->xyzr);
+  free(p->doubles); /* (xyzr with it) */
   free(p->species);
   free(p->glued);
   free(p->plate_touch);
