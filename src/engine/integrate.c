@@ -12,7 +12,19 @@
  * not needed after this); the spins get their half kick and their torques are reset. Returns
  * the largest squared displacement since the last list build; non-finite values are caught by
  * bl_state_finite, not here (a vector max may drop a NaN). */
-static double first_half_range(bl_sim *sim, size_t a, size_t b) {
+/* Whether the particles [a, b) are all of one species: the loops below then read its mass and
+ * inertia once (the compiler makes the per-particle lookups of mixed ranges with scalar loads,
+ * about 4 instructions a particle each). */
+static int one_species(const int *restrict sp, size_t a, size_t b) {
+  int differ = 0;
+#pragma omp simd reduction(| : differ)
+  for (size_t i = a; i < b; i++) differ |= sp[i] != sp[a];
+  return !differ;
+}
+
+/* (uniform: a constant, one_species(a, b); the mass and inertia are then species[sp[a]]'s.) */
+static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim, size_t a,
+                                                                     size_t b, const int uniform) {
   bl_particles *p = &sim->p;
   const double dt = sim->cfg.dt, h = 0.5 * dt, g = sim->cfg.gravity;
   double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
@@ -23,6 +35,7 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
   const double *restrict inv_m = p->inv_mass;
   const bl_species *restrict species = sim->species; /* (masses by species: 8 B a particle less) */
   const int *restrict sp = p->species;
+  const double m_a = species[sp[a]].mass, ii_a = species[sp[a]].inv_inertia;
   double worst = 0;
 #pragma omp simd reduction(max : worst)
   for (size_t i = a; i < b; i++) {
@@ -31,7 +44,7 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
     vx[i] += ax, vy[i] += ay, vz[i] += az;
     x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
     ex[i] = vx[i] + ax, ey[i] = vy[i] + ay, ez[i] = vz[i] + az;
-    fx[i] = 0, fy[i] = 0, fz[i] = -g * species[sp[i]].mass;
+    fx[i] = 0, fy[i] = 0, fz[i] = -g * (uniform ? m_a : species[sp[i]].mass);
     const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
     const double d2 = dx * dx + dy * dy + dz * dz;
     worst = d2 > worst ? d2 : worst;
@@ -42,11 +55,17 @@ static double first_half_range(bl_sim *sim, size_t a, size_t b) {
 
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
-    const double ii = h * species[sp[i]].inv_inertia;
+    const double ii = h * (uniform ? ii_a : species[sp[i]].inv_inertia);
     wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
     tx[i] = 0, ty[i] = 0, tz[i] = 0;
   }
   return worst;
+}
+
+static double first_half_range(bl_sim *sim, size_t a, size_t b) {
+  if (a >= b) return 0; /* (the loops read particle a's species) */
+  return one_species(sim->p.species, a, b) ? first_half_loops(sim, a, b, 1)
+                                           : first_half_loops(sim, a, b, 0);
 }
 
 /* The first half, and the new positions copied for the candidate test (in the end's chunks
@@ -59,7 +78,8 @@ static double first_half_synced(bl_sim *sim, size_t a, size_t b) {
 
 /* The half kicks over [a, b): v += (h / m) f, and w += (h / I) t where there is rotation (the
  * inertia by species: a table of a few entries in L1, 8 B a particle less than an array). */
-static void second_half_range(bl_sim *sim, size_t a, size_t b) {
+static inline __attribute__((always_inline)) void second_half_loops(bl_sim *sim, size_t a, size_t b,
+                                                                    const int uniform) {
   bl_particles *p = &sim->p;
   const double h = 0.5 * sim->cfg.dt;
   double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
@@ -75,11 +95,20 @@ static void second_half_range(bl_sim *sim, size_t a, size_t b) {
   const double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
   const bl_species *restrict species = sim->species;
   const int *restrict sp = p->species;
+  const double ii_a = species[sp[a]].inv_inertia;
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
-    const double k = h * species[sp[i]].inv_inertia;
+    const double k = h * (uniform ? ii_a : species[sp[i]].inv_inertia);
     wx[i] += k * tx[i], wy[i] += k * ty[i], wz[i] += k * tz[i];
   }
+}
+
+static void second_half_range(bl_sim *sim, size_t a, size_t b) {
+  if (a >= b) return;
+  if (one_species(sim->p.species, a, b))
+    second_half_loops(sim, a, b, 1);
+  else
+    second_half_loops(sim, a, b, 0);
 }
 
 /* The first half over the mobile runs within thread t's particles; returns the largest
