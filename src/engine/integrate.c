@@ -62,16 +62,11 @@ static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim
   return worst;
 }
 
-static double first_half_range(bl_sim *sim, size_t a, size_t b) {
-  if (a >= b) return 0; /* (the loops read particle a's species) */
-  return one_species(sim->p.species, a, b) ? first_half_loops(sim, a, b, 1)
-                                           : first_half_loops(sim, a, b, 0);
-}
-
-/* The first half, and the new positions copied for the candidate test (in the end's chunks
- * they are still in L1: a few instructions a particle). */
-static double first_half_synced(bl_sim *sim, size_t a, size_t b) {
-  const double worst = first_half_range(sim, a, b);
+/* The first half over [a, b) (a < b: the loops read particle a's species; uniform:
+ * one_species(a, b), which the caller has), and the new positions copied for the candidate test
+ * (in the end's chunks they are still in L1: a few instructions a particle). */
+static double first_half_synced(bl_sim *sim, size_t a, size_t b, int uniform) {
+  const double worst = uniform ? first_half_loops(sim, a, b, 1) : first_half_loops(sim, a, b, 0);
   bl_xyzr_sync(&sim->p, a, b);
   return worst;
 }
@@ -103,9 +98,9 @@ static inline __attribute__((always_inline)) void second_half_loops(bl_sim *sim,
   }
 }
 
-static void second_half_range(bl_sim *sim, size_t a, size_t b) {
-  if (a >= b) return;
-  if (one_species(sim->p.species, a, b))
+/* (a < b; uniform: one_species(a, b)) */
+static void second_half_range(bl_sim *sim, size_t a, size_t b, int uniform) {
+  if (uniform)
     second_half_loops(sim, a, b, 1);
   else
     second_half_loops(sim, a, b, 0);
@@ -121,7 +116,7 @@ double bl_integrate_first_half(bl_sim *sim, int t, int nt) {
   for (size_t r = 0; r < p->nmobile_runs; r++) {
     size_t lo, hi;
     bl_run_clip(p, r, tlo, thi, &lo, &hi);
-    const double w = lo < hi ? first_half_synced(sim, lo, hi) : 0;
+    const double w = lo < hi ? first_half_synced(sim, lo, hi, one_species(p->species, lo, hi)) : 0;
     worst = w > worst ? w : worst;
   }
   return worst;
@@ -144,10 +139,11 @@ double bl_integrate_step_end(bl_sim *sim, int t, int nt, double zp, double vp, i
     bl_run_clip(p, r, tlo, thi, &lo, &hi);
     for (size_t a = lo; a < hi; a += BL_STEP_CHUNK) {
       const size_t b = hi - a < BL_STEP_CHUNK ? hi : a + BL_STEP_CHUNK;
+      const int uniform = one_species(p->species, a, b); /* (once for both halves) */
       bl_plate_forces_range(sim, a, b, zp, vp);
-      second_half_range(sim, a, b);
+      second_half_range(sim, a, b, uniform);
       if (!next) continue;
-      const double w = first_half_synced(sim, a, b);
+      const double w = first_half_synced(sim, a, b, uniform);
       worst = w > worst ? w : worst;
     }
   }

@@ -57,10 +57,18 @@ static int grow_doubles(bl_particles *p, size_t cap) {
   return 1;
 }
 
+static uint64_t bits_of(double d) {
+  uint64_t u;
+  memcpy(&u, &d, sizeof u);
+  return u;
+}
+
 size_t bl_xyzr_stale(const bl_particles *p) {
-  for (size_t i = 0; i < p->n; i++) {
+  for (size_t i = 0; i < p->n; i++) { /* (bit by bit, a NaN equal to its copy; no memcmp call) */
     const double *h = p->xyzr + 4 * i;
-    if (memcmp(h, (double[3]){p->x[i], p->y[i], p->z[i]}, sizeof(double[3]))) return i;
+    if ((bits_of(h[0]) ^ bits_of(p->x[i])) | (bits_of(h[1]) ^ bits_of(p->y[i])) |
+        (bits_of(h[2]) ^ bits_of(p->z[i])))
+      return i;
   }
   return p->n;
 }
