@@ -386,6 +386,28 @@ static inline __attribute__((always_inline)) pair_term pair_one(bl_sim *sim, con
  * sums, in the same order, as over the whole share at once. */
 enum { BLOCK = 4096 };
 
+/* The end of the block of entries that starts at kb, at most k1. */
+static inline size_t block_end(size_t kb, size_t k1) { return k1 - kb < BLOCK ? k1 : kb + BLOCK; }
+
+/* The sums of the owner whose candidates the kernel is at (i = SIZE_MAX: none yet), kept
+ * across batches and blocks. */
+typedef struct {
+  size_t i;
+  vec3 f, t;
+} owner_sums;
+
+/* Moves the sums on to owner `own` where it is a new one, the last owner's added to its
+ * forces; returns whether it was new. */
+static inline int owner_switch(owner_sums *s, size_t own, const pair_dest *d) {
+  if (own == s->i) return 0;
+  if (s->i != SIZE_MAX) owner_add(s->i, s->f, s->t, d);
+  s->i = own, s->f = s->t = v3(0, 0, 0);
+  return 1;
+}
+static inline void owner_flush(const owner_sums *s, const pair_dest *d) {
+  if (s->i != SIZE_MAX) owner_add(s->i, s->f, s->t, d);
+}
+
 /* The pair kernel for any laws: the candidates in list order, grouped by owner, particle i's
  * forces gathered in registers. */
 static inline __attribute__((always_inline)) void pair_range_any(bl_sim *sim, const pair_dest *d,
@@ -394,23 +416,20 @@ static inline __attribute__((always_inline)) void pair_range_any(bl_sim *sim, co
   if (i0 >= i1) return;
   const pair_view v = pair_view_of(sim);
   uint32_t cand[BLOCK];
-  size_t i = SIZE_MAX; /* the owner whose sums fi, ti hold (none yet): kept across blocks */
-  vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0), xi0 = fi;
+  owner_sums s = {.i = SIZE_MAX};
+  vec3 xi0 = v3(0, 0, 0);
   const bl_law *law_row = NULL;
   for (size_t kb = sim->nl.first[i0], k1 = sim->nl.first[i1]; kb < k1; kb += BLOCK) {
-    const size_t nc = candidates(sim, kb, k1 - kb < BLOCK ? k1 : kb + BLOCK, cand);
+    const size_t nc = candidates(sim, kb, block_end(kb, k1), cand);
     for (size_t e = 0; e < nc; e++) {
-      const size_t k = cand[e], own = v.own[k];
-      if (own != i) {
-        if (i != SIZE_MAX) owner_add(i, fi, ti, d);
-        i = own, fi = ti = v3(0, 0, 0);
+      const size_t k = cand[e], i = v.own[k];
+      if (owner_switch(&s, i, d))
         xi0 = v3(v.x[i], v.y[i], v.z[i]), law_row = v.laws + v.sp[i] * v.dim;
-      }
       const pair_term o = pair_one(sim, &v, k, i, xi0, v.xyzr[4 * i + 3], law_row, 0);
-      term_add(o, v.nbr[k], &fi, &ti, d, split);
+      term_add(o, v.nbr[k], &s.f, &s.t, d, split);
     }
   }
-  if (i != SIZE_MAX) owner_add(i, fi, ti, d);
+  owner_flush(&s, d);
 }
 
 /* The linear kernel works on blocks of BATCH candidates in three passes:
@@ -523,11 +542,10 @@ static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim,
   const pair_view v = pair_view_of(sim);
   batch_in in;
   batch_out out;
-  size_t i = SIZE_MAX; /* the owner whose sums fi, ti hold (none yet) */
-  vec3 fi = v3(0, 0, 0), ti = v3(0, 0, 0);
+  owner_sums s = {.i = SIZE_MAX};
   uint32_t cand[BLOCK];
   for (size_t kb = sim->nl.first[i0], k1 = sim->nl.first[i1]; kb < k1; kb += BLOCK) {
-    const size_t nc = candidates(sim, kb, k1 - kb < BLOCK ? k1 : kb + BLOCK, cand);
+    const size_t nc = candidates(sim, kb, block_end(kb, k1), cand);
     for (size_t e0 = 0; e0 < nc; e0 += BATCH) {
       const size_t m = nc - e0 < BATCH ? nc - e0 : BATCH;
       const uint32_t *c = cand + e0;
@@ -546,15 +564,12 @@ static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim,
           o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.xyzr[4 * own + 3],
                        v.laws + v.sp[own] * v.dim, 1);
         }
-        if (own != i) {
-          if (i != SIZE_MAX) owner_add(i, fi, ti, d);
-          i = own, fi = ti = v3(0, 0, 0);
-        }
-        term_add(o, v.nbr[k], &fi, &ti, d, split);
+        owner_switch(&s, own, d);
+        term_add(o, v.nbr[k], &s.f, &s.t, d, split);
       }
     }
   }
-  if (i != SIZE_MAX) owner_add(i, fi, ti, d);
+  owner_flush(&s, d);
 }
 
 /* The kernel for this simulation's laws, chosen once per force evaluation (the batched one
