@@ -272,27 +272,39 @@ typedef struct {
 } pair_term;
 
 /* Where a kernel adds its forces and torques: the particles' own arrays for the owners of its
- * share [i0, i1) and partners among them (`near`), a thread's buffers for the partners beyond
- * (`far`; with one thread the share is every particle and far is not used). */
+ * share [i0, i1) and partners among them (`near`), a thread's partner sums for the partners
+ * beyond (`far`; with one thread the share is every particle and far is not used). */
 typedef struct {
   double *fx, *fy, *fz, *tx, *ty, *tz;
 } force_arrays;
 typedef struct {
-  force_arrays near, far;
+  force_arrays near;
+  bl_far *far;
   size_t i0, i1;
 } pair_dest;
+
+/* Adds a term to a partner beyond the share: into the thread's sums, the partner listed the
+ * first time (the reduce reads the listed ones alone). */
+static inline void far_add(pair_term o, size_t j, bl_far *far) {
+  double *a = far->sums + 6 * j;
+  if (!far->mark[j]) far->mark[j] = 1, far->list[far->count++] = (uint32_t)j;
+  if (o.kind == TERM_TORQUE) a[3] += o.tj.x, a[4] += o.tj.y, a[5] += o.tj.z;
+  a[0] -= o.f.x, a[1] -= o.f.y, a[2] -= o.f.z;
+}
 
 /* Adds a term to particle i's sums (fi, ti: kept in registers over i's row) and to j; `split`
  * is a constant, 0 where the share is every particle (one thread: no choice to make). */
 static inline void term_add(pair_term o, size_t j, vec3 *fi, vec3 *ti, const pair_dest *d,
                             const int split) {
   if (o.kind == TERM_NONE) return;
-  const force_arrays a = !split || j - d->i0 < d->i1 - d->i0 ? d->near : d->far;
-  if (o.kind == TERM_TORQUE) {
-    *ti = add(*ti, o.ti);
-    a.tx[j] += o.tj.x, a.ty[j] += o.tj.y, a.tz[j] += o.tj.z;
-  }
+  if (o.kind == TERM_TORQUE) *ti = add(*ti, o.ti);
   *fi = add(*fi, o.f);
+  if (split && j - d->i0 >= d->i1 - d->i0) {
+    far_add(o, j, d->far);
+    return;
+  }
+  const force_arrays a = d->near;
+  if (o.kind == TERM_TORQUE) a.tx[j] += o.tj.x, a.ty[j] += o.tj.y, a.tz[j] += o.tj.z;
   a.fx[j] -= o.f.x, a.fy[j] -= o.f.y, a.fz[j] -= o.f.z;
 }
 
@@ -622,42 +634,43 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   }
 #endif
   if (nt <= 1 || n == 0) { /* (no particles: no thread buffers either) */
-    const pair_dest d = {own, own, 0, n};
+    const pair_dest d = {own, NULL, 0, n};
     if (t == 0) pair_kernel(sim, &d, 0);
     return;
   }
-  double *b = sim->tbuf + (size_t)t * 6 * n;
   const size_t i0 = pair_share(sim->nl.first, n, t, nt),
                i1 = pair_share(sim->nl.first, n, t + 1, nt);
-  /* the buffer is zero for the mobile particles beyond the share (bl_threads_prepare zeroed it,
-   * and bl_pair_reduce zeroes what it has added); writes to glued partners land in entries
-   * nobody reads (glued particles follow the plate whatever their forces) */
-  const pair_dest d = {own, {b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n}, i0, i1};
+  /* the sums are zero and the list empty (bl_threads_prepare, then bl_pair_reduce each step,
+   * whose reads of this list all came before the step's first barrier); writes to glued
+   * partners land in sums nobody adds (glued particles follow the plate whatever their forces) */
+  bl_far *far = &sim->far[t];
+  far->count = 0;
+  const pair_dest d = {own, far, i0, i1};
   pair_kernel(sim, &d, 1);
 }
 
-/* Adds the threads' buffers to the forces, thread t summing its share of the particles (the
- * integrator's, bl_thread_range): buffer q holds the partners beyond q's pair share. What it
- * adds it zeroes in the same pass, for the next step: the thread whose particles they are does
- * it, not the one that fills the buffer: the lines are in its cache, just read. */
+/* Adds the threads' partner sums to the forces, thread t those of its share of the particles
+ * (the integrator's, bl_thread_range), in thread order (deterministic: a particle gets the same
+ * sums in the same order whichever thread adds them), and zeroes and unlists what it has read,
+ * for the next step: the thread whose particles they are does it, not the one that fills the
+ * sums. A glued partner's sums are zeroed and not added. */
 void bl_pair_reduce(bl_sim *sim, int t, int nt) {
   if (nt <= 1 || sim->p.n == 0) return;
   bl_particles *p = &sim->p;
-  const size_t n = p->n;
   size_t lo, hi;
   bl_thread_range(sim, t, nt, &lo, &hi);
+  const int parts = sim->rotation ? 6 : 3;
   double *const out[6] = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz};
-  for (int q = 0; q < nt; q++) { /* summed in thread order: deterministic */
-    const size_t from = pair_share(sim->nl.first, n, q + 1, nt);
-    for (int c = 0; c < (sim->rotation ? 6 : 3); c++) {
-      double *restrict src = sim->tbuf + ((size_t)q * 6 + c) * n;
-      double *restrict dst = out[c];
-      for (size_t r = 0; r < p->nmobile_runs; r++) { /* the mobile particles of [lo, hi) */
-        size_t a, b;
-        bl_run_clip(p, r, lo > from ? lo : from, hi, &a, &b);
-#pragma omp simd
-        for (size_t i = a; i < b; i++) dst[i] += src[i], src[i] = 0;
-      }
+  for (int q = 0; q < nt; q++) {
+    bl_far *far = &sim->far[q];
+    for (size_t e = 0, m = far->count; e < m; e++) {
+      const size_t j = far->list[e];
+      if (j - lo >= hi - lo) continue; /* another thread's */
+      double *a = far->sums + 6 * j;
+      if (!p->glued[j])
+        for (int c = 0; c < parts; c++) out[c][j] += a[c];
+      for (int c = 0; c < 6; c++) a[c] = 0;
+      far->mark[j] = 0;
     }
   }
 }

@@ -110,7 +110,7 @@ void bl_sim_free(bl_sim *sim) {
   gsl_rng_free(sim->rng);
   free(sim->species);
   free(sim->laws);
-  free(sim->tbuf);
+  bl_threads_free(sim);
   for (int k = 0; k < BL_META_MAX; k++) free(sim->meta_key[k]), free(sim->meta_value[k]);
   free(sim);
 }

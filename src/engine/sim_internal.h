@@ -115,6 +115,18 @@ struct bl_observer;
 #define BL_META_MAX 8
 #define BL_BOX_MAX 1e3 /* m: a bound that keeps the cell grid's size finite */
 
+/* A thread's sums for the partners beyond its pair share (pair_kernel.c): six a particle at
+ * sums[6 j] (force, torque: one cache line a partner where six arrays took six), and the
+ * partners written since the last reduce, each listed once (mark[j]), so that the reduce reads
+ * those alone where it had added the whole buffers (a few hundred partners of 3000 particles
+ * on the baseline). Aligned to a cache line: each thread writes its own count. */
+typedef struct {
+  _Alignas(64) double *sums;
+  uint32_t *list;
+  unsigned char *mark;
+  size_t count;
+} bl_far;
+
 struct bl_sim {
   bl_config cfg;
   double time;
@@ -133,8 +145,9 @@ struct bl_sim {
   int pair_by_pair; /* tests only: the pair-by-pair kernel even where the laws are linear */
   int threads;      /* OpenMP threads of the force loop and the integrator */
   long thread_min;  /* mobile particles per thread below which a run takes one thread */
-  double *tbuf;     /* per-thread force and torque buffers, 6 n per thread */
-  size_t tbuf_n;
+  bl_far *far;      /* per thread: the sums for the partners beyond its pair share */
+  size_t far_n;     /* the particles and threads they are sized for (threads.c) */
+  int far_threads;
   bl_stats stats;
   struct bl_observer **observers;
   int nobservers, observers_cap;
@@ -237,6 +250,7 @@ bl_status bl_guards_check(bl_sim *sim);
 int bl_thread_id(void);
 int bl_thread_team(void); /* the threads of the enclosing parallel region (1 outside one) */
 bl_status bl_threads_prepare(bl_sim *sim);
+void bl_threads_free(bl_sim *sim);
 
 /* pair_kernel.c */
 void bl_pair_forces(bl_sim *sim, int t, int nt);

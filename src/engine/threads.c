@@ -75,20 +75,41 @@ int bl_sim_threads_used(bl_sim *sim) {
   return mobile_count(&sim->p) < need ? 1 : sim->threads;
 }
 
-/* Sizes the per-thread buffers for the current particle count and zeroes them, outside the step
- * loop (when the forces are evaluated anew: a new particle, a glue change, a new thread count,
- * a restore). The pair kernel adds into a buffer only for the mobile particles beyond its
- * share, and every step's bl_pair_reduce adds and zeroes exactly those, so the buffers are zero
- * there at every step in between (pair_kernel.c). */
+/* Frees the threads' partner sums (sim.c's free, and before they are sized anew). */
+void bl_threads_free(bl_sim *sim) {
+  if (sim->far) free(sim->far[0].sums), free(sim->far[0].list), free(sim->far[0].mark);
+  free(sim->far);
+  sim->far = NULL, sim->far_n = 0, sim->far_threads = 0;
+}
+
+/* Sizes the per-thread partner sums for the current particle count and zeroes them, outside
+ * the step loop (when the forces are evaluated anew: a new particle, a glue change, a new
+ * thread count, a restore). The pair kernel adds into a thread's sums only for the partners
+ * beyond its share, and lists each; every step's bl_pair_reduce adds, zeroes and unlists
+ * exactly those, so the sums are zero and the lists empty between steps (pair_kernel.c). */
 bl_status bl_threads_prepare(bl_sim *sim) {
   if (sim->threads <= 1) return BL_OK;
-  size_t need = (size_t)sim->threads * 6 * sim->p.n;
-  if (need > sim->tbuf_n) {
-    double *b = realloc(sim->tbuf, need * sizeof *b);
-    if (!b) return bl_fail(sim, BL_ENOMEM, "out of memory for the thread buffers");
-    sim->tbuf = b, sim->tbuf_n = need;
+  const size_t n = sim->p.n, nt = (size_t)sim->threads;
+  if (n != sim->far_n || sim->threads != sim->far_threads) {
+    bl_threads_free(sim);
+    bl_far *far = aligned_alloc(64, nt * sizeof *far);
+    double *sums = n ? malloc(nt * 6 * n * sizeof *sums) : NULL;
+    uint32_t *list = n ? malloc(nt * n * sizeof *list) : NULL;
+    unsigned char *mark = n ? malloc(nt * n) : NULL;
+    if (!far || (n && (!sums || !list || !mark))) {
+      free(far), free(sums), free(list), free(mark);
+      return bl_fail(sim, BL_ENOMEM, "out of memory for the thread buffers");
+    }
+    for (size_t t = 0; t < nt; t++)
+      far[t] = (bl_far){sums ? sums + t * 6 * n : NULL, list ? list + t * n : NULL,
+                        mark ? mark + t * n : NULL, 0};
+    sim->far = far, sim->far_n = n, sim->far_threads = sim->threads;
   }
-  if (need) memset(sim->tbuf, 0, need * sizeof *sim->tbuf); /* (no particles: no buffer yet) */
+  if (n) {
+    memset(sim->far[0].sums, 0, nt * 6 * n * sizeof(double));
+    memset(sim->far[0].mark, 0, nt * n);
+  }
+  for (size_t t = 0; t < nt; t++) sim->far[t].count = 0;
   return BL_OK;
 }
 
