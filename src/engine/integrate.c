@@ -32,14 +32,14 @@ static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim
   double *restrict ex = p->ex, *restrict ey = p->ey, *restrict ez = p->ez;
   double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
   const double *restrict x0 = p->x0, *restrict y0 = p->y0, *restrict z0 = p->z0;
-  const double *restrict inv_m = p->inv_mass;
-  const bl_species *restrict species = sim->species; /* (masses by species: 8 B a particle less) */
+  const bl_species *restrict species = sim->species; /* (masses by species: 16 B a particle less) */
   const int *restrict sp = p->species;
-  const double m_a = species[sp[a]].mass, ii_a = species[sp[a]].inv_inertia;
+  const double m_a = species[sp[a]].mass, im_a = species[sp[a]].inv_mass;
+  const double ii_a = species[sp[a]].inv_inertia;
   double worst = 0;
 #pragma omp simd reduction(max : worst)
   for (size_t i = a; i < b; i++) {
-    const double im = h * inv_m[i];
+    const double im = h * (uniform ? im_a : species[sp[i]].inv_mass);
     const double ax = im * fx[i], ay = im * fy[i], az = im * fz[i];
     vx[i] += ax, vy[i] += ay, vz[i] += az;
     x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
@@ -79,18 +79,17 @@ static inline __attribute__((always_inline)) void second_half_loops(bl_sim *sim,
   const double h = 0.5 * sim->cfg.dt;
   double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
   const double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
-  const double *restrict inv_m = p->inv_mass;
+  const bl_species *restrict species = sim->species;
+  const int *restrict sp = p->species;
+  const double im_a = species[sp[a]].inv_mass, ii_a = species[sp[a]].inv_inertia;
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
-    const double k = h * inv_m[i];
+    const double k = h * (uniform ? im_a : species[sp[i]].inv_mass);
     vx[i] += k * fx[i], vy[i] += k * fy[i], vz[i] += k * fz[i];
   }
   if (!sim->rotation) return;
   double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   const double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
-  const bl_species *restrict species = sim->species;
-  const int *restrict sp = p->species;
-  const double ii_a = species[sp[a]].inv_inertia;
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
     const double k = h * (uniform ? ii_a : species[sp[i]].inv_inertia);

@@ -126,7 +126,6 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
   p->wx[i] = p->wy[i] = p->wz[i] = 0;
   p->fx[i] = p->fy[i] = p->fz[i] = p->tx[i] = p->ty[i] = p->tz[i] = 0;
   p->xyzr[4 * i + 3] = s->radius; /* (the radius lives in xyzr) */
-  p->inv_mass[i] = 1.0 / s->mass; /* (the mass and inertia: the species') */
   p->species[i] = species;
   p->glued[i] = 0;
   p->px[i] = p->py[i] = 0;

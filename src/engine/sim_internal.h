@@ -14,7 +14,7 @@
 typedef struct {
   char name[BL_NAME_MAX];
   double mass, radius, inertia;
-  double inv_inertia; /* 1 / inertia: the spins' kick (integrate.c) */
+  double inv_mass, inv_inertia; /* 1 / mass, 1 / inertia: the kicks (integrate.c) */
 } bl_species;
 
 /* Particles as structure of arrays; index i is stable. */
@@ -23,7 +23,7 @@ typedef struct {
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   double *fx, *fy, *fz, *tx, *ty, *tz; /* force and torque at the last evaluation */
   double *ex, *ey, *ez;                /* second-order estimate of v(t + dt) for the dashpot */
-  double *inv_mass; /* (the radii: in xyzr; the masses and inertias: the species') */
+  /* (the radii: in xyzr; the masses and inertias: the species') */
   int *species;
   unsigned char *glued;
   double *glue_dz;      /* height above the plate while glued */
@@ -50,7 +50,7 @@ typedef struct {
 // clang-format off
 #define BL_DOUBLE_FIELDS(X) \
   X(x) X(y) X(z) X(vx) X(vy) X(vz) X(wx) X(wy) X(wz) X(fx) X(fy) X(fz) X(tx) X(ty) X(tz) X(ex) \
-  X(ey) X(ez) X(inv_mass) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py)
+  X(ey) X(ez) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py)
 // clang-format on
 
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the

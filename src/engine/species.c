@@ -31,7 +31,7 @@ bl_status bl_species_add(bl_sim *sim, const char *name, double mass, double radi
   s->mass = mass;
   s->radius = radius;
   s->inertia = 0.4 * mass * radius * radius; /* solid sphere */
-  s->inv_inertia = 1.0 / s->inertia;
+  s->inv_mass = 1.0 / mass, s->inv_inertia = 1.0 / s->inertia;
   if (index) *index = sim->nspecies;
   sim->nspecies++;
   sim->nl.valid = 0;

@@ -329,7 +329,7 @@ static int read_particles(hid_t f, bl_sim *sim) {
       ok = 0;
     else {
       const bl_species *sp = &sim->species[s];
-      p->xyzr[4 * i + 3] = sp->radius, p->inv_mass[i] = 1.0 / sp->mass;
+      p->xyzr[4 * i + 3] = sp->radius;
     }
   }
   H5Gclose(g);

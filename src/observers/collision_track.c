@@ -35,7 +35,7 @@ static void end(bl_tracker *t, bl_sim *sim, size_t a, size_t b, bl_collision_fn 
   for (int k = 0; k < BL_TRACK_SLOTS; k++)
     if (slots[k].partner == b) {
       const bl_particles *p = &sim->p;
-      const double h = 0.5 * sim->cfg.dt * p->inv_mass[a];
+      const double h = 0.5 * sim->cfg.dt * sim->species[p->species[a]].inv_mass;
       bl_collision c = {
           a,
           b,
