@@ -9,58 +9,85 @@
  * on the mobile particles of [a, b), which the caller takes from the mobile runs. (The plate's
  * height and speed come as arguments: in a threaded run the master may already move the plate
  * to the next step while another thread is still here.) */
-void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp) {
+/* Whether particle i meets the plate, or did at the last step: the flags of [a, b) (at most
+ * PLATE_BLOCK), in a loop that the compiler vectorises, the particle's own test repeated. */
+enum { PLATE_BLOCK = 128 };
+static void plate_flags(const bl_particles *p, size_t a, size_t b, double zp,
+                        unsigned char *restrict flags) {
+  const double *restrict z = p->z, *restrict xyzr = p->xyzr;
+  const unsigned char *restrict touch = p->plate_touch;
+  for (size_t i = a; i < b; i++) {
+    const double xi = xyzr[4 * i + 3] - (z[i] - zp);
+    flags[i - a] = (unsigned char)((xi <= 0 ? 0 : 1) | touch[i]);
+  }
+}
+
+/* The plate's force on particle i (a flagged one). */
+static void plate_one(bl_sim *sim, size_t i, double zp, double vp) {
   bl_particles *p = &sim->p;
   const double dt = sim->cfg.dt;
   const int dim = sim->laws_dim, plate = dim - 1;
-  for (size_t i = a; i < b; i++) {
-    const double h = p->z[i] - zp, xi = bl_radius(p, i) - h;
-    if (xi <= 0) {
-      if (!p->plate_touch[i]) continue;
-      const unsigned char state = p->plate_touch[i];
-      p->plate_touch[i] = APART;
-      if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
-      const bl_law *law = &sim->laws[p->species[i] * dim + plate];
-      const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
-      if (!law->clamp && vn < 0) {
-        p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
-        if (law->mu > 0 && law->kt > 0) {
-          const double hm = h + 0.5 * dt * (vp - p->vz[i]); /* the height at mid-step */
-          const vec3 slip = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
-          const vec3 ft = release_force(law, v3(p->px[i], p->py[i], 0), state, slip, xi,
-                                        vp - p->vz[i], vn, dt, 0);
-          p->fx[i] += ft.x, p->fy[i] += ft.y;
-          p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
-        }
-      }
-      p->px[i] = p->py[i] = 0;
-      continue;
-    }
+  const double h = p->z[i] - zp, xi = bl_radius(p, i) - h;
+  if (xi <= 0) {
+    if (!p->plate_touch[i]) return;
+    const unsigned char state = p->plate_touch[i];
+    p->plate_touch[i] = APART;
+    if (sim->want_events) bl_event_push(sim, 0, i, BL_NONE);
     const bl_law *law = &sim->laws[p->species[i] * dim + plate];
-    const double vn = vp - p->ez[i];
-    double kt;
-    double fn = normal_force(law, xi, vn, &kt, 0);
-    if (law->clamp && fn < 0) fn = 0;
-    if (!p->plate_touch[i]) {
-      if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, 0);
-      if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
+    const double vn = vp - p->ez[i]; /* < 0: leaving the plate */
+    if (!law->clamp && vn < 0) {
+      p->fz[i] += edge_force(law, vn, dt - xi / vn, dt, 0);
+      if (law->mu > 0 && law->kt > 0) {
+        const double hm = h + 0.5 * dt * (vp - p->vz[i]); /* the height at mid-step */
+        const vec3 slip = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
+        const vec3 ft = release_force(law, v3(p->px[i], p->py[i], 0), state, slip, xi,
+                                      vp - p->vz[i], vn, dt, 0);
+        p->fx[i] += ft.x, p->fy[i] += ft.y;
+        p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
+      }
     }
-    p->fz[i] += fn;
-    if (law->mu > 0 && law->kt > 0) {
-      /* contact point velocity: v + w x (h n), n = -z, at the mid-step height */
-      const double hm = h + 0.5 * dt * (vp - p->vz[i]);
-      const vec3 vc = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
-      vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0), corr;
-      unsigned char state = p->plate_touch[i];
-      vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vp - p->vz[i], vn, dt, 0, &corr);
-      ft = add(ft, corr);
-      p->px[i] = zeta.x, p->py[i] = zeta.y;
-      p->plate_touch[i] = state;
-      p->fx[i] += ft.x, p->fy[i] += ft.y;
-      p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
-    } else {
-      p->plate_touch[i] = STICKING;
-    }
+    p->px[i] = p->py[i] = 0;
+    return;
+  }
+  const bl_law *law = &sim->laws[p->species[i] * dim + plate];
+  const double vn = vp - p->ez[i];
+  double kt;
+  double fn = normal_force(law, xi, vn, &kt, 0);
+  if (law->clamp && fn < 0) fn = 0;
+  if (!p->plate_touch[i]) {
+    if (vn > 0) fn += edge_force(law, vn, xi / vn, dt, 0);
+    if (sim->want_events) bl_event_push(sim, 1, i, BL_NONE);
+  }
+  p->fz[i] += fn;
+  if (law->mu > 0 && law->kt > 0) {
+    /* contact point velocity: v + w x (h n), n = -z, at the mid-step height */
+    const double hm = h + 0.5 * dt * (vp - p->vz[i]);
+    const vec3 vc = v3(p->vx[i] - hm * p->wy[i], p->vy[i] + hm * p->wx[i], 0);
+    vec3 zeta = p->plate_touch[i] ? v3(p->px[i], p->py[i], 0) : v3(0, 0, 0), corr;
+    unsigned char state = p->plate_touch[i];
+    vec3 ft = tangential(law, &zeta, &state, vc, kt, fn, xi, vp - p->vz[i], vn, dt, 0, &corr);
+    ft = add(ft, corr);
+    p->px[i] = zeta.x, p->py[i] = zeta.y;
+    p->plate_touch[i] = state;
+    p->fx[i] += ft.x, p->fy[i] += ft.y;
+    p->tx[i] += h * ft.y, p->ty[i] -= h * ft.x;
+  } else {
+    p->plate_touch[i] = STICKING;
+  }
+}
+
+/* Most particles of a bilayer are off the plate at a given step (6 % of the baseline's touch
+ * it): their flags in a vector loop, the flagged ones compacted (bl_pair_compact), and the
+ * branchy force computed for those alone, where one loop with the test and the force took
+ * 21 instructions a particle. */
+void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp) {
+  unsigned char flags[PLATE_BLOCK];
+  uint32_t at[PLATE_BLOCK];
+  for (size_t c = a; c < b; c += PLATE_BLOCK) {
+    const size_t e = b - c < PLATE_BLOCK ? b : c + PLATE_BLOCK;
+    plate_flags(&sim->p, c, e, zp, flags);
+    const size_t m = bl_pair_compact(at, flags, c, e - c);
+    for (size_t q = 0; q < m; q++) plate_one(sim, at[q], zp, vp);
   }
 }
 
