@@ -547,6 +547,15 @@ static void batch_going_on(const batch_in *restrict b, size_t m, double dt, batc
   }
 }
 
+/* pair_one for the linear kernel's pass 3, out of line: the contacts that start, end or meet
+ * a kink (about one candidate in ten on the baseline) take a call, and the loop over the others
+ * keeps its owner's sums in registers, where pair_one inlined had them spilled to the stack. */
+static __attribute__((noinline)) pair_term pair_one_linear(bl_sim *sim, const pair_view *v,
+                                                           size_t k, size_t own) {
+  return pair_one(sim, v, k, own, v3(v->x[own], v->y[own], v->z[own]), v->xyzr[4 * own + 3],
+                  v->laws + v->sp[own] * v->dim, 1);
+}
+
 static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim, const pair_dest *d,
                                                                     const int split) {
   const size_t i0 = d->i0, i1 = d->i1;
@@ -573,8 +582,7 @@ static inline __attribute__((always_inline)) void pair_range_linear(bl_sim *sim,
                           v3(out.tix[q], out.tiy[q], out.tiz[q]),
                           v3(out.tjx[q], out.tjy[q], out.tjz[q]), TERM_TORQUE};
         } else {
-          o = pair_one(sim, &v, k, own, v3(v.x[own], v.y[own], v.z[own]), v.xyzr[4 * own + 3],
-                       v.laws + v.sp[own] * v.dim, 1);
+          o = pair_one_linear(sim, &v, k, own);
         }
         owner_switch(&s, own, d);
         term_add(o, v.nbr[k], &s.f, &s.t, d, split);
