@@ -5,10 +5,6 @@
 #include "contact_terms.h"
 #include "observer_type.h"
 
-/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. Its forces
- * on the mobile particles of [a, b), which the caller takes from the mobile runs. (The plate's
- * height and speed come as arguments: in a threaded run the master may already move the plate
- * to the next step while another thread is still here.) */
 /* Whether particle i meets the plate, or did at the last step: the flags of [a, b) (at most
  * PLATE_BLOCK), in a loop that the compiler vectorises, the particle's own test repeated. */
 enum { PLATE_BLOCK = 128 };
@@ -76,6 +72,10 @@ static void plate_one(bl_sim *sim, size_t i, double zp, double vp) {
   }
 }
 
+/* The plate is the plane z = z_p moving at v_p; its normal (from a particle) is -z. Its forces
+ * on the mobile particles of [a, b), which the caller takes from the mobile runs. (The plate's
+ * height and speed come as arguments: in a threaded run the master may already move the plate
+ * to the next step while another thread is still here.) */
 /* Most particles of a bilayer are off the plate at a given step (6 % of the baseline's touch
  * it): their flags in a vector loop, the flagged ones compacted (bl_pair_compact), and the
  * branchy force computed for those alone, where one loop with the test and the force took

@@ -32,7 +32,7 @@ static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim
   double *restrict ex = p->ex, *restrict ey = p->ey, *restrict ez = p->ez;
   double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
   const double *restrict x0 = p->x0, *restrict y0 = p->y0, *restrict z0 = p->z0;
-  const bl_species *restrict species = sim->species; /* (masses by species: 16 B a particle less) */
+  const bl_species *restrict species = sim->species; /* (masses, inverse masses by species) */
   const int *restrict sp = p->species;
   const double m_a = species[sp[a]].mass, im_a = species[sp[a]].inv_mass;
   const double ii_a = species[sp[a]].inv_inertia;
@@ -72,7 +72,8 @@ static double first_half_synced(bl_sim *sim, size_t a, size_t b, int uniform) {
 }
 
 /* The half kicks over [a, b): v += (h / m) f, and w += (h / I) t where there is rotation (the
- * inertia by species: a table of a few entries in L1, 8 B a particle less than an array). */
+ * inverse mass and inertia by species: a table of a few entries in L1, 16 B a particle less
+ * than two arrays). */
 static inline __attribute__((always_inline)) void second_half_loops(bl_sim *sim, size_t a, size_t b,
                                                                     const int uniform) {
   bl_particles *p = &sim->p;

@@ -623,12 +623,13 @@ static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
  * nt = 1). Threads take equal shares of the list entries (the dense layer has more per
  * particle), a deterministic split: share t owns the pairs of the particles [i0, i1). Newton's
  * third law writes to partners j > i (a pair is owned by its mobile partner, of lower index
- * where both are mobile; a glued partner's force is never read),
- * which may lie in a later share: those a thread adds into its own buffers, the others (and its
- * owners' sums) straight into the forces, which no other thread writes until the barrier.
- * bl_pair_reduce then adds each buffer, in thread order, and zeroes it. With one thread the share is every
- * particle and no buffer is used. (Runs that record contact events use one thread: events are
- * recorded in order.) */
+ * where both are mobile; a glued partner's force is never read), which may lie in a later
+ * share: those a thread adds into its partner sums (bl_far), each partner listed once, the
+ * others (and its owners' sums) straight into the forces, which no other thread writes until
+ * the barrier. bl_pair_reduce then adds the listed sums, in thread order, zeroes and unlists
+ * them; it must run for every thread after each threaded evaluation (sim.c's step, the unit
+ * tests). With one thread the share is every particle and no partner sums are used. (Runs
+ * that record contact events use one thread: events are recorded in order.) */
 void bl_pair_forces(bl_sim *sim, int t, int nt) {
   bl_particles *p = &sim->p;
   const size_t n = p->n;
@@ -651,7 +652,24 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   /* the sums are zero and the list empty (bl_threads_prepare, then bl_pair_reduce each step,
    * whose reads of this list all came before the step's first barrier); writes to glued
    * partners land in sums nobody adds (glued particles follow the plate whatever their forces) */
+#if BL_CHECKS
+  if (!sim->far || nt > sim->far_threads) {
+    fprintf(stderr, "bl_pair_forces: %d threads, partner sums for %d\n", nt, sim->far_threads);
+    abort();
+  }
+#endif
   bl_far *far = &sim->far[t];
+#if BL_CHECKS /* the last evaluation's partners were all reduced: zero sums, unmarked */
+  for (size_t e = 0; e < far->count; e++) {
+    const size_t j = far->list[e];
+    const double *a = far->sums + 6 * j;
+    if (far->mark[j] || a[0] != 0 || a[1] != 0 || a[2] != 0 || a[3] != 0 || a[4] != 0 ||
+        a[5] != 0) {
+      fprintf(stderr, "bl_pair_forces: partner %zu of thread %d was not reduced\n", j + 1, t);
+      abort();
+    }
+  }
+#endif
   far->count = 0;
   const pair_dest d = {own, far, i0, i1};
   pair_kernel(sim, &d, 1);

@@ -201,7 +201,6 @@ static bl_status nonfinite(bl_sim *sim) {
 /* What the threads of a run share: the statuses of the step's parts (each written by the master
  * and read by all after the next barrier, and never written again before another barrier), and
  * each thread's largest displacement. */
-#define BL_MAX_THREADS 256
 typedef struct {
   bl_status st;                   /* guards, the serial middle, the after-step part */
   bl_status plate_st;             /* the plate's advance, before the step's first barrier */

@@ -10,6 +10,7 @@
 
 #define BL_NAME_MAX 32
 #define BL_ERR_MAX 256
+#define BL_MAX_THREADS 256 /* a run's threads (bl_sim_set_threads, checkpoints, sim.c's table) */
 
 typedef struct {
   char name[BL_NAME_MAX];
@@ -116,7 +117,7 @@ struct bl_observer;
 #define BL_BOX_MAX 1e3 /* m: a bound that keeps the cell grid's size finite */
 
 /* A thread's sums for the partners beyond its pair share (pair_kernel.c): six a particle at
- * sums[6 j] (force, torque: one cache line a partner where six arrays took six), and the
+ * sums[6 j] (force, torque side by side: one or two cache lines a partner where six arrays took six), and the
  * partners written since the last reduce, each listed once (mark[j]), so that the reduce reads
  * those alone where it had added the whole buffers (a few hundred partners of 3000 particles
  * on the baseline). Aligned to a cache line: each thread writes its own count. */

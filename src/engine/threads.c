@@ -37,8 +37,8 @@ int bl_threads_available(void) {
 }
 
 bl_status bl_sim_set_threads(bl_sim *sim, int threads) {
-  if (threads < 1 || threads > 256)
-    return bl_fail(sim, BL_EINVAL, "threads must be in [1, 256] (got %d)", threads);
+  if (threads < 1 || threads > BL_MAX_THREADS)
+    return bl_fail(sim, BL_EINVAL, "threads must be in [1, %d] (got %d)", BL_MAX_THREADS, threads);
 #ifndef _OPENMP
   if (threads > 1) return bl_fail(sim, BL_EINVAL, "this build has no OpenMP: threads = 1 only");
 #endif

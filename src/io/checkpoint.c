@@ -263,7 +263,7 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
     if (g >= 0) H5Gclose(g);
     return snprintf(err, errlen, "not a bilayer checkpoint (format %d)", CHECKPOINT_FORMAT), BL_EIO;
   }
-  if (!(cfg[6] >= 1 && cfg[6] <= 1024 && cfg[7] >= 1 && cfg[7] < 1.8e19)) { /* casts */
+  if (!(cfg[6] >= 1 && cfg[6] <= BL_MAX_THREADS && cfg[7] >= 1 && cfg[7] < 1.8e19)) { /* casts */
     H5Gclose(g);
     return snprintf(err, errlen, "the checkpoint's setup is damaged (threads, seed)"), BL_EIO;
   }

@@ -3,8 +3,9 @@
  * refused as damaged, not run: a glued particle that owns pairs (the candidate test, which runs
  * over the mobile particles, would read flags never written), a pair owned by its mobile
  * partner of higher index (a threaded run would lose its force) and touch states the kernels
- * never write (the batched kernel and the pair-by-pair one would disagree). The undamaged file
- * restores and runs. */
+ * never write (the batched kernel and the pair-by-pair one would disagree), and more threads
+ * than a run has room for (bl_sim_set_threads refuses them; a run would write past its
+ * per-thread table). The undamaged file restores and runs. */
 #include "bilayer_io.h"
 #include "test_bilayer.h"
 
@@ -45,6 +46,10 @@ static void touch_eight(void *v, const bl_sim *sim) { /* every touching pair's s
     if (((unsigned char *)v)[k]) ((unsigned char *)v)[k] = 8;
 }
 static void plate_three(void *v, const bl_sim *sim) { ((unsigned char *)v)[sim->p.n - 1] = 3; }
+static void threads_300(void *v, const bl_sim *sim) { /* more threads than a run can hold */
+  (void)sim;
+  ((double *)v)[6] = 300;
+}
 static void lower_partner(void *v, const bl_sim *sim) { /* a pair of particle 1's row -> 0 */
   ((uint32_t *)v)[sim->nl.first[1]] = 0;
 }
@@ -69,6 +74,7 @@ int main(void) {
       {"particles/plate_touch", "plate touch state 3", H5T_NATIVE_UCHAR, 1, sim->p.n, plate_three},
       {"neighbours/nbr", "a pair owned by its partner of higher index", H5T_NATIVE_UINT32, 4,
        sim->nl.npairs, lower_partner},
+      {"simulation/config", "300 threads (a run holds 256)", H5T_NATIVE_DOUBLE, 8, 8, threads_300},
   };
   for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
     bl_sim *back = NULL;
