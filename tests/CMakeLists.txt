@@ -66,7 +66,6 @@ add_test(NAME files.kill_early COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files/kill_ea
 if(NOT BILAYER_SANITIZE) # pvpython reads what the optimised build wrote: the same file format
 # the output's XDMF side files in ParaView (pvpython): points, times, every array against the file
 add_test(NAME files.paraview COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run.sh $<TARGET_FILE:bilayer>)
-set_tests_properties(files.paraview PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 # bilayer export: ids and species order as the script made them, the columns OVITO maps
 add_test(NAME files.export_ovito COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/export)

@@ -1,9 +1,10 @@
 #!/bin/sh
 # run.sh BILAYER: a short run's output opened in ParaView's pvpython (check.py): points, times in
 # seconds and every array against the HDF5 file, with the default and the legacy XDMF reader.
-# Exits 77 (skipped) where ParaView is not installed.
+# Fails where ParaView is not installed: the README's test command installs it, so a missing
+# pvpython is a missing install, which a skip would hide behind a green run.
 bilayer=$1 here=$(cd "$(dirname "$0")" && pwd)
-command -v pvpython > /dev/null || { echo "pvpython not found (apt-get install paraview)"; exit 77; }
+command -v pvpython > /dev/null || { echo "FAIL  pvpython not found (apt-get install paraview)"; exit 1; }
 cd "$(mktemp -d)" || exit 1
 cat > short.lua <<'LUA'
 local sim = bilayer.baseline{nx = 8, ny = 8}
