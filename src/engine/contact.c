@@ -77,7 +77,7 @@ static void plate_one(bl_sim *sim, size_t i, double zp, double vp) {
  * height and speed come as arguments: in a threaded run the master may already move the plate
  * to the next step while another thread is still here.) */
 /* Most particles of a bilayer are off the plate at a given step (6 % of the baseline's touch
- * it): their flags in a vector loop, the flagged ones compacted (bl_pair_compact), and the
+ * it): their flags in a vector loop, the flagged ones compacted (bl_compact_flags), and the
  * branchy force computed for those alone, where one loop with the test and the force took
  * 21 instructions a particle. */
 void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp) {
@@ -86,7 +86,7 @@ void bl_plate_forces_range(bl_sim *sim, size_t a, size_t b, double zp, double vp
   for (size_t c = a; c < b; c += PLATE_BLOCK) {
     const size_t e = b - c < PLATE_BLOCK ? b : c + PLATE_BLOCK;
     plate_flags(&sim->p, c, e, zp, flags);
-    const size_t m = bl_pair_compact(at, flags, c, e - c);
+    const size_t m = bl_compact_flags(at, flags, c, e - c);
     for (size_t q = 0; q < m; q++) plate_one(sim, at[q], zp, vp);
   }
 }

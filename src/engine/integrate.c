@@ -7,11 +7,6 @@
 #include <math.h>
 #include <string.h>
 
-/* One pass per mobile particle: kick by half a step with a(t), drift by a step, form the
- * dashpot's estimate e = v(t) + a(t) dt of v(t + dt), and reset the force to gravity (a(t) is
- * not needed after this); the spins get their half kick and their torques are reset. Returns
- * the largest squared displacement since the last list build; non-finite values are caught by
- * bl_state_finite, not here (a vector max may drop a NaN). */
 /* Whether the particles [a, b) are all of one species: the loops below then read its mass and
  * inertia once (the compiler makes the per-particle lookups of mixed ranges with scalar loads,
  * about 4 instructions a particle each). */
@@ -22,7 +17,12 @@ static int one_species(const int *restrict sp, size_t a, size_t b) {
   return !differ;
 }
 
-/* (uniform: a constant, one_species(a, b); the mass and inertia are then species[sp[a]]'s.) */
+/* One pass per mobile particle: kick by half a step with a(t), drift by a step, form the
+ * dashpot's estimate e = v(t) + a(t) dt of v(t + dt), and reset the force to gravity (a(t) is
+ * not needed after this); the spins get their half kick and their torques are reset. Returns
+ * the largest squared displacement since the last list build; non-finite values are caught by
+ * bl_state_finite, not here (a vector max may drop a NaN). (uniform: a constant,
+ * one_species(a, b); the masses and inertia are then species[sp[a]]'s.) */
 static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim, size_t a,
                                                                      size_t b, const int uniform) {
   bl_particles *p = &sim->p;
@@ -100,10 +100,7 @@ static inline __attribute__((always_inline)) void second_half_loops(bl_sim *sim,
 
 /* (a < b; uniform: one_species(a, b)) */
 static void second_half_range(bl_sim *sim, size_t a, size_t b, int uniform) {
-  if (uniform)
-    second_half_loops(sim, a, b, 1);
-  else
-    second_half_loops(sim, a, b, 0);
+  uniform ? second_half_loops(sim, a, b, 1) : second_half_loops(sim, a, b, 0);
 }
 
 /* The first half over the mobile runs within thread t's particles; returns the largest

@@ -19,42 +19,7 @@ static const uint32_t spread4[16] = {/* bit q of a 4-bit mask -> byte q */
                                      0x00010000, 0x00010001, 0x00010100, 0x00010101,
                                      0x01000000, 0x01000001, 0x01000100, 0x01000101,
                                      0x01010000, 0x01010001, 0x01010100, 0x01010101};
-/* Where the set bits of a byte are: pack[m][q] is the position of the q-th set bit of m. */
-static unsigned char pack[256][8];
-__attribute__((constructor)) static void pack_init(void) {
-  for (int m = 0; m < 256; m++)
-    for (int b = 0, q = 0; b < 8; b++)
-      if (m >> b & 1) pack[m][q++] = (unsigned char)b;
-}
 #endif
-
-/* (sim_internal.h) Where flags lies in the last len bytes of out's 4 len (candidates()), each
- * flag is read before an entry may cover it. With AVX2, eight flags at a time: their mask, the
- * positions of its set bits from a table, eight entries stored at once (those past the count
- * are overwritten next; the 32 bytes stored at out[n], n <= e, end before the flags of the next
- * eight while e + 8 <= len), where the plain loop takes seven instructions a flag (247 instead
- * of 260 instructions per particle-step on the baseline). (The entries are below 2^32: the
- * list's indices are 32-bit; the vector adds wrap alike.) */
-size_t bl_pair_compact(uint32_t *out, const unsigned char *flags, size_t k0, size_t len) {
-  size_t n = 0, e = 0;
-#if defined(__AVX2__)
-  for (; e + 8 <= len; e += 8) {
-    long long w;
-    memcpy(&w, flags + e, 8);
-    const __m128i zero = _mm_cmpeq_epi8(_mm_cvtsi64_si128(w), _mm_setzero_si128());
-    const unsigned m = ~(unsigned)_mm_movemask_epi8(zero) & 0xffu;
-    const __m128i at = _mm_loadl_epi64((const __m128i *)pack[m]);
-    const __m256i k = _mm256_add_epi32(_mm256_cvtepu8_epi32(at), _mm256_set1_epi32((int)(k0 + e)));
-    _mm256_storeu_si256((__m256i *)(out + n), k);
-    n += (size_t)__builtin_popcount(m);
-  }
-#endif
-  for (; e < len; e++) {
-    const unsigned char f = flags[e]; /* (read before out[n], n <= e, may cover it) */
-    out[n] = (uint32_t)(k0 + e), n += f != 0;
-  }
-  return n;
-}
 
 /* The candidate test over the list entries [k0, k1) (a block: see BLOCK): the entries k where
  * the pair overlaps now or touched at the last evaluation, the only pairs the kernel below works
@@ -65,8 +30,9 @@ size_t bl_pair_compact(uint32_t *out, const unsigned char *flags, size_t k0, siz
  * the CPU could not predict (one in four taken, at random). Three versions, chosen at build
  * time: with AVX2, four pairs at a time over the flat list from the packed positions (the
  * default, and that of the x86-64-v3 build valgrind counts); without (the sanitizers' build),
- * row by row from the particle arrays; with -DBILAYER_SIMD=ON, four pairs at a time with AVX2 gathers from the arrays (slower
- * than the row loop on the machines measured, kept for others). All three compute the kernel's
+ * row by row from the particle arrays; with -DBILAYER_SIMD=ON, four pairs at a time with AVX2
+ * gathers from the arrays (slower than the row loop on the machines measured, kept for
+ * others). All three compute the kernel's
  * expression with its rounding (tests/unit/test_candidates.c), and the kernel repeats the test:
  * where the roundings could differ, the kernel's counts. */
 #if BL_SIMD && defined(__AVX2__)
@@ -172,7 +138,7 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out)
       flag[k - k0] = (unsigned char)((r2 >= s * s ? 0 : 1) | touch[k]);
     }
   }
-  return bl_pair_compact(out, flags, k0, k1 - k0);
+  return bl_compact_flags(out, flags, k0, k1 - k0);
 }
 #else
 /* The flags first, in a loop without a carried dependency, into the upper bytes of out's own
@@ -208,7 +174,7 @@ static size_t candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out)
       }
     }
   }
-  return bl_pair_compact(out, flags, k0, k1 - k0);
+  return bl_compact_flags(out, flags, k0, k1 - k0);
 }
 #endif
 
@@ -619,6 +585,27 @@ static size_t pair_share(const size_t *first, size_t n, int t, int nt) {
   return lo;
 }
 
+#if BL_CHECKS
+/* The sanitizers' build: thread t's partner sums exist for the team, and the last evaluation's
+ * partners were all reduced (zero sums, clear marks); aborts where not. */
+static void far_check(const bl_sim *sim, int t, int nt) {
+  if (!sim->far || nt > sim->far_threads) {
+    fprintf(stderr, "bl_pair_forces: %d threads, partner sums for %d\n", nt, sim->far_threads);
+    abort();
+  }
+  const bl_far *far = &sim->far[t];
+  for (size_t e = 0; e < far->count; e++) {
+    const size_t j = far->list[e];
+    int zero = !far->mark[j];
+    for (int c = 0; c < 6; c++) zero &= far->sums[6 * j + c] == 0;
+    if (!zero) {
+      fprintf(stderr, "bl_pair_forces: partner %zu of thread %d was not reduced\n", j + 1, t);
+      abort();
+    }
+  }
+}
+#endif
+
 /* Thread t's share of the pair forces, inside the run's parallel region (or alone: t = 0,
  * nt = 1). Threads take equal shares of the list entries (the dense layer has more per
  * particle), a deterministic split: share t owns the pairs of the particles [i0, i1). Newton's
@@ -649,27 +636,14 @@ void bl_pair_forces(bl_sim *sim, int t, int nt) {
   }
   const size_t i0 = pair_share(sim->nl.first, n, t, nt),
                i1 = pair_share(sim->nl.first, n, t + 1, nt);
-  /* the sums are zero and the list empty (bl_threads_prepare, then bl_pair_reduce each step,
-   * whose reads of this list all came before the step's first barrier); writes to glued
-   * partners land in sums nobody adds (glued particles follow the plate whatever their forces) */
+  /* every sum is zero and every mark clear (bl_threads_prepare, then bl_pair_reduce after each
+   * evaluation, whose reads of this list all came before the step's first barrier): the list
+   * starts anew; writes to glued partners land in sums nobody adds (glued particles follow the
+   * plate whatever their forces) */
 #if BL_CHECKS
-  if (!sim->far || nt > sim->far_threads) {
-    fprintf(stderr, "bl_pair_forces: %d threads, partner sums for %d\n", nt, sim->far_threads);
-    abort();
-  }
+  far_check(sim, t, nt);
 #endif
   bl_far *far = &sim->far[t];
-#if BL_CHECKS /* the last evaluation's partners were all reduced: zero sums, unmarked */
-  for (size_t e = 0; e < far->count; e++) {
-    const size_t j = far->list[e];
-    const double *a = far->sums + 6 * j;
-    if (far->mark[j] || a[0] != 0 || a[1] != 0 || a[2] != 0 || a[3] != 0 || a[4] != 0 ||
-        a[5] != 0) {
-      fprintf(stderr, "bl_pair_forces: partner %zu of thread %d was not reduced\n", j + 1, t);
-      abort();
-    }
-  }
-#endif
   far->count = 0;
   const pair_dest d = {own, far, i0, i1};
   pair_kernel(sim, &d, 1);

@@ -117,10 +117,11 @@ struct bl_observer;
 #define BL_BOX_MAX 1e3 /* m: a bound that keeps the cell grid's size finite */
 
 /* A thread's sums for the partners beyond its pair share (pair_kernel.c): six a particle at
- * sums[6 j] (force, torque side by side: one or two cache lines a partner where six arrays took six), and the
- * partners written since the last reduce, each listed once (mark[j]), so that the reduce reads
- * those alone where it had added the whole buffers (a few hundred partners of 3000 particles
- * on the baseline). Aligned to a cache line: each thread writes its own count. */
+ * sums[6 j] (force and torque side by side: one or two cache lines a partner where six arrays
+ * took six), and the partners written since the last reduce, each listed once (mark[j]), so
+ * that the reduce reads those alone where it had added the whole buffers (a few hundred
+ * partners of 3000 particles on the baseline). Aligned to a cache line: each thread writes its
+ * own count. */
 typedef struct {
   _Alignas(64) double *sums;
   uint32_t *list;
@@ -261,11 +262,12 @@ void bl_pair_forces(bl_sim *sim, int t, int nt);
  * for the tests). */
 size_t bl_pair_candidates(const bl_sim *sim, size_t k0, size_t k1, uint32_t *out);
 void bl_pair_reduce(bl_sim *sim, int t, int nt);
-/* The entries k0 + e of the nonzero flags[e], e < len, in order, into out; returns their
- * number. out must hold len entries whatever the number (entries past it are written, with
- * other values); flags may be the last len bytes of out's 4 len bytes (the candidate test's
- * layout). */
-size_t bl_pair_compact(uint32_t *out, const unsigned char *flags, size_t k0, size_t len);
+
+/* compact.c: the entries k0 + e of the nonzero flags[e], e < len, in order, into out; returns
+ * their number. out must hold len entries whatever the number (entries past it are written,
+ * with other values); flags may be the last len bytes of out's 4 len bytes (the candidate
+ * test's layout). */
+size_t bl_compact_flags(uint32_t *out, const unsigned char *flags, size_t k0, size_t len);
 
 /* contact.c */
 void bl_forces(bl_sim *sim);

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* test_compact.c: the candidate test's compaction (bl_pair_compact, pair_kernel.c; eight flags
+/* test_compact.c: the candidate test's compaction (bl_compact_flags, compact.c; eight flags
  * at a time with AVX2, one at a time without) gives the entries of the nonzero flags in order,
  * as the plain loop does: for every length from 0 to 80, random flags of every density and
  * touch-state values, at an offset k0, with the flags where the candidate test keeps them (in
@@ -31,13 +31,13 @@ int main(void) {
         /* apart: an output with a guard word after it */
         uint32_t apart[81];
         apart[len] = 0xdeadbeef;
-        const size_t na = bl_pair_compact(apart, flags, k0, len);
+        const size_t na = bl_compact_flags(apart, flags, k0, len);
         /* in place: the flags in the last len bytes of the output */
         uint32_t inplace[81];
         inplace[len] = 0xfeedface;
         unsigned char *tail = (unsigned char *)(inplace + len) - len;
         memcpy(tail, flags, len);
-        const size_t ni = bl_pair_compact(inplace, tail, k0, len);
+        const size_t ni = bl_compact_flags(inplace, tail, k0, len);
         const int ok = na == nwant && ni == nwant && !memcmp(apart, want, nwant * 4) &&
                        !memcmp(inplace, want, nwant * 4) && apart[len] == 0xdeadbeef &&
                        inplace[len] == 0xfeedface;
