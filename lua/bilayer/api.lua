@@ -14,9 +14,9 @@ end
 -- Types, in the order docs/api.md shows them; `kind` is "function", "method" or "field".
 bilayer.api = {
   {type = "bilayer", title = "the module", entries = entries{
-    {"new", "function", "bilayer.new{dt=, box={lx, ly}, gravity=9.81, seed=1, skin=5e-4, threads=1, thread_min=1000}",
-     "A new, empty simulation. box may be left out when a lattice sizes it; seed is a positive integer (GSL mt19937); threads are OpenMP threads (deterministic for a given count), taken by a run only when each gets thread_min mobile particles or more (fewer: one thread, whose barriers cost nothing)."},
-    {"baseline", "function", "bilayer.baseline{coverage=, gamma=, frequency=, mu=, e_n=, e_hh=, mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, thread_min=, skin=}",
+    {"new", "function", "bilayer.new{dt=, box={lx, ly}, gravity=9.81, seed=1, skin=5e-4, threads=1, thread_min=1000, sort_every=10}",
+     "A new, empty simulation. box may be left out when a lattice sizes it; seed is a positive integer (GSL mt19937); threads are OpenMP threads (deterministic for a given count), taken by a run only when each gets thread_min mobile particles or more (fewer: one thread, whose barriers cost nothing); every sort_every list rebuilds the particles are stored anew in the order of space (0: never), behind indices that never change."},
+    {"baseline", "function", "bilayer.baseline{coverage=, gamma=, frequency=, mu=, e_n=, e_hh=, mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, thread_min=, sort_every=, skin=}",
      "The paper's baseline scene with overrides (aliases: c, f, e, tn): returns sim, heavy, light, plate."},
     {"canonical_options", "function", "bilayer.canonical_options(fn, o)", "A copy of an option table with the aliases of bilayer.aliases replaced by the canonical names."},
     {"restore", "function", "bilayer.restore(path)",
@@ -102,7 +102,7 @@ bilayer.api = {
     {"restore", "method", "sim:restore(path)", "Loads a checkpoint into a simulation built the same way."},
     {"guards", "method", "sim:guards{overlap=0.5, speed=10, height=1, action=\"stop\", checkpoint=}",
      "Sets the physical guards checked every 64 steps; returns the settings and warnings."},
-    {"stats", "method", "sim:stats()", "List rebuilds, pair checks, listed pairs."},
+    {"stats", "method", "sim:stats()", "List rebuilds, pair checks, listed pairs, sorts of the storage order."},
     {"get_species", "method", "sim:get_species(name)", "The species of that name."},
     {"all_species", "method", "sim:all_species()", "Every species, in the order they were made."},
     {"close", "method", "sim:close()", "Ends the output and frees the simulation."},
@@ -114,6 +114,7 @@ bilayer.api = {
     {"skin", "field", "sim.skin", "Verlet-list skin, m."},
     {"threads", "field", "sim.threads", "OpenMP threads of the run."},
     {"thread_min", "field", "sim.thread_min", "Mobile particles per thread below which a run takes one thread (bilayer.new's thread_min=, default 1000; 0: always every thread)."},
+    {"sort_every", "field", "sim.sort_every", "List rebuilds between sorts of the particles' storage by cell (bilayer.new's sort_every=, default 10; 0: never). Indices never change; a sort changes the order of the force sums."},
     {"threads_used", "field", "sim.threads_used", "The threads a run started now takes: sim.threads, or 1 where each would get fewer than thread_min mobile particles."},
     {"plate_object", "field", "sim.plate_object", "The plate."},
   }},

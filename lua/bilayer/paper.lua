@@ -22,12 +22,13 @@ local baseline_options = {coverage = "nonnegative", gamma = "nonnegative",
                           e_hh = "restitution", mass_ratio = "positive", nx = "count",
                           ny = "count", dt = "positive", t_n = "positive", seed = "seed",
                           clamp = "boolean", threads = "count", thread_min = "natural",
-                          skin = "nonnegative"}
+                          sort_every = "natural", skin = "nonnegative"}
 
 local function baseline(o)
   local P = bilayer.paper
   local sim = bilayer.new{dt = o.dt or P.dt, seed = o.seed or 1, gravity = 9.81,
-                          threads = o.threads, thread_min = o.thread_min, skin = o.skin}
+                          threads = o.threads, thread_min = o.thread_min,
+                          sort_every = o.sort_every, skin = o.skin}
   local heavy = sim:species{name = "heavy", mass = P.heavy_mass, radius = P.radius}
   local light_mass = o.mass_ratio and o.mass_ratio * P.heavy_mass or P.light_mass
   local light = sim:species{name = "light", mass = light_mass, radius = P.radius}
@@ -45,7 +46,7 @@ local function baseline(o)
 end
 
 --- sim, heavy, light, plate = bilayer.baseline{coverage=, gamma=, frequency=, mu=, e_n=, e_hh=,
----   mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, thread_min=, skin=}: the paper's baseline
+---   mass_ratio=, nx=, ny=, dt=, t_n=, seed=, clamp=, threads=, thread_min=, sort_every=, skin=}: the paper's baseline
 ---   with overrides (each checked; an engine error names the caller's line). The short names
 ---   c, f, e, tn, e_heavy_heavy are aliases (bilayer.aliases).
 function bilayer.baseline(o)

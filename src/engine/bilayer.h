@@ -67,6 +67,14 @@ int bl_sim_threads(const bl_sim *sim);
 #define BL_THREAD_MIN 1000
 bl_status bl_sim_set_thread_min(bl_sim *sim, long per_thread);
 long bl_sim_thread_min(const bl_sim *sim);
+/* The storage follows space: every `rebuilds` list rebuilds (default BL_SORT_EVERY; 0: never)
+ * the particles are stored anew in the order of the list's cells, so that neighbours lie near
+ * in memory and each thread's share is a compact slab (docs/benchmarks.md). Indices as the API
+ * gives them never change; a sort changes the order of the force sums (round-off), the same
+ * for a given setting, seed and thread count. */
+#define BL_SORT_EVERY 10
+bl_status bl_sim_set_sort_every(bl_sim *sim, long rebuilds);
+long bl_sim_sort_every(const bl_sim *sim);
 /* The threads a run started now takes: 1, or bl_sim_threads. */
 int bl_sim_threads_used(bl_sim *sim);
 int bl_threads_available(void);
@@ -228,6 +236,7 @@ typedef struct {
   uint64_t rebuilds;    /* Verlet-list rebuilds */
   uint64_t pair_checks; /* candidate pairs visited in force loops */
   size_t list_pairs;    /* pairs in the current list */
+  uint64_t sorts;       /* sorts of the storage order (bl_sim_set_sort_every) */
 } bl_stats;
 void bl_sim_stats(const bl_sim *sim, bl_stats *st);
 

@@ -183,8 +183,10 @@ static int list_brute(bl_sim *sim, bl_list_part *part, size_t i) {
 /* Keeps the springs of the touching pairs of the current list, the only history a rebuild
  * carries over, in CSR form by first particle (hist_first over the old_n + 1 particles of the
  * last build): a few entries per particle where a copy of the whole old list would be about
- * three times more memory. */
-static int keep_history(bl_nlist *nl, size_t old_n) {
+ * three times more memory. By id, both the rows and the partners, so that a sort of the storage
+ * between this and the new list's rows leaves them meaningful (the particles of the last build
+ * are ids [0, old_n), in slots [0, old_n)). */
+static int keep_history(bl_nlist *nl, const bl_particles *p, size_t old_n) {
   size_t m = 0; /* (counted over the rows it copies below) */
   for (size_t i = 0; i < old_n; i++)
     for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++) m += nl->touch[k] != 0;
@@ -203,11 +205,12 @@ static int keep_history(bl_nlist *nl, size_t old_n) {
     nl->hist_cap = cap;
   }
   m = 0;
-  for (size_t i = 0; i < old_n; i++) {
-    nl->hist_first[i] = (uint32_t)m;
+  for (size_t q = 0; q < old_n; q++) {
+    const size_t i = bl_slot(p, q);
+    nl->hist_first[q] = (uint32_t)m;
     for (size_t k = nl->first[i]; k < nl->first[i + 1]; k++)
       if (nl->touch[k]) {
-        nl->hist_nbr[m] = nl->nbr[k];
+        nl->hist_nbr[m] = (uint32_t)bl_id(p, nl->nbr[k]);
         nl->hist_z[3 * m] = nl->zx[k], nl->hist_z[3 * m + 1] = nl->zy[k];
         nl->hist_z[3 * m + 2] = nl->zz[k];
         nl->hist_touch[m] = nl->touch[k];
@@ -218,7 +221,7 @@ static int keep_history(bl_nlist *nl, size_t old_n) {
   return 1;
 }
 
-/* Finds the kept spring of pair (a, b) among a's; returns its slot or SIZE_MAX. */
+/* Finds the kept spring of pair (a, b) (ids) among a's; returns its entry or SIZE_MAX. */
 static size_t old_slot(const bl_nlist *nl, size_t old_n, size_t a, size_t b) {
   if (a >= old_n) return SIZE_MAX;
   for (size_t k = nl->hist_first[a]; k < nl->hist_first[a + 1]; k++)
@@ -226,15 +229,18 @@ static size_t old_slot(const bl_nlist *nl, size_t old_n, size_t a, size_t b) {
   return SIZE_MAX;
 }
 
-/* The kept springs back on particle i's pairs, list entries [k0, k1). */
-static void carry_history(bl_nlist *nl, size_t i, size_t k0, size_t k1, size_t old_n) {
+/* The kept springs back on particle i's pairs (i a slot), list entries [k0, k1). */
+static void carry_history(bl_nlist *nl, const bl_particles *p, size_t i, size_t k0, size_t k1,
+                          size_t old_n) {
+  const size_t a = bl_id(p, i);
   for (size_t k = k0; k < k1; k++) {
-    size_t j = nl->nbr[k], s = old_slot(nl, old_n, i, j);
+    size_t b = bl_id(p, nl->nbr[k]), s = old_slot(nl, old_n, a, b);
     int flip = 0;
-    if (s == SIZE_MAX) s = old_slot(nl, old_n, j, i), flip = 1;
+    if (s == SIZE_MAX) s = old_slot(nl, old_n, b, a), flip = 1;
     if (s == SIZE_MAX) continue;
-    /* the pair may come back the other way round (a particle glued or unglued changes which
-     * one owns it): the spring is j's displacement relative to i, so it changes sign */
+    /* the pair may come back the other way round (a particle glued or unglued, or a sort,
+     * changes which one owns it): the spring is j's displacement relative to i, so it changes
+     * sign */
     const double sgn = flip ? -1.0 : 1.0;
     nl->zx[k] = sgn * nl->hist_z[3 * s], nl->zy[k] = sgn * nl->hist_z[3 * s + 1];
     nl->zz[k] = sgn * nl->hist_z[3 * s + 2];
@@ -257,9 +263,9 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
   for (size_t i = 0; i < p->n; i++) p->x[i] = wrap(p->x[i], lx), p->y[i] = wrap(p->y[i], ly);
   bl_xyzr_sync(p, 0, p->n);
   if (!nl->hist_pending) { /* (else a build that failed after keeping them left them kept) */
-    nl->had_old = nl->first != NULL; /* indices are stable, so an old list stays meaningful */
+    nl->had_old = nl->first != NULL; /* ids are stable, so an old list stays meaningful */
     nl->old_n = nl->had_old ? nl->built_n : 0;
-    if (nl->had_old && !keep_history(nl, nl->old_n)) goto oom;
+    if (nl->had_old && !keep_history(nl, p, nl->old_n)) goto oom;
   }
   if (p->n + 1 > nl->first_cap) {
     if (!resize((void **)&nl->first, p->n + 1, sizeof(size_t))) goto oom;
@@ -285,6 +291,13 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
   if (nl->ncx >= 3 && nl->ncy >= 3) {
     nl->cw_x = lx / nl->ncx, nl->cw_y = ly / nl->ncy;
     if (!bin_particles(sim)) goto oom;
+    /* the storage in the cells' order where a sort is due (the springs are kept by id), and the
+     * cells binned anew with the new slots */
+    if (bl_order_due(sim)) {
+      if (!bl_order_sort(sim) || bl_particles_runs(p) != BL_OK || !bin_particles(sim)) goto oom;
+    } else if (p->order_age != BL_ORDER_NEVER) {
+      p->order_age++;
+    }
   }
   /* one thread writes its rows straight into the list */
   if (nt <= 1 && (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap))) goto oom;
@@ -377,11 +390,11 @@ void bl_nlist_build_finish(bl_sim *sim, int t, int nt) {
       const size_t end = b + (i + 1 < hi ? nl->first[i + 1] : part->n); /* (offsets in the part) */
       nl->first[i] += b;
       for (size_t k = nl->first[i]; k < end; k++) nl->own[k] = (uint32_t)i;
-      if (carry) carry_history(nl, i, nl->first[i], end, nl->old_n);
+      if (carry) carry_history(nl, p, i, nl->first[i], end, nl->old_n);
     }
   } else if (carry) {
     for (size_t i = lo; i < hi; i++)
-      carry_history(nl, i, nl->first[i], nl->first[i + 1], nl->old_n);
+      carry_history(nl, p, i, nl->first[i], nl->first[i + 1], nl->old_n);
   }
   if (hi > lo) { /* (no particles: perhaps no arrays) */
     memcpy(p->x0 + lo, p->x + lo, (hi - lo) * sizeof(double));
@@ -462,7 +475,7 @@ size_t bl_sim_pairs_list(bl_sim *sim, double margin, size_t *pairs, size_t cap) 
   for (size_t i = 0; i < sim->p.n; i++)
     for (size_t s = sim->nl.first[i]; s < sim->nl.first[i + 1]; s++)
       if (sim->nl.own[s] == i && near_listed(sim, s, margin))
-        k = pair_out(pairs, cap, k, i, sim->nl.nbr[s]);
+        k = pair_out(pairs, cap, k, bl_id(&sim->p, i), bl_id(&sim->p, sim->nl.nbr[s]));
   qsort(pairs, k < cap ? k : cap, 2 * sizeof(size_t), cmp_pair);
   return k;
 }
@@ -472,7 +485,7 @@ size_t bl_sim_pairs_brute(bl_sim *sim, double margin, size_t *pairs, size_t cap)
   for (size_t i = 0; i < sim->p.n; i++)
     for (size_t j = i + 1; j < sim->p.n; j++)
       if ((!sim->p.glued[i] || !sim->p.glued[j]) && near(sim, i, j, margin))
-        k = pair_out(pairs, cap, k, i, j);
+        k = pair_out(pairs, cap, k, bl_id(&sim->p, i), bl_id(&sim->p, j));
   qsort(pairs, k < cap ? k : cap, 2 * sizeof(size_t), cmp_pair);
   return k;
 }

@@ -63,7 +63,8 @@ static int pair_contact(const bl_sim *sim, size_t i, size_t k, bl_contact *c) {
   /* the contact point's relative velocity, as the kernel forms it: dv + w x n */
   const double vc[3] = {dv[0] + w[1] * n[2] - w[2] * n[1], dv[1] + w[2] * n[0] - w[0] * n[2],
                         dv[2] + w[0] * n[1] - w[1] * n[0]};
-  *c = (bl_contact){.i = i, .j = j, .species_i = p->species[i], .species_j = p->species[j]};
+  *c = (bl_contact){
+      .i = bl_id(p, i), .j = bl_id(p, j), .species_i = p->species[i], .species_j = p->species[j]};
   c->overlap = s - r, c->fn = fn;
   for (int a = 0; a < 3; a++) c->normal[a] = n[a];
   if (law->mu > 0 && law->kt > 0)
@@ -87,7 +88,7 @@ static int plate_contact(const bl_sim *sim, size_t i, bl_contact *c) {
   const bl_law *law = bl_law_at_const(sim, p->species[i], BL_PLATE);
   double elastic, kt;
   const double fn = normal_now(law, xi, vp - p->ez[i], &elastic, &kt);
-  *c = (bl_contact){.i = i, .j = BL_CONTACT_PLATE, .species_i = p->species[i]};
+  *c = (bl_contact){.i = bl_id(p, i), .j = BL_CONTACT_PLATE, .species_i = p->species[i]};
   c->species_j = BL_PLATE;
   c->overlap = xi, c->fn = fn, c->normal[2] = -1;
   if (law->mu > 0 && law->kt > 0) c->ft[0] = -kt * p->px[i], c->ft[1] = -kt * p->py[i];
@@ -174,11 +175,12 @@ bl_status bl_sim_contact_sums(bl_sim *sim, bl_contact_sums *s) {
   return BL_OK;
 }
 
-bl_status bl_particle_force(bl_sim *sim, size_t i, double f[3], double t[3]) {
-  if (i >= sim->p.n) return bl_fail(sim, BL_EINVAL, "no particle %zu", i + 1);
+bl_status bl_particle_force(bl_sim *sim, size_t q, double f[3], double t[3]) {
+  if (q >= sim->p.n) return bl_fail(sim, BL_EINVAL, "no particle %zu", q + 1);
   bl_status st = bl_sim_prepare(sim);
   if (st != BL_OK) return st;
   const bl_particles *p = &sim->p;
+  const size_t i = bl_slot(p, q); /* (after the preparation: a list build may sort) */
   if (p->glued[i]) { /* riding the plate, a glued particle's accumulators are never summed */
     f[0] = f[1] = f[2] = t[0] = t[1] = t[2] = NAN;
     return BL_OK;

@@ -53,22 +53,22 @@ static int diagnose(const bl_sim *sim, char *msg, size_t len) {
   if (g->overlap > 0 && f > g->overlap) {
     if (j == SIZE_MAX)
       snprintf(msg, len, "particle %zu overlaps the plate by %.0f %% of its radius (limit %.0f %%)",
-               i + 1, 100 * f, 100 * g->overlap);
+               bl_id(p, i) + 1, 100 * f, 100 * g->overlap);
     else
       snprintf(msg, len,
                "particles %zu and %zu overlap by %.0f %% of the smaller radius (limit "
                "%.0f %%)",
-               i + 1, j + 1, 100 * f, 100 * g->overlap);
+               bl_id(p, i) + 1, bl_id(p, j) + 1, 100 * f, 100 * g->overlap);
     return 1;
   }
-  for (size_t k = 0; k < p->n; k++) {
+  BL_FOR_IDS(p, q, k) { /* (the first by index, whatever the storage order) */
     double v = sqrt(p->vx[k] * p->vx[k] + p->vy[k] * p->vy[k] + p->vz[k] * p->vz[k]);
     if (g->speed > 0 && v > g->speed)
-      return snprintf(msg, len, "particle %zu moves at %.3g m/s (limit %.3g m/s)", k + 1, v,
+      return snprintf(msg, len, "particle %zu moves at %.3g m/s (limit %.3g m/s)", q + 1, v,
                       g->speed),
              1;
     if (g->height > 0 && p->z[k] - sim->plate.z > g->height)
-      return snprintf(msg, len, "particle %zu is %.3g m above the plate (limit %.3g m)", k + 1,
+      return snprintf(msg, len, "particle %zu is %.3g m above the plate (limit %.3g m)", q + 1,
                       p->z[k] - sim->plate.z, g->height),
              1;
   }

@@ -249,5 +249,8 @@ void bl_event_push(bl_sim *sim, int start, size_t i, size_t j) {
     if (!e) return; /* out of memory: the event is lost, the run goes on */
     sim->events = e, sim->events_cap = cap;
   }
-  sim->events[sim->nevents++] = (bl_event){start, i, j};
+  /* by id: the observers keep per-particle state by id, and a sort may come before the events
+   * are delivered (those of a run's first evaluation, in bl_sim_prepare) */
+  const bl_particles *p = &sim->p;
+  sim->events[sim->nevents++] = (bl_event){start, bl_id(p, i), j == BL_NONE ? j : bl_id(p, j)};
 }

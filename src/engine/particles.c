@@ -79,6 +79,8 @@ bl_status bl_particles_reserve(bl_particles *p, size_t cap) {
   ok = ok && grow((void **)&p->species, cap, sizeof(int), p->cap);
   ok = ok && grow((void **)&p->glued, cap, 1, p->cap);
   ok = ok && grow((void **)&p->plate_touch, cap, 1, p->cap);
+  ok = ok && grow((void **)&p->id, cap, sizeof *p->id, p->cap);
+  ok = ok && grow((void **)&p->slot, cap, sizeof *p->slot, p->cap);
   if (!ok) return BL_ENOMEM;
   p->cap = cap;
   return BL_OK;
@@ -89,6 +91,7 @@ void bl_particles_free(bl_particles *p) {
   free(p->species);
   free(p->glued);
   free(p->plate_touch);
+  free(p->id), free(p->slot);
   free(p->mobile_runs);
   free(p->glued_runs);
   memset(p, 0, sizeof *p);
@@ -109,7 +112,7 @@ bl_status bl_particle_check_free(bl_sim *sim, const double r[3], double radius) 
     if (dx * dx + dy * dy + dz * dz < s * s * (1 - 1e-9))
       return bl_fail(sim, BL_EOVERLAP,
                      "a particle at (%g, %g, %g) would overlap particle %zu at (%g, %g, %g)", r[0],
-                     r[1], r[2], j + 1, p->x[j], p->y[j], p->z[j]);
+                     r[1], r[2], bl_id(p, j) + 1, p->x[j], p->y[j], p->z[j]);
   }
   return BL_OK;
 }
@@ -120,7 +123,8 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
   bl_particles *p = &sim->p;
   if (p->n == p->cap && bl_particles_reserve(p, p->cap ? 2 * p->cap : 256) != BL_OK)
     return bl_fail(sim, BL_ENOMEM, "out of memory");
-  size_t i = p->n++;
+  size_t i = p->n++; /* (a new particle's slot is its id: appends never move another) */
+  p->id[i] = p->slot[i] = (uint32_t)i;
   p->x[i] = r[0], p->y[i] = r[1], p->z[i] = r[2];
   p->vx[i] = v[0], p->vy[i] = v[1], p->vz[i] = v[2];
   p->wx[i] = p->wy[i] = p->wz[i] = 0;
@@ -154,52 +158,57 @@ bl_status bl_particle_add(bl_sim *sim, int species, const double r[3], const dou
   return bl_particle_append(sim, species, r, v, index);
 }
 
-void bl_particle_get(const bl_sim *sim, size_t i, double r[3], double v[3], double w[3]) {
+void bl_particle_get(const bl_sim *sim, size_t q, double r[3], double v[3], double w[3]) {
   const bl_particles *p = &sim->p;
+  const size_t i = bl_slot(p, q);
   if (r) r[0] = p->x[i], r[1] = p->y[i], r[2] = p->z[i];
   if (v) v[0] = p->vx[i], v[1] = p->vy[i], v[2] = p->vz[i];
   if (w) w[0] = p->wx[i], w[1] = p->wy[i], w[2] = p->wz[i];
 }
 
-static bl_status set3(bl_sim *sim, size_t i, const double a[3], double *x, double *y, double *z,
+/* Sets particle id q's x[i], y[i], z[i] (i its slot). */
+static bl_status set3(bl_sim *sim, size_t q, const double a[3], double *x, double *y, double *z,
                       const char *what) {
-  if (i >= sim->p.n) return bl_fail(sim, BL_EINVAL, "no particle %zu", i + 1);
+  if (q >= sim->p.n) return bl_fail(sim, BL_EINVAL, "no particle %zu", q + 1);
   if (!finite3(a)) return bl_fail(sim, BL_EINVAL, "%s must be finite numbers", what);
+  const size_t i = bl_slot(&sim->p, q);
   x[i] = a[0], y[i] = a[1], z[i] = a[2];
   sim->forces_valid = 0;
   return BL_OK;
 }
 
-bl_status bl_particle_set_position(bl_sim *sim, size_t i, const double r[3]) {
+bl_status bl_particle_set_position(bl_sim *sim, size_t q, const double r[3]) {
   bl_particles *p = &sim->p;
-  bl_status st = set3(sim, i, r, p->x, p->y, p->z, "position");
+  bl_status st = set3(sim, q, r, p->x, p->y, p->z, "position");
   if (st == BL_OK) {
+    const size_t i = bl_slot(p, q);
     sim->nl.valid = 0;
     if (p->glued[i]) p->glue_dz[i] = p->z[i] - bl_plate_height(sim);
   }
   return st;
 }
 
-bl_status bl_particle_set_velocity(bl_sim *sim, size_t i, const double v[3]) {
+bl_status bl_particle_set_velocity(bl_sim *sim, size_t q, const double v[3]) {
   bl_particles *p = &sim->p;
-  if (i < p->n && p->glued[i])
-    return bl_fail(sim, BL_EINVAL, "particle %zu is glued: its velocity is the plate's", i + 1);
-  return set3(sim, i, v, p->vx, p->vy, p->vz, "velocity");
+  if (q < p->n && p->glued[bl_slot(p, q)])
+    return bl_fail(sim, BL_EINVAL, "particle %zu is glued: its velocity is the plate's", q + 1);
+  return set3(sim, q, v, p->vx, p->vy, p->vz, "velocity");
 }
 
-bl_status bl_particle_set_spin(bl_sim *sim, size_t i, const double w[3]) {
+bl_status bl_particle_set_spin(bl_sim *sim, size_t q, const double w[3]) {
   bl_particles *p = &sim->p;
-  if (i < p->n && p->glued[i])
-    return bl_fail(sim, BL_EINVAL, "particle %zu is glued: it does not spin", i + 1);
-  return set3(sim, i, w, p->wx, p->wy, p->wz, "spin");
+  if (q < p->n && p->glued[bl_slot(p, q)])
+    return bl_fail(sim, BL_EINVAL, "particle %zu is glued: it does not spin", q + 1);
+  return set3(sim, q, w, p->wx, p->wy, p->wz, "spin");
 }
 
-int bl_particle_species(const bl_sim *sim, size_t i) { return sim->p.species[i]; }
-int bl_particle_glued(const bl_sim *sim, size_t i) { return sim->p.glued[i]; }
+int bl_particle_species(const bl_sim *sim, size_t q) { return sim->p.species[bl_slot(&sim->p, q)]; }
+int bl_particle_glued(const bl_sim *sim, size_t q) { return sim->p.glued[bl_slot(&sim->p, q)]; }
 
-bl_status bl_particle_glue(bl_sim *sim, size_t i, int glued) {
+bl_status bl_particle_glue(bl_sim *sim, size_t q, int glued) {
   bl_particles *p = &sim->p;
-  if (i >= p->n) return bl_fail(sim, BL_EINVAL, "no particle %zu", i + 1);
+  if (q >= p->n) return bl_fail(sim, BL_EINVAL, "no particle %zu", q + 1);
+  const size_t i = bl_slot(p, q);
   glued = glued != 0;
   if (p->glued[i] == glued) return BL_OK;
   p->glued[i] = (unsigned char)glued;

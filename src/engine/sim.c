@@ -84,6 +84,8 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
   sim->cfg = *cfg;
   sim->threads = 1;
   sim->thread_min = BL_THREAD_MIN;
+  sim->sort_every = BL_SORT_EVERY;
+  sim->p.order_age = BL_ORDER_NEVER;
   bl_guards_default(&sim->guards);
   if (sim->cfg.skin == 0) sim->cfg.skin = 0.5e-3; /* see docs/benchmarks.md */
   sim->rng = gsl_rng_alloc(gsl_rng_mt19937);
@@ -188,13 +190,13 @@ bl_status bl_sim_prepare(bl_sim *sim) {
 
 static bl_status nonfinite(bl_sim *sim) {
   const bl_particles *p = &sim->p;
-  for (size_t i = 0; i < p->n; i++)
-    if (!isfinite(p->x[i] + p->y[i] + p->z[i] + p->vx[i] + p->vy[i] + p->vz[i]))
-      return bl_fail(sim, BL_ENONFINITE,
-                     "particle %zu has a non-finite position or velocity at t = %.6g s (step "
-                     "%llu): dt too large for the contact stiffness, or particles placed on top of "
-                     "each other",
-                     i + 1, sim->time, (unsigned long long)sim->step);
+  BL_FOR_IDS(p, q, i) /* (the first by index) */
+  if (!isfinite(p->x[i] + p->y[i] + p->z[i] + p->vx[i] + p->vy[i] + p->vz[i]))
+    return bl_fail(sim, BL_ENONFINITE,
+                   "particle %zu has a non-finite position or velocity at t = %.6g s (step "
+                   "%llu): dt too large for the contact stiffness, or particles placed on top of "
+                   "each other",
+                   q + 1, sim->time, (unsigned long long)sim->step);
   return bl_fail(sim, BL_ENONFINITE, "non-finite state at t = %.6g s", sim->time);
 }
 

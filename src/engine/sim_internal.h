@@ -6,6 +6,7 @@
 #include "bilayer.h"
 #include "law.h"
 #include <gsl/gsl_rng.h>
+#include <limits.h>
 #include <math.h>
 
 #define BL_NAME_MAX 32
@@ -18,9 +19,17 @@ typedef struct {
   double inv_mass, inv_inertia; /* 1 / mass, 1 / inertia: the kicks (integrate.c) */
 } bl_species;
 
-/* Particles as structure of arrays; index i is stable. */
+/* Particles as structure of arrays, stored in an order that follows space: every sort_every
+ * list rebuilds the storage is sorted by cell (order.c), so that neighbours lie near in memory
+ * and each thread's share is a compact slab. A particle's index as Lua, the observers, the
+ * outputs and the events see it (its id: creation order, stable for the life of the
+ * simulation) is id[s] for the particle stored at slot s, and slot[id] where it is stored; the
+ * engine's loops and the list work in slots. Slots [0, n) hold ids [0, n) in some order, and the
+ * particles added since the last build occupy their own ids' slots (appends never move). */
 typedef struct {
   size_t n, cap;
+  uint32_t *id, *slot; /* (indices below BL_NLIST_MAX: 32 bits) */
+  unsigned order_age;  /* list rebuilds since the last sort; BL_ORDER_NEVER: none yet */
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   double *fx, *fy, *fz, *tx, *ty, *tz; /* force and torque at the last evaluation */
   double *ex, *ey, *ez;                /* second-order estimate of v(t + dt) for the dashpot */
@@ -147,6 +156,7 @@ struct bl_sim {
   int pair_by_pair; /* tests only: the pair-by-pair kernel even where the laws are linear */
   int threads;      /* OpenMP threads of the force loop and the integrator */
   long thread_min;  /* mobile particles per thread below which a run takes one thread */
+  int sort_every;   /* list rebuilds between sorts of the storage order (0: never; order.c) */
   bl_far *far;      /* per thread: the sums for the partners beyond its pair share */
   size_t far_n;     /* the particles and threads they are sized for (threads.c) */
   int far_threads;
@@ -195,6 +205,12 @@ static inline void bl_run_clip(const bl_particles *p, size_t r, size_t lo, size_
   *a = p->mobile_runs[2 * r] > lo ? p->mobile_runs[2 * r] : lo;
   *b = p->mobile_runs[2 * r + 1] < hi ? p->mobile_runs[2 * r + 1] : hi;
 }
+/* Where particle id q is stored, and the id of the particle stored at slot s. */
+static inline size_t bl_slot(const bl_particles *p, size_t q) { return p->slot[q]; }
+static inline size_t bl_id(const bl_particles *p, size_t s) { return p->id[s]; }
+/* Loops over the particles in id order (the order of Lua, the observers' tables and the
+ * outputs): q the id, i its slot. */
+#define BL_FOR_IDS(p, q, i) for (size_t q = 0, i = 0; q < (p)->n && ((i = (p)->slot[q]), 1); q++)
 /* Particle i's radius. */
 static inline double bl_radius(const bl_particles *p, size_t i) { return p->xyzr[4 * i + 3]; }
 /* Copies the positions of the particles [a, b) into xyzr. */
@@ -209,6 +225,13 @@ size_t bl_xyzr_stale(const bl_particles *p);
 /* Appends without the overlap check, for generators that guarantee it. */
 bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const double v[3],
                              size_t *index);
+
+#define BL_ORDER_NEVER UINT_MAX
+/* order.c: the storage sorted by the list's cells (cell_items), the glued particles first,
+ * each group in cell order; called by the list build where a sort is due, after the springs
+ * are kept (by id) and before the rows are built. 0 when out of memory (nothing changed). */
+int bl_order_due(const bl_sim *sim);
+int bl_order_sort(bl_sim *sim);
 
 /* cells.c */
 void bl_nlist_free(bl_nlist *nl);

@@ -63,6 +63,6 @@ double bl_max_radius(const bl_sim *sim) {
 bl_status bl_species_glue(bl_sim *sim, int s, int glued) {
   if (s < 0 || s >= sim->nspecies) return bl_fail(sim, BL_EINVAL, "glue: unknown species");
   for (size_t i = 0; i < sim->p.n; i++)
-    if (sim->p.species[i] == s) bl_particle_glue(sim, i, glued);
+    if (sim->p.species[i] == s) bl_particle_glue(sim, bl_id(&sim->p, i), glued);
   return BL_OK;
 }

@@ -83,6 +83,11 @@ static int write_particles(hid_t f, const bl_particles *p) {
   ok = ok && put(g, "species", H5T_NATIVE_INT, p->species, p->n);
   ok = ok && put(g, "glued", H5T_NATIVE_UCHAR, p->glued, p->n);
   ok = ok && put(g, "plate_touch", H5T_NATIVE_UCHAR, p->plate_touch, p->n);
+  /* the arrays are in storage order (the order of the force sums, for the bits of a resumed
+   * run): the id of each slot, and the rebuilds since the last sort */
+  unsigned age = p->order_age;
+  ok = ok && put(g, "id", H5T_NATIVE_UINT32, p->id, p->n) &&
+       put(g, "order_age", H5T_NATIVE_UINT, &age, 1);
   H5Gclose(g);
   return ok;
 }
@@ -189,8 +194,9 @@ static int write_setup(hid_t f, const bl_sim *sim) {
       put(g, "step", H5T_NATIVE_ULLONG, &step, 1) && put(g, "plate", H5T_NATIVE_DOUBLE, plate, 9) &&
       put(g, "plate_custom", H5T_NATIVE_INT, &custom, 1) &&
       put(g, "nspecies", H5T_NATIVE_INT, &ns, 1);
-  long long thread_min = sim->thread_min;
-  ok = ok && put(g, "thread_min", H5T_NATIVE_LLONG, &thread_min, 1);
+  long long thread_min = sim->thread_min, sort_every = sim->sort_every;
+  ok = ok && put(g, "thread_min", H5T_NATIVE_LLONG, &thread_min, 1) &&
+       put(g, "sort_every", H5T_NATIVE_LLONG, &sort_every, 1);
   double *sp = malloc((size_t)(ns ? ns : 1) * 2 * sizeof *sp);
   char *names = calloc((size_t)(ns ? ns : 1), BL_NAME_MAX);
   for (int s = 0; sp && names && s < ns; s++) {
@@ -293,6 +299,14 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   if (ok && H5Lexists(g, "thread_min", H5P_DEFAULT) > 0)
     ok = get(g, "thread_min", H5T_NATIVE_LLONG, &thread_min, 1) && thread_min >= 0 &&
          thread_min <= INT_MAX;
+  /* (one written before the sorted storage: its particles were never sorted) */
+  long long sort_every = 0;
+  if (ok && H5Lexists(g, "sort_every", H5P_DEFAULT) > 0)
+    ok = get(g, "sort_every", H5T_NATIVE_LLONG, &sort_every, 1) &&
+         bl_sim_set_sort_every(
+             sim, (long)(sort_every >= 0 && sort_every <= INT_MAX ? sort_every : -1)) == BL_OK;
+  else if (ok)
+    sim->sort_every = 0;
   H5Gclose(g);
   if (!ok) {
     if (st == BL_OK) bl_sim_free(sim), *out = NULL;
@@ -306,6 +320,25 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
   pl->z = plate[7], pl->vz = plate[8];
   (void)custom; /* a scripted motion must be given again by the script */
   return BL_OK;
+}
+
+/* The storage order: each slot's id, a permutation of [0, n) (where the file has none, written
+ * before the sorted storage, the identity), and the rebuilds since the last sort. */
+static int read_order(hid_t g, bl_particles *p) {
+  unsigned age = 0;
+  int ok = 1;
+  if (H5Lexists(g, "id", H5P_DEFAULT) > 0)
+    ok = get(g, "id", H5T_NATIVE_UINT32, p->id, p->n) &&
+         get(g, "order_age", H5T_NATIVE_UINT, &age, 1);
+  else
+    for (size_t s = 0; s < p->n; s++) p->id[s] = (uint32_t)s;
+  for (size_t s = 0; s < p->n; s++) p->slot[s] = UINT32_MAX;
+  for (size_t s = 0; ok && s < p->n; s++) { /* each id once */
+    ok = p->id[s] < p->n && p->slot[p->id[s]] == UINT32_MAX;
+    if (ok) p->slot[p->id[s]] = (uint32_t)s;
+  }
+  p->order_age = age;
+  return ok;
 }
 
 static int read_particles(hid_t f, bl_sim *sim) {
@@ -323,6 +356,7 @@ static int read_particles(hid_t f, bl_sim *sim) {
   ok = ok && get(g, "species", H5T_NATIVE_INT, p->species, p->n) &&
        get(g, "glued", H5T_NATIVE_UCHAR, p->glued, p->n) &&
        get(g, "plate_touch", H5T_NATIVE_UCHAR, p->plate_touch, p->n);
+  ok = ok && read_order(g, p);
   for (size_t i = 0; ok && i < p->n; i++) {
     int s = p->species[i];
     if (s < 0 || s >= sim->nspecies || !bl_touch_valid(p->plate_touch[i]))
@@ -348,6 +382,8 @@ static int read_list(hid_t f, bl_sim *sim) {
   if (d >= 0) H5Dclose(d);
   ok = ok && held >= 0 && (unsigned long long)held == (count[0] ? count[0] : 1) &&
        count[1] <= n; /* the counts the file holds, before allocating */
+  /* the particles added since the build are in their ids' slots (cells.c keeps springs by id) */
+  for (size_t s = ok ? (size_t)count[1] : n; s < n; s++) ok = sim->p.id[s] == s;
   size_t np = ok ? (size_t)count[0] : 0, cap = np + 1;
   double *shift = ok ? malloc(2 * cap * sizeof *shift) : NULL;
   ok = ok && shift && (nl->first = malloc((n + 1) * sizeof *nl->first)) &&

@@ -137,10 +137,10 @@ static bl_status particle_data(bl_output *o, int s, hid_t g) {
   int *species = malloc((n + 1) * sizeof *species);
   double *mass = malloc((n + 1) * sizeof *mass), *radius = malloc((n + 1) * sizeof *radius);
   herr_t e = id && species && mass && radius ? 0 : -1;
-  for (size_t i = 0; e >= 0 && i < p->n && k < n; i++)
-    if (p->species[i] == s)
-      id[k] = (long long)i + 1, species[k] = s + 1, mass[k] = o->sim->species[s].mass,
-      radius[k++] = bl_radius(p, i);
+  BL_FOR_IDS(p, q, i) /* (in id order, as the frames) */
+  if (e >= 0 && k < n && p->species[i] == s)
+    id[k] = (long long)q + 1, species[k] = s + 1, mass[k] = o->sim->species[s].mass,
+    radius[k++] = bl_radius(p, i);
   static const char *const names[4] = {"id", "species", "mass", "radius"};
   const hid_t types[4] = {H5T_NATIVE_LLONG, H5T_NATIVE_INT, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE};
   const void *data[4] = {id, species, mass, radius};
@@ -368,9 +368,9 @@ static bl_status write_frame(bl_output *o) {
     static const char *const groups[3] = {"position", "velocity", "spin"};
     for (int q = 0; q < 3; q++) {
       size_t k = 0;
-      for (size_t i = 0; i < p->n && k < so->count; i++)
-        if (p->species[i] == s)
-          for (int c = 0; c < 3; c++) o->buf[3 * k + c] = cols[q][c][i], c == 2 ? k++ : 0;
+      BL_FOR_IDS(p, id, i) /* (in id order, whatever the storage order) */
+      if (k < so->count && p->species[i] == s)
+        for (int c = 0; c < 3; c++) o->buf[3 * k + c] = cols[q][c][i], c == 2 ? k++ : 0;
       hid_t g = H5Gopen2(so->group, groups[q], H5P_DEFAULT);
       herr_t e = append(g, "value", 3, inner, so->frames, H5T_NATIVE_DOUBLE, o->buf);
       e |= append(g, "time", 1, NULL, so->frames, H5T_NATIVE_DOUBLE, &sim->time);

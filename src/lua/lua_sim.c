@@ -59,8 +59,8 @@ static unsigned long check_seed(lua_State *L) {
 
 static int lbilayer_new(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
-  static const char *const keys[] = {"box",  "dt",      "gravity",    "seed",
-                                     "skin", "threads", "thread_min", NULL};
+  static const char *const keys[] = {"box",     "dt",         "gravity",    "seed", "skin",
+                                     "threads", "thread_min", "sort_every", NULL};
   lopt_only(L, 1, "bilayer.new", keys);
   bl_config cfg = {0};
   cfg.dt = lopt_required(L, 1, "dt", "bilayer.new");
@@ -89,6 +89,10 @@ static int lbilayer_new(lua_State *L) {
   lua_Integer per_thread = lopt_integer(L, 1, "thread_min", BL_THREAD_MIN);
   if (bl_sim_set_thread_min(
           s->sim, per_thread < 0 || per_thread > INT_MAX ? -1 : (long)per_thread) != BL_OK)
+    return luaL_error(L, "bilayer.new: %s", bl_sim_error(s->sim));
+  lua_Integer sort_every = lopt_integer(L, 1, "sort_every", BL_SORT_EVERY);
+  if (bl_sim_set_sort_every(
+          s->sim, sort_every < 0 || sort_every > INT_MAX ? -1 : (long)sort_every) != BL_OK)
     return luaL_error(L, "bilayer.new: %s", bl_sim_error(s->sim));
   /* what `bilayer resume` needs, saved with every checkpoint of this simulation */
   lprovenance_scenario(L);
@@ -346,8 +350,9 @@ static int lsim_stats(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   bl_stats st;
   bl_sim_stats(sim, &st);
-  lua_createtable(L, 0, 3);
+  lua_createtable(L, 0, 4);
   set_number(L, "rebuilds", (double)st.rebuilds);
+  set_number(L, "sorts", (double)st.sorts);
   set_number(L, "pair_checks", (double)st.pair_checks);
   set_number(L, "list_pairs", (double)st.list_pairs);
   return 1;
@@ -386,6 +391,8 @@ static int lsim_index(lua_State *L) {
     lua_pushinteger(L, bl_sim_threads(sim));
   else if (strcmp(key, "thread_min") == 0)
     lua_pushinteger(L, (lua_Integer)bl_sim_thread_min(sim));
+  else if (strcmp(key, "sort_every") == 0)
+    lua_pushinteger(L, (lua_Integer)bl_sim_sort_every(sim));
   else if (strcmp(key, "threads_used") == 0)
     lua_pushinteger(L, bl_sim_threads_used(sim));
   else if (strcmp(key, "box") == 0) {

@@ -24,7 +24,8 @@ static void begin(bl_tracker *t, bl_sim *sim, size_t a, size_t b) {
   for (int k = 0; k < BL_TRACK_SLOTS; k++)
     if (slots[k].partner == FREE_SLOT) {
       const bl_particles *p = &sim->p;
-      slots[k] = (bl_open_contact){b, sim->time, {p->ex[a], p->ey[a], p->ez[a]}};
+      const size_t i = bl_slot(p, a);
+      slots[k] = (bl_open_contact){b, sim->time, {p->ex[i], p->ey[i], p->ez[i]}};
       return;
     }
   t->dropped++;
@@ -35,15 +36,16 @@ static void end(bl_tracker *t, bl_sim *sim, size_t a, size_t b, bl_collision_fn 
   for (int k = 0; k < BL_TRACK_SLOTS; k++)
     if (slots[k].partner == b) {
       const bl_particles *p = &sim->p;
-      const double h = 0.5 * sim->cfg.dt * sim->species[p->species[a]].inv_mass;
+      const size_t i = bl_slot(p, a);
+      const double h = 0.5 * sim->cfg.dt * sim->species[p->species[i]].inv_mass;
       bl_collision c = {
           a,
           b,
-          b == BL_NONE ? sim->nspecies : p->species[b],
+          b == BL_NONE ? sim->nspecies : p->species[bl_slot(p, b)],
           slots[k].t0,
           sim->time,
           {slots[k].v[0], slots[k].v[1], slots[k].v[2]},
-          {p->vx[a] + h * p->fx[a], p->vy[a] + h * p->fy[a], p->vz[a] + h * p->fz[a]}};
+          {p->vx[i] + h * p->fx[i], p->vy[i] + h * p->fy[i], p->vz[i] + h * p->fz[i]}};
       slots[k].partner = FREE_SLOT;
       fn(ctx, sim, &c);
       return;
@@ -52,11 +54,13 @@ static void end(bl_tracker *t, bl_sim *sim, size_t a, size_t b, bl_collision_fn 
 
 void bl_tracker_event(bl_tracker *t, bl_sim *sim, const bl_event *ev, bl_collision_fn fn,
                       void *ctx) {
-  const int *sp = sim->p.species;
-  size_t ends[2][2] = {{ev->i, ev->j}, {ev->j, ev->i}};
+  const bl_particles *p = &sim->p;
+  size_t ends[2][2] = {{ev->i, ev->j}, {ev->j, ev->i}}; /* (ids) */
   for (int side = 0; side < 2; side++) {
     size_t a = ends[side][0], b = ends[side][1];
-    if (a == BL_NONE || a >= t->n || sim->p.glued[a] || sp[a] != t->species) continue;
+    if (a == BL_NONE || a >= t->n || p->glued[bl_slot(p, a)] ||
+        p->species[bl_slot(p, a)] != t->species)
+      continue;
     if (ev->start)
       begin(t, sim, a, b);
     else

@@ -53,8 +53,8 @@ static int frame_begin(bl_observer *o, bl_sim *sim, correlation *c) {
   if (!c->prev) c->prev = calloc(2 * sim->p.n, sizeof *c->prev); /* defined: checkpointed */
   if (!c->prev) return 1;
   size_t k = 0;
-  for (size_t i = 0; i < sim->p.n; i++)
-    if (bl_observed(sim, i, o->species)) c->prev[k++] = sim->p.x[i], c->prev[k++] = sim->p.y[i];
+  BL_FOR_IDS(&sim->p, q, i) /* (in id order: a sort may come within the frame) */
+  if (bl_observed(sim, i, o->species)) c->prev[k++] = sim->p.x[i], c->prev[k++] = sim->p.y[i];
   c->in_frame = 1;
   c->frame_start = sim->time;
   o->next = sim->time + c->frame;
@@ -68,7 +68,7 @@ static size_t gather(bl_observer *o, bl_sim *sim, correlation *c) {
   double fr = c->in_frame ? sim->time - c->frame_start : 0;
   if (c->in_frame) o->next = c->frame_start + o->opts.interval, c->in_frame = 0;
   size_t k = 0;
-  for (size_t i = 0; i < p->n; i++) {
+  BL_FOR_IDS(p, q, i) {
     if (!bl_observed(sim, i, o->species)) continue;
     double *u = c->vel + 4 * k;
     if (fr > 0) {

@@ -51,7 +51,7 @@ static void on_collision(void *ctx, bl_sim *sim, const bl_collision *c) {
   bl_series_push(&f->z[same ? LL_3 : LH_3], z3);
   /* the normal from the centres at the collision's end (it turns little in t_n) */
   const bl_particles *p = &sim->p;
-  size_t a = c->a, b = c->partner;
+  size_t a = bl_slot(p, c->a), b = bl_slot(p, c->partner);
   double dx = bl_min_image(p->x[b] - p->x[a], sim->cfg.lx);
   double dy = bl_min_image(p->y[b] - p->y[a], sim->cfg.ly), dz = p->z[b] - p->z[a];
   double d = sqrt(dx * dx + dy * dy + dz * dz);
@@ -69,10 +69,10 @@ static void sample(bl_observer *o, bl_sim *sim) {
   int s[2] = {o->species, o->partner};
   for (int k = 0; k < 2; k++) {
     double a = 0, az = 0, n = 0;
-    for (size_t i = 0; i < sim->p.n; i++)
-      if (bl_observed(sim, i, s[k]))
-        a += 0.5 * (sim->p.vx[i] * sim->p.vx[i] + sim->p.vy[i] * sim->p.vy[i]),
-            az += sim->p.vz[i] * sim->p.vz[i], n++;
+    BL_FOR_IDS(&sim->p, q, i)
+    if (bl_observed(sim, i, s[k]))
+      a += 0.5 * (sim->p.vx[i] * sim->p.vx[i] + sim->p.vy[i] * sim->p.vy[i]),
+          az += sim->p.vz[i] * sim->p.vz[i], n++;
     f->t2[k] += n ? a / n : 0;
     f->t2z[k] += n ? az / n : 0;
   }

@@ -41,7 +41,7 @@ static void sample(bl_observer *o, bl_sim *sim) {
   profile *p = o->state;
   const bl_particles *q = &sim->p;
   double w = p->zmax / p->bins;
-  for (size_t i = 0; i < q->n; i++) {
+  BL_FOR_IDS(q, id, i) { /* (in id order: the sums whatever the storage order) */
     double h = q->z[i] - sim->plate.z;
     if (q->glued[i] || !(h >= 0) || h >= p->zmax || q->species[i] >= p->nspecies) continue;
     size_t k = (size_t)q->species[i] * (size_t)p->bins + (size_t)(h / w);

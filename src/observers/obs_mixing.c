@@ -16,8 +16,8 @@ static bl_status mixing_init(bl_observer *o, bl_sim *sim) {
 
 static double mean_height(const bl_sim *sim, int s) {
   double sum = 0, n = 0;
-  for (size_t i = 0; i < sim->p.n; i++)
-    if (sim->p.species[i] == s) sum += sim->p.z[i], n++;
+  BL_FOR_IDS(&sim->p, q, i) /* (in id order: the sums whatever the storage order) */
+  if (sim->p.species[i] == s) sum += sim->p.z[i], n++;
   return n ? sum / n : 0;
 }
 

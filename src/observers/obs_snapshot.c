@@ -21,9 +21,9 @@ static void snapshot_sample(bl_observer *o, bl_sim *sim) {
   snapshot *s = o->state;
   const bl_particles *p = &sim->p;
   for (int c = 0; c < P_N; c++) s->col[c].n = 0;
-  for (size_t i = 0; i < p->n; i++) {
+  BL_FOR_IDS(p, q, i) {
     if (o->species >= 0 && p->species[i] != o->species) continue;
-    double row[P_N] = {(double)i + 1, (double)p->species[i] + 1,
+    double row[P_N] = {(double)q + 1, (double)p->species[i] + 1,
                        p->x[i],       p->y[i],
                        p->z[i],       p->vx[i],
                        p->vy[i],      p->vz[i],

@@ -38,17 +38,19 @@ static bl_status init(bl_observer *o, bl_sim *sim) {
 static void sample(bl_observer *o, bl_sim *sim) {
   trajectory *t = o->state;
   const bl_particles *p = &sim->p;
-  for (size_t i = 0; i < t->n; i++) {
-    if (!t->followed[i]) continue;
-    double row[NT] = {(double)i + 1, sim->time, p->x[i], p->y[i], p->z[i]};
+  for (size_t q = 0; q < t->n; q++) { /* (by id) */
+    if (!t->followed[q]) continue;
+    const size_t i = bl_slot(p, q);
+    double row[NT] = {(double)q + 1, sim->time, p->x[i], p->y[i], p->z[i]};
     for (int c = 0; c < NT; c++) bl_series_push(&t->path[c], row[c]);
   }
 }
 
 static void mark(trajectory *t, const bl_sim *sim, size_t a, size_t b) {
   const bl_particles *p = &sim->p;
-  double cat = b == BL_NONE ? sim->nspecies + 1 : p->species[b] + 1;
-  double row[NC] = {(double)a + 1, sim->time, p->x[a], p->y[a], p->z[a], cat};
+  const size_t i = bl_slot(p, a); /* (a, b: ids) */
+  double cat = b == BL_NONE ? sim->nspecies + 1 : p->species[bl_slot(p, b)] + 1;
+  double row[NC] = {(double)a + 1, sim->time, p->x[i], p->y[i], p->z[i], cat};
   for (int c = 0; c < NC; c++) bl_series_push(&t->mark[c], row[c]);
 }
 

@@ -100,9 +100,9 @@ static int frame_begin(bl_observer *o, bl_sim *sim, velocity *v) {
   if (v->frame == 0 || v->in_frame) return 0;
   if (!prev_fit(v, sim->p.n)) return 1;
   size_t k = 0;
-  for (size_t i = 0; i < sim->p.n; i++)
-    if (bl_observed(sim, i, o->species))
-      v->prev[k++] = sim->p.x[i], v->prev[k++] = sim->p.y[i], v->prev[k++] = sim->p.z[i];
+  BL_FOR_IDS(&sim->p, q, i) /* (in id order: a sort may come within the frame) */
+  if (bl_observed(sim, i, o->species))
+    v->prev[k++] = sim->p.x[i], v->prev[k++] = sim->p.y[i], v->prev[k++] = sim->p.z[i];
   v->frame_count = k / 3;
   v->in_frame = 1;
   v->frame_start = sim->time;
@@ -121,7 +121,7 @@ static void sample(bl_observer *o, bl_sim *sim) {
   }
   double m2[3] = {0, 0, 0}, m4[3] = {0, 0, 0}, n = 0;
   size_t k = 0;
-  for (size_t i = 0; i < sim->p.n; i++) {
+  BL_FOR_IDS(&sim->p, q, i) {
     if (!bl_observed(sim, i, o->species)) continue;
     double u[3];
     velocity_of(sim, v, k++, i, fr, u);
@@ -132,7 +132,7 @@ static void sample(bl_observer *o, bl_sim *sim) {
   for (int c = 0; c < 3; c++) m2[c] /= n, m4[c] /= n;
   if (!v->hh && !make_histograms(o, v, sqrt(fmax(m2[0], m2[1])), sqrt(m2[2]))) return;
   k = 0;
-  for (size_t i = 0; i < sim->p.n; i++) {
+  BL_FOR_IDS(&sim->p, q, i) {
     if (!bl_observed(sim, i, o->species)) continue;
     double u[3];
     velocity_of(sim, v, k++, i, fr, u);

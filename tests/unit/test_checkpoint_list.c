@@ -5,7 +5,8 @@
  * partner of higher index (a threaded run would lose its force) and touch states the kernels
  * never write (the batched kernel and the pair-by-pair one would disagree), and more threads
  * than a run has room for (bl_sim_set_threads refuses them; a run would write past its
- * per-thread table). The undamaged file restores and runs. */
+ * per-thread table), and a storage order that is not a permutation (two slots of one id). The
+ * undamaged file, its storage sorted, restores to the same particles by index, and runs. */
 #include "bilayer_io.h"
 #include "test_bilayer.h"
 
@@ -50,8 +51,29 @@ static void threads_300(void *v, const bl_sim *sim) { /* more threads than a run
   (void)sim;
   ((double *)v)[6] = 300;
 }
-static void lower_partner(void *v, const bl_sim *sim) { /* a pair of particle 1's row -> 0 */
-  ((uint32_t *)v)[sim->nl.first[1]] = 0;
+/* The first slot after 0 whose row has pairs (the storage is sorted: not always slot 1). */
+static size_t row_with_pairs(const bl_sim *sim) {
+  size_t r = 1;
+  while (r < sim->p.n && sim->nl.first[r] == sim->nl.first[r + 1]) r++;
+  return r;
+}
+static void lower_partner(void *v, const bl_sim *sim) { /* a pair of that row -> slot 0 */
+  ((uint32_t *)v)[sim->nl.first[row_with_pairs(sim)]] = 0;
+}
+static void id_twice(void *v, const bl_sim *sim) { /* slot 1 holds slot 0's id too */
+  (void)sim;
+  ((uint32_t *)v)[1] = ((uint32_t *)v)[0];
+}
+
+/* Whether every particle of b, by index, has a's position, velocity and spin to the bit. */
+static int same_particles(const bl_sim *a, const bl_sim *b) {
+  if (bl_particle_count(a) != bl_particle_count(b)) return 0;
+  for (size_t q = 0; q < bl_particle_count(a); q++) {
+    double u[9], w[9];
+    bl_particle_get(a, q, u, u + 3, u + 6), bl_particle_get(b, q, w, w + 3, w + 6);
+    if (memcmp(u, w, sizeof u)) return 0;
+  }
+  return 1;
 }
 
 int main(void) {
@@ -59,8 +81,10 @@ int main(void) {
   bl_sim *sim = test_bilayer(60, 0, 0);
   if (!sim || bl_sim_run(sim, 3000, NULL) != BL_OK)
     return fprintf(stderr, "%s\n", sim ? sim->err : "no bilayer"), 1;
-  if (sim->nl.first[1] == sim->nl.first[2] || sim->nl.first[10] == 0)
+  if (row_with_pairs(sim) >= sim->p.n || sim->nl.first[10] == 0)
     return fprintf(stderr, "no pairs to damage\n"), 1;
+  size_t moved = 0; /* slots whose particle is not the one of their index */
+  for (size_t s = 0; s < sim->p.n; s++) moved += sim->p.id[s] != s;
   snprintf(path, sizeof path, "/tmp/test_checkpoint_list_%d.h5", (int)getpid());
   struct {
     const char *name, *what;
@@ -75,6 +99,7 @@ int main(void) {
       {"neighbours/nbr", "a pair owned by its partner of higher index", H5T_NATIVE_UINT32, 4,
        sim->nl.npairs, lower_partner},
       {"simulation/config", "300 threads (a run holds 256)", H5T_NATIVE_DOUBLE, 8, 8, threads_300},
+      {"particles/id", "two slots of one id", H5T_NATIVE_UINT32, 4, sim->p.n, id_twice},
   };
   for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
     bl_sim *back = NULL;
@@ -89,8 +114,12 @@ int main(void) {
   bl_sim *back = NULL;
   const int ok = bl_sim_checkpoint(sim, path) == BL_OK &&
                  bl_sim_restore(path, &back, err, sizeof err) == BL_OK &&
-                 bl_sim_run(back, 100, NULL) == BL_OK;
-  check(ok, "the undamaged checkpoint restores and runs");
+                 same_particles(sim, back) && bl_sim_run(back, 100, NULL) == BL_OK;
+  snprintf(what, sizeof what,
+           "the undamaged checkpoint (%llu sorts, %zu of %zu particles stored elsewhere than "
+           "their index) restores the same particles by index and runs",
+           (unsigned long long)sim->stats.sorts, moved, sim->p.n);
+  check(ok && sim->stats.sorts > 0 && moved > sim->p.n / 2, what);
   bl_sim_free(back), bl_sim_free(sim);
   remove(path);
   return fails != 0;

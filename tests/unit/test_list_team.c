@@ -134,6 +134,10 @@ int main(void) {
   bl_sim *sim = test_bilayer(100, 0, 0);
   if (!sim || bl_sim_run(sim, 20000, NULL) != BL_OK || bl_particles_runs(&sim->p) != BL_OK)
     return fprintf(stderr, "set-up failed\n"), 1;
+  /* the comparisons below put a copied list back before each build: no sort may move the
+   * particles under it (a sort happens in the build's serial beginning, the same code at any
+   * thread count; the whole runs at the end sort) */
+  bl_sim_set_sort_every(sim, 0);
   compare(sim, "all mobile, after a run");
   for (size_t i = 0; i < 144; i += 5) bl_particle_glue(sim, i, 1); /* scattered glued ones */
   if (bl_sim_prepare(sim) != BL_OK || bl_sim_run(sim, 2000, NULL) != BL_OK)
