@@ -2,10 +2,11 @@
 -- so that instruction counts (valgrind, 50 times slower) are taken on a settled state.
 --   bilayer scenario bench/state_io.lua mode=save file=state.lua [settle=1]
 --   bilayer scenario bench/state_io.lua mode=run file=state.lua steps=2000
+--   (either: [skin=5e-4] [sort_every=10] [glued=false])
 local mode, file = param("mode", "save"), param("file", "state.lua")
 local settle, steps = param("settle", 1), param("steps", 2000)
 local glued = param("glued", false)
-local sim, heavy = bilayer.baseline{skin = param("skin", 5e-4)}
+local sim, heavy = bilayer.baseline{skin = param("skin", 5e-4), sort_every = param("sort_every", 10)}
 if mode == "save" then
   sim:run{time = settle, progress = false}
   local f = assert(io.open(file, "w"))

@@ -7,24 +7,40 @@
 #include <math.h>
 #include <string.h>
 
-/* Whether the particles [a, b) are all of one species: the loops below then read its mass and
- * inertia once (the compiler makes the per-particle lookups of mixed ranges with scalar loads,
- * about 4 instructions a particle each). */
-static int one_species(const int *restrict sp, size_t a, size_t b) {
+/* The species of the particles [a, b) (a < b), as the loops below read their masses and
+ * inertias: ONE, all of species lo; TWO, each of species lo = 0 or hi = 1 (a simulation of two
+ * species, a bilayer's layers mixed in a range since the storage follows space): a vector
+ * select between two values; MANY: a lookup a particle, which the compiler makes with scalar
+ * loads (about 4 instructions a particle each). */
+enum { MANY, ONE, TWO };
+typedef struct {
+  int kind, lo, hi;
+} range_species;
+static range_species species_of(const bl_sim *sim, size_t a, size_t b) {
+  const int *restrict sp = sim->p.species;
   int differ = 0;
 #pragma omp simd reduction(| : differ)
-  for (size_t i = a; i < b; i++) differ |= sp[i] != sp[a];
-  return !differ;
+  for (size_t i = a; i < b; i++) differ |= sp[i] ^ sp[a];
+  if (!differ) return (range_species){ONE, sp[a], sp[a]};
+  return sim->nspecies == 2 ? (range_species){TWO, 0, 1} : (range_species){MANY, 0, 0};
 }
+
+/* Particle i's value of a field of bl_species in a range of kind `kind` (a constant where the
+ * loops are instantiated), v_lo and v_hi that field of the range's species lo and hi (read
+ * before the loop): the same value whichever way it is read. */
+#define BY_SPECIES(field, kind, r, v_lo, v_hi, i)                                                  \
+  ((kind) == ONE   ? (v_lo)                                                                        \
+   : (kind) == TWO ? (sp[i] == (r).hi ? (v_hi) : (v_lo))                                           \
+                   : species[sp[i]].field)
 
 /* One pass per mobile particle: kick by half a step with a(t), drift by a step, form the
  * dashpot's estimate e = v(t) + a(t) dt of v(t + dt), and reset the force to gravity (a(t) is
  * not needed after this); the spins get their half kick and their torques are reset. Returns
  * the largest squared displacement since the last list build; non-finite values are caught by
- * bl_state_finite, not here (a vector max may drop a NaN). (uniform: a constant,
- * one_species(a, b); the masses and inertia are then species[sp[a]]'s.) */
-static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim, size_t a,
-                                                                     size_t b, const int uniform) {
+ * bl_state_finite, not here (a vector max may drop a NaN). (kind: a constant, r.kind, r =
+ * species_of(a, b).) */
+static inline __attribute__((always_inline)) double
+first_half_loops(bl_sim *sim, size_t a, size_t b, const int kind, const range_species r) {
   bl_particles *p = &sim->p;
   const double dt = sim->cfg.dt, h = 0.5 * dt, g = sim->cfg.gravity;
   double *restrict x = p->x, *restrict y = p->y, *restrict z = p->z;
@@ -34,17 +50,17 @@ static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim
   const double *restrict x0 = p->x0, *restrict y0 = p->y0, *restrict z0 = p->z0;
   const bl_species *restrict species = sim->species; /* (masses, inverse masses by species) */
   const int *restrict sp = p->species;
-  const double m_a = species[sp[a]].mass, im_a = species[sp[a]].inv_mass;
-  const double ii_a = species[sp[a]].inv_inertia;
+  const double im_lo = species[r.lo].inv_mass, im_hi = species[r.hi].inv_mass;
+  const double m_lo = species[r.lo].mass, m_hi = species[r.hi].mass;
   double worst = 0;
 #pragma omp simd reduction(max : worst)
   for (size_t i = a; i < b; i++) {
-    const double im = h * (uniform ? im_a : species[sp[i]].inv_mass);
+    const double im = h * BY_SPECIES(inv_mass, kind, r, im_lo, im_hi, i);
     const double ax = im * fx[i], ay = im * fy[i], az = im * fz[i];
     vx[i] += ax, vy[i] += ay, vz[i] += az;
     x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
     ex[i] = vx[i] + ax, ey[i] = vy[i] + ay, ez[i] = vz[i] + az;
-    fx[i] = 0, fy[i] = 0, fz[i] = -g * (uniform ? m_a : species[sp[i]].mass);
+    fx[i] = 0, fy[i] = 0, fz[i] = -g * BY_SPECIES(mass, kind, r, m_lo, m_hi, i);
     const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
     const double d2 = dx * dx + dy * dy + dz * dz;
     worst = d2 > worst ? d2 : worst;
@@ -52,21 +68,23 @@ static inline __attribute__((always_inline)) double first_half_loops(bl_sim *sim
   if (!sim->rotation) return worst;
   double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
-
+  const double ii_lo = species[r.lo].inv_inertia, ii_hi = species[r.hi].inv_inertia;
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
-    const double ii = h * (uniform ? ii_a : species[sp[i]].inv_inertia);
+    const double ii = h * BY_SPECIES(inv_inertia, kind, r, ii_lo, ii_hi, i);
     wx[i] += ii * tx[i], wy[i] += ii * ty[i], wz[i] += ii * tz[i];
     tx[i] = 0, ty[i] = 0, tz[i] = 0;
   }
   return worst;
 }
 
-/* The first half over [a, b) (a < b: the loops read particle a's species; uniform:
- * one_species(a, b), which the caller has), and the new positions copied for the candidate test
- * (in the end's chunks they are still in L1: a few instructions a particle). */
-static double first_half_synced(bl_sim *sim, size_t a, size_t b, int uniform) {
-  const double worst = uniform ? first_half_loops(sim, a, b, 1) : first_half_loops(sim, a, b, 0);
+/* The first half over [a, b) (a < b; r: species_of(a, b), which the caller has), and the new
+ * positions copied for the candidate test (in the end's chunks they are still in L1: a few
+ * instructions a particle). */
+static double first_half_synced(bl_sim *sim, size_t a, size_t b, range_species r) {
+  const double worst = r.kind == ONE   ? first_half_loops(sim, a, b, ONE, r)
+                       : r.kind == TWO ? first_half_loops(sim, a, b, TWO, r)
+                                       : first_half_loops(sim, a, b, MANY, r);
   bl_xyzr_sync(&sim->p, a, b);
   return worst;
 }
@@ -74,33 +92,36 @@ static double first_half_synced(bl_sim *sim, size_t a, size_t b, int uniform) {
 /* The half kicks over [a, b): v += (h / m) f, and w += (h / I) t where there is rotation (the
  * inverse mass and inertia by species: a table of a few entries in L1, 16 B a particle less
  * than two arrays). */
-static inline __attribute__((always_inline)) void second_half_loops(bl_sim *sim, size_t a, size_t b,
-                                                                    const int uniform) {
+static inline __attribute__((always_inline)) void
+second_half_loops(bl_sim *sim, size_t a, size_t b, const int kind, const range_species r) {
   bl_particles *p = &sim->p;
   const double h = 0.5 * sim->cfg.dt;
   double *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
   const double *restrict fx = p->fx, *restrict fy = p->fy, *restrict fz = p->fz;
   const bl_species *restrict species = sim->species;
   const int *restrict sp = p->species;
-  const double im_a = species[sp[a]].inv_mass, ii_a = species[sp[a]].inv_inertia;
+  const double im_lo = species[r.lo].inv_mass, im_hi = species[r.hi].inv_mass;
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
-    const double k = h * (uniform ? im_a : species[sp[i]].inv_mass);
+    const double k = h * BY_SPECIES(inv_mass, kind, r, im_lo, im_hi, i);
     vx[i] += k * fx[i], vy[i] += k * fy[i], vz[i] += k * fz[i];
   }
   if (!sim->rotation) return;
   double *restrict wx = p->wx, *restrict wy = p->wy, *restrict wz = p->wz;
   const double *restrict tx = p->tx, *restrict ty = p->ty, *restrict tz = p->tz;
+  const double ii_lo = species[r.lo].inv_inertia, ii_hi = species[r.hi].inv_inertia;
 #pragma omp simd
   for (size_t i = a; i < b; i++) {
-    const double k = h * (uniform ? ii_a : species[sp[i]].inv_inertia);
+    const double k = h * BY_SPECIES(inv_inertia, kind, r, ii_lo, ii_hi, i);
     wx[i] += k * tx[i], wy[i] += k * ty[i], wz[i] += k * tz[i];
   }
 }
 
-/* (a < b; uniform: one_species(a, b)) */
-static void second_half_range(bl_sim *sim, size_t a, size_t b, int uniform) {
-  uniform ? second_half_loops(sim, a, b, 1) : second_half_loops(sim, a, b, 0);
+/* (a < b; r: species_of(a, b)) */
+static void second_half_range(bl_sim *sim, size_t a, size_t b, range_species r) {
+  r.kind == ONE   ? second_half_loops(sim, a, b, ONE, r)
+  : r.kind == TWO ? second_half_loops(sim, a, b, TWO, r)
+                  : second_half_loops(sim, a, b, MANY, r);
 }
 
 /* The first half over the mobile runs within thread t's particles; returns the largest
@@ -113,7 +134,7 @@ double bl_integrate_first_half(bl_sim *sim, int t, int nt) {
   for (size_t r = 0; r < p->nmobile_runs; r++) {
     size_t lo, hi;
     bl_run_clip(p, r, tlo, thi, &lo, &hi);
-    const double w = lo < hi ? first_half_synced(sim, lo, hi, one_species(p->species, lo, hi)) : 0;
+    const double w = lo < hi ? first_half_synced(sim, lo, hi, species_of(sim, lo, hi)) : 0;
     worst = w > worst ? w : worst;
   }
   return worst;
@@ -136,11 +157,11 @@ double bl_integrate_step_end(bl_sim *sim, int t, int nt, double zp, double vp, i
     bl_run_clip(p, r, tlo, thi, &lo, &hi);
     for (size_t a = lo; a < hi; a += BL_STEP_CHUNK) {
       const size_t b = hi - a < BL_STEP_CHUNK ? hi : a + BL_STEP_CHUNK;
-      const int uniform = one_species(p->species, a, b); /* (once for both halves) */
+      const range_species rs = species_of(sim, a, b); /* (once for both halves) */
       bl_plate_forces_range(sim, a, b, zp, vp);
-      second_half_range(sim, a, b, uniform);
+      second_half_range(sim, a, b, rs);
       if (!next) continue;
-      const double w = first_half_synced(sim, a, b, uniform);
+      const double w = first_half_synced(sim, a, b, rs);
       worst = w > worst ? w : worst;
     }
   }
