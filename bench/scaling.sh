@@ -1,6 +1,7 @@
 #!/bin/sh
 # scaling.sh: run time and peak memory per particle-step from 1e3 to 1e6 particles, single-threaded.
 #   bench/scaling.sh [BUILD_DIR]   env: TILES="1 2 3 6 10 19 33"  (MODE=lattice SIZES="28 50 90 160 290 520 912")
+#     ARGS="" (more arguments for the script, e.g. sort_every=0)
 # By default every size is the same settled state: a 942-particle baseline (28 x 28 heavy) settled
 # for 1 s, copied k x k times (bench/scaling_tiled.lua), so that the cost per particle-step compares
 # like with like. MODE=lattice times the baseline's lattice enlarged at the same coverage, 0.02 s
@@ -18,9 +19,9 @@ case $mode in
 esac
 for s in $list; do
   if [ "$mode" = lattice ]; then
-    n=$((s * s * 6 / 5)) script=throughput.lua arg="nx=$s settle=0.02"
+    n=$((s * s * 6 / 5)) script=throughput.lua arg="nx=$s settle=0.02 $ARGS"
   else
-    n=$((s * s * 942)) script=scaling_tiled.lua arg="k=$s"
+    n=$((s * s * 942)) script=scaling_tiled.lua arg="k=$s $ARGS"
   fi
   steps=$((100000000 / n)); [ "$steps" -gt 20000 ] && steps=20000; [ "$steps" -lt 400 ] && steps=400 # several list rebuilds (every ~90 steps)
   set -- "$src/bench/$script" $arg steps="$steps"

@@ -3,14 +3,15 @@
 -- just been built is still falling onto the plate: few contacts, and cost per particle-step
 -- then depends on how long one waits).
 --   bilayer scenario bench/scaling_tiled.lua k=4 [nx=28] [settle=1] [steps=1000] [c=0.2]
---     [order=tiles|rows]
+--     [order=tiles|rows] [sort_every=10]
 -- A baseline of nx x nx heavy particles settles for `settle` s; a baseline of k nx x k nx heavy
 -- particles, with k^2 times the light ones, then takes k x k copies of that state (positions,
 -- velocities, spins; contact springs start from zero), and runs `steps` steps after 200 steps
 -- that let the springs build up. Prints what bench/throughput.lua prints. order=tiles numbers
 -- the copies tile by tile (a particle's neighbours in the next row of tiles are k tiles of
 -- indices away); order=rows numbers each species row by row of the cell grid, as a lattice is
--- built (what a spatial sort of the storage would keep).
+-- built. The engine sorts the storage by cell at its first list build and every sort_every
+-- rebuilds after (sort_every=0: never), so the order given matters only with sort_every=0.
 local k = param("k", 4)
 local nx = param("nx", 28)
 local settle = param("settle", 1)
@@ -27,7 +28,8 @@ local w = {}
 for i = 1, small.n do w[i] = small:particle(i).spin end
 local lx, ly = table.unpack(small.box)
 
-local sim, _, light = bilayer.baseline{nx = k * nx, ny = k * nx, c = 0}
+local sim, _, light = bilayer.baseline{nx = k * nx, ny = k * nx, c = 0,
+                                       sort_every = param("sort_every", 10)}
 sim:scatter(light, {count = k * k * nlight})
 assert(sim.n == k * k * small.n, "the tiled system has the wrong number of particles")
 -- the copies, heavy ones first (the lattice's indices), then light ones (the scatter's); in tile
