@@ -18,6 +18,7 @@ local settle = param("settle", 1)
 local steps = param("steps", 1000)
 local c = param("c", 0.2)
 local order = param("order", "tiles")
+local sort_every = param("sort_every", 10)
 assert(order == "tiles" or order == "rows", "order must be tiles or rows")
 
 local small, _, small_light = bilayer.baseline{nx = nx, ny = nx, c = c}
@@ -29,7 +30,7 @@ for i = 1, small.n do w[i] = small:particle(i).spin end
 local lx, ly = table.unpack(small.box)
 
 local sim, _, light = bilayer.baseline{nx = k * nx, ny = k * nx, c = 0,
-                                       sort_every = param("sort_every", 10)}
+                                       sort_every = sort_every}
 sim:scatter(light, {count = k * k * nlight})
 assert(sim.n == k * k * small.n, "the tiled system has the wrong number of particles")
 -- the copies, heavy ones first (the lattice's indices), then light ones (the scatter's); in tile

@@ -294,7 +294,8 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
     /* the storage in the cells' order where a sort is due (the springs are kept by id), and the
      * cells binned anew with the new slots */
     if (bl_order_due(sim)) {
-      if (!bl_order_sort(sim) || bl_particles_runs(p) != BL_OK || !bin_particles(sim)) goto oom;
+      bl_order_sort(sim);
+      if (bl_particles_runs(p) != BL_OK || !bin_particles(sim)) goto oom;
     } else if (p->order_age != BL_ORDER_NEVER) {
       p->order_age++;
     }

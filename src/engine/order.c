@@ -8,7 +8,6 @@
  * .slot) keep every index the API, the observers, the outputs and the events give. */
 #include "sim_internal.h"
 
-#include <stdlib.h>
 #include <string.h>
 
 bl_status bl_sim_set_sort_every(bl_sim *sim, long rebuilds) {
@@ -37,12 +36,15 @@ static void permute(void *base, size_t stride, size_t size, size_t n, const uint
   for (size_t s = 0; s < n; s++) memcpy(b + s * stride, t + s * size, size);
 }
 
-int bl_order_sort(bl_sim *sim) {
+/* (Called between the list build's first part and its rows: the positions at the last build,
+ * x0, y0, z0, have served the rebuild criterion and are noted anew by the build's last part,
+ * bl_nlist_build_finish, so x0 is the scratch of the moves and none of the three is moved:
+ * a sort costs no memory, which is what bounds a large system.) */
+void bl_order_sort(bl_sim *sim) {
   bl_particles *p = &sim->p;
   const bl_nlist *nl = &sim->nl;
   const size_t n = p->n;
-  double *tmp = n ? malloc(n * sizeof *tmp) : NULL; /* (8 bytes a particle, for the sort only) */
-  if (n && !tmp) return 0;
+  double *tmp = p->x0;
   /* the new order, new slot -> old slot, in slot[] while it is rebuilt from id[] below: the
    * glued particles, then the mobile ones, each in the cells' order (cell_items: by cell, in
    * increasing slot within a cell), so that the runs of either kind stay few */
@@ -51,7 +53,9 @@ int bl_order_sort(bl_sim *sim) {
   for (int glued = 1; glued >= 0; glued--)
     for (size_t k = 0; k < n; k++)
       if (p->glued[nl->cell_items[k]] == glued) order[s++] = nl->cell_items[k];
-#define PERMUTE(f) permute(p->f, sizeof(double), sizeof(double), n, order, tmp);
+#define PERMUTE(f)                                                                                 \
+  if (p->f != p->x0 && p->f != p->y0 && p->f != p->z0)                                             \
+    permute(p->f, sizeof(double), sizeof(double), n, order, tmp);
   BL_DOUBLE_FIELDS(PERMUTE)
 #undef PERMUTE
   for (int c = 0; c < 4; c++)
@@ -61,9 +65,7 @@ int bl_order_sort(bl_sim *sim) {
   permute(p->plate_touch, 1, 1, n, order, tmp);
   permute(p->id, sizeof *p->id, sizeof *p->id, n, order, tmp);
   for (size_t k = 0; k < n; k++) p->slot[p->id[k]] = (uint32_t)k;
-  free(tmp);
   p->runs_valid = 0;
   p->order_age = 0;
   sim->stats.sorts++;
-  return 1;
 }

@@ -229,9 +229,10 @@ bl_status bl_particle_append(bl_sim *sim, int species, const double r[3], const 
 #define BL_ORDER_NEVER UINT_MAX
 /* order.c: the storage sorted by the list's cells (cell_items), the glued particles first,
  * each group in cell order; called by the list build where a sort is due, after the springs
- * are kept (by id) and before the rows are built. 0 when out of memory (nothing changed). */
+ * are kept (by id) and before the rows are built. The positions at the last build (x0, y0,
+ * z0) are its scratch, left for the build's last part to note anew. */
 int bl_order_due(const bl_sim *sim);
-int bl_order_sort(bl_sim *sim);
+void bl_order_sort(bl_sim *sim);
 
 /* cells.c */
 void bl_nlist_free(bl_nlist *nl);

@@ -125,13 +125,17 @@ int main(void) {
   particle *after = snapshot(sim);
   double *za = springs(sim);
   const size_t n = sim->p.n;
-  size_t changed = 0;
-  for (size_t k = 0; ids && k < n; k++) changed += ids[k] != sim->p.id[k];
+  size_t changed = 0, noted = 0; /* (x0, y0, z0 are the sort's scratch, noted anew after it) */
+  for (size_t k = 0; ids && k < n; k++)
+    changed += ids[k] != sim->p.id[k], noted += sim->p.x0[k] == sim->p.x[k] &&
+                                                sim->p.y0[k] == sim->p.y[k] &&
+                                                sim->p.z0[k] == sim->p.z[k];
   snprintf(what, sizeof what,
            "a build with a sort due: %zu particles moved to another slot; glued first, then "
-           "mobile, each by cell; id and slot inverse",
-           changed);
-  check(built && sim->stats.sorts == sorts + 1 && changed > 0 && in_cell_order(sim), what);
+           "mobile, each by cell; id and slot inverse; the positions of the build noted (%zu)",
+           changed, noted);
+  check(built && sim->stats.sorts == sorts + 1 && changed > 0 && noted == n && in_cell_order(sim),
+        what);
   check(before && after && !memcmp(before, after, n * sizeof *before),
         "every particle by index: position, velocity, spin, force, torque, plate spring and "
         "state, species, glue the same bits");
