@@ -94,7 +94,7 @@ bilayer.api = {
      "Serves a live view on 127.0.0.1 only (port 0: a free one): particles in 3D, T_g, heights, Gamma, updated while sim:run goes on (docs/view.md); view-only."},
     {"energy", "method", "sim:energy([species])", "Kinetic, rotational, potential and elastic energy now, J."},
     {"contacts", "method", "sim:contacts()",
-     "The contacts now, a list (pairs, then plate contacts) of {i=, j= (nil for the plate), plate=, overlap= (m), fn= (normal force, N, repulsive > 0), normal= (unit, from i to j; the plate: -z), ft= (tangential force on i), force= (on i: ft - fn normal), dashpot=, friction=, injected= (W)}, re-evaluated from the last force evaluation (the edge impulse of a contact's first or last step left out; docs/contacts.md)."},
+     "The contacts now, a list (pairs, then plate contacts, in the storage order: which of a pair is i may change with a sort) of {i=, j= (nil for the plate), plate=, overlap= (m), fn= (normal force, N, repulsive > 0), normal= (unit, from i to j; the plate: -z), ft= (tangential force on i), force= (on i: ft - fn normal), dashpot=, friction=, injected= (W)}, re-evaluated from the last force evaluation (the edge impulse of a contact's first or last step left out; docs/contacts.md)."},
     {"power", "method", "sim:power()",
      "Powers now, W: {injected= (by the plate and the particles glued to it), dashpot=, friction=, dissipated=, plate_force= {x, y, z} (N, on the mobile particles), contacts=, plate_contacts=, types= {[\"a-b\"] = {dashpot=, friction=, normal_force=, count=}} (b may be plate)}."},
     {"coordination", "method", "sim:coordination()", "Particle contacts per mobile particle, by species name (the plate not counted, a glued partner counted)."},

@@ -294,8 +294,11 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
     /* the storage in the cells' order where a sort is due (the springs are kept by id), and the
      * cells binned anew with the new slots */
     if (bl_order_due(sim)) {
+      /* (the runs' room first, while a failure still leaves the old list meaningful; after the
+       * sort neither the runs nor the bins need more memory than they have now) */
+      if (bl_particles_runs(p) != BL_OK) goto oom;
       bl_order_sort(sim);
-      if (bl_particles_runs(p) != BL_OK || !bin_particles(sim)) goto oom;
+      if (bl_particles_runs(p) != BL_OK || !bin_particles(sim)) goto oom_sorted;
     } else if (p->order_age != BL_ORDER_NEVER) {
       p->order_age++;
     }
@@ -304,6 +307,11 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
   if (nt <= 1 && (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap))) goto oom;
   nl->npairs = 0, nl->failed = 0;
   return BL_OK;
+oom_sorted: /* the old list's rows are by the slots before the sort: invalid, as join leaves it */
+  memset(nl->first, 0, (p->n + 1) * sizeof *nl->first);
+  nl->npairs = 0, nl->valid = 0, nl->built_n = p->n;
+  nl->hist_pending = nl->had_old;
+  sim->forces_valid = 0;
 oom:
   return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
 }
@@ -433,7 +441,8 @@ int bl_nlist_adopt(bl_sim *sim, const double *ox, const double *oy) {
 }
 
 bl_rebuild_inputs bl_nlist_rebuild_inputs(const bl_sim *sim) {
-  return (bl_rebuild_inputs){sim->nl.valid, fabs(sim->plate.z - sim->nl.plate_z0)};
+  return (bl_rebuild_inputs){sim->nl.valid, fabs(sim->plate.z - sim->nl.plate_z0),
+                             sim->p.nglued_runs > 0};
 }
 
 int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2, bl_rebuild_inputs in) {
@@ -441,7 +450,7 @@ int bl_nlist_needs_rebuild(const bl_sim *sim, double max_disp2, bl_rebuild_input
   double d = sqrt(max_disp2), half = 0.5 * sim->cfg.skin;
   if (d > half) return 1;
   /* glued particles all move with the plate: a mobile-glued pair closes by at most d + dp */
-  return in.plate_dp > 0 && d + in.plate_dp > sim->cfg.skin && sim->p.nglued_runs > 0;
+  return in.plate_dp > 0 && d + in.plate_dp > sim->cfg.skin && in.glued;
 }
 
 static int cmp_pair(const void *a, const void *b) {

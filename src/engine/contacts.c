@@ -141,7 +141,8 @@ static void sums_add(void *user, const bl_contact *c) {
     s->contacts++;
     const double f[3] = {c->ft[0] - c->fn * c->normal[0], c->ft[1] - c->fn * c->normal[1],
                          c->ft[2] - c->fn * c->normal[2]}; /* on i */
-    const double sign = sim->p.glued[c->j] ? 1 : sim->p.glued[c->i] ? -1 : 0;
+    const int glued_i = bl_particle_glued(sim, c->i), glued_j = bl_particle_glued(sim, c->j);
+    const double sign = glued_j ? 1 : glued_i ? -1 : 0; /* (i, j: indices, not slots) */
     for (int a = 0; a < 3; a++) s->plate_force[a] += sign * f[a];
   }
   if (s->dashpot) s->dashpot[type] += c->dashpot;
@@ -151,8 +152,8 @@ static void sums_add(void *user, const bl_contact *c) {
   if (!s->coordination) return;
   /* each mobile end of a particle contact counts for its species */
   if (plate) return;
-  if (!sim->p.glued[c->i]) s->coordination[c->species_i]++;
-  if (!sim->p.glued[c->j]) s->coordination[c->species_j]++;
+  if (!bl_particle_glued(sim, c->i)) s->coordination[c->species_i]++;
+  if (!bl_particle_glued(sim, c->j)) s->coordination[c->species_j]++;
 }
 
 bl_status bl_sim_contact_sums(bl_sim *sim, bl_contact_sums *s) {

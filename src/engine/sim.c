@@ -349,7 +349,7 @@ static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t s
 
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
-  run_shared sh = {bl_sim_prepare(sim), BL_OK, {0, 0}, {0, 0}, {0, 0}, 0, {0}};
+  run_shared sh = {bl_sim_prepare(sim), BL_OK, {0, 0, 0}, {0, 0}, {0, 0}, 0, {0}};
   if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
   /* the hooks see the state a run starts from: an output's first frame is the initial state */
   for (int h = 0; sh.st == BL_OK && h < sim->nhooks; h++)

@@ -257,6 +257,7 @@ void bl_nlist_build_finish(bl_sim *sim, int t, int nt);
 typedef struct {
   int valid;
   double plate_dp;
+  int glued; /* some particle is glued (read here: a sort in the serial middle recounts the runs) */
 } bl_rebuild_inputs;
 bl_rebuild_inputs bl_nlist_rebuild_inputs(const bl_sim *sim);
 /* Whether some pair may have come within range: half the skin moved (the glued ones: plus the

@@ -325,7 +325,7 @@ static bl_status read_setup(hid_t f, bl_sim **out, char *err, size_t errlen) {
 /* The storage order: each slot's id, a permutation of [0, n) (where the file has none, written
  * before the sorted storage, the identity), and the rebuilds since the last sort. */
 static int read_order(hid_t g, bl_particles *p) {
-  unsigned age = 0;
+  unsigned age = BL_ORDER_NEVER; /* (a file without ids: never sorted) */
   int ok = 1;
   if (H5Lexists(g, "id", H5P_DEFAULT) > 0)
     ok = get(g, "id", H5T_NATIVE_UINT32, p->id, p->n) &&
@@ -359,7 +359,7 @@ static int read_particles(hid_t f, bl_sim *sim) {
   ok = ok && read_order(g, p);
   for (size_t i = 0; ok && i < p->n; i++) {
     int s = p->species[i];
-    if (s < 0 || s >= sim->nspecies || !bl_touch_valid(p->plate_touch[i]))
+    if (s < 0 || s >= sim->nspecies || p->glued[i] > 1 || !bl_touch_valid(p->plate_touch[i]))
       ok = 0;
     else {
       const bl_species *sp = &sim->species[s];

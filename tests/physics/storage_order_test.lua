@@ -10,7 +10,7 @@ local function run(sort, o)
   o = o or {}
   local sim, heavy, light = bilayer.baseline{nx = 20, ny = 20, c = 0.4, sort_every = sort,
                                              threads = o.threads or 1, thread_min = 0}
-  sim:particle(9).glued = true -- a heavy one, glued by index before any sort
+  for q = 3, 400, 3 do sim:particle(q).glued = true end -- a third of the heavy ones, by index
   local obs = {
     traj = sim:observe("trajectory", {particles = {5, 450, 520}}),
     snap = sim:observe("snapshot", {species = light}),
@@ -43,7 +43,7 @@ C.check(d < 1e-12 and dv < 1e-9, "sorted against never sorted, 3000 steps, by in
         "differ by %.2e m, velocities by %.2e m/s (round-off)", d, dv)
 C.check(ss:particle(9).glued and not ss:particle(10).glued and
         math.abs(ss:particle(9).z - sp:particle(9).z) < 1e-12,
-        "the particle glued by index is the same one, riding the plate")
+        "the particles glued by index are the same ones, riding the plate")
 
 -- the observers, by index
 local tp, ts = op.traj:result(), os_.traj:result()
@@ -97,6 +97,21 @@ local b, nb = contact_set(ss)
 local same_contacts = na == nb and na > 30
 for k, fn in pairs(a) do same_contacts = same_contacts and b[k] and math.abs(b[k] - fn) < 1e-9 end
 C.check(same_contacts, "sim:contacts(): the same %d contacts by index, the same forces", nb)
+
+-- the sums over the contacts with glued partners (the plate's force includes what the glued
+-- particle exerts), and the coordination by species
+-- (both runs go on, step for step, until the layer is on the plate)
+local fp, fs = sp.plate_object.force, ss.plate_object.force
+for _ = 1, 60 do
+  if fp[3] > 0 then break end
+  sp:run{steps = 100, progress = false}; ss:run{steps = 100, progress = false}
+  fp, fs = sp.plate_object.force, ss.plate_object.force
+end
+local cop, cos = sp:coordination(), ss:coordination()
+C.check(fp[3] > 0 and math.abs(fp[3] - fs[3]) < 1e-9 * fp[3] and math.abs(fp[1] - fs[1]) < 1e-12 and
+        math.abs(cop.heavy - cos.heavy) < 1e-12 and math.abs(cop.light - cos.light) < 1e-12,
+        "the plate's force (%.6g, %.6g N) and the coordination (heavy %.4f, light %.4f) with a " ..
+        "third of the heavy layer glued, sorted and not", fp[3], fs[3], cos.heavy, cos.light)
 
 -- two threads, sorted: deterministic, and one thread's physics to round-off
 local two = run(1, {threads = 2})

@@ -5,7 +5,8 @@
  * partner of higher index (a threaded run would lose its force) and touch states the kernels
  * never write (the batched kernel and the pair-by-pair one would disagree), and more threads
  * than a run has room for (bl_sim_set_threads refuses them; a run would write past its
- * per-thread table), and a storage order that is not a permutation (two slots of one id). The
+ * per-thread table), a storage order that is not a permutation (two slots of one id) and a
+ * glue byte other than 0 and 1 (the sort would lose the particle). The
  * undamaged file, its storage sorted, restores to the same particles by index, and runs. */
 #include "bilayer_io.h"
 #include "test_bilayer.h"
@@ -60,6 +61,9 @@ static size_t row_with_pairs(const bl_sim *sim) {
 static void lower_partner(void *v, const bl_sim *sim) { /* a pair of that row -> slot 0 */
   ((uint32_t *)v)[sim->nl.first[row_with_pairs(sim)]] = 0;
 }
+static void glued_two(void *v, const bl_sim *sim) { /* a glue byte neither 0 nor 1 */
+  ((unsigned char *)v)[sim->p.n - 1] = 2;
+}
 static void id_twice(void *v, const bl_sim *sim) { /* slot 1 holds slot 0's id too */
   (void)sim;
   ((uint32_t *)v)[1] = ((uint32_t *)v)[0];
@@ -100,6 +104,8 @@ int main(void) {
        sim->nl.npairs, lower_partner},
       {"simulation/config", "300 threads (a run holds 256)", H5T_NATIVE_DOUBLE, 8, 8, threads_300},
       {"particles/id", "two slots of one id", H5T_NATIVE_UINT32, 4, sim->p.n, id_twice},
+      {"particles/glued", "a glue byte of 2 (the sort groups by 0 and 1)", H5T_NATIVE_UCHAR, 1,
+       sim->p.n, glued_two},
   };
   for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
     bl_sim *back = NULL;
