@@ -277,6 +277,9 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
     memset(parts + nl->parts_cap, 0, (size_t)(nt - nl->parts_cap) * sizeof *parts);
     nl->parts = parts, nl->parts_cap = nt;
   }
+  /* one thread writes its rows straight into the list (its room taken before a sort: every
+   * failure until then leaves the old list as it was, by the slots it was built with) */
+  if (nt <= 1 && (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap))) goto oom;
   /* cells at least one interaction range wide, and not more of them than about 4 per particle
    * (a huge sparse box would otherwise allocate a huge grid; larger cells stay correct) */
   double fx = lx / nl->cutoff, fy = ly / nl->cutoff, most = 4.0 * (double)p->n + 64;
@@ -303,8 +306,6 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
       p->order_age++;
     }
   }
-  /* one thread writes its rows straight into the list */
-  if (nt <= 1 && (!pairs_reserve(nl, 8 * p->n + 16) || !shift_reserve(nl, nl->cap))) goto oom;
   nl->npairs = 0, nl->failed = 0;
   return BL_OK;
 oom_sorted: /* the old list's rows are by the slots before the sort: invalid, as join leaves it */

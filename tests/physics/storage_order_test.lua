@@ -11,7 +11,8 @@ local function run(sort, o)
   local sim, heavy, light = bilayer.baseline{nx = 20, ny = 20, c = 0.4, sort_every = sort,
                                              threads = o.threads or 1, thread_min = 0}
   for q = 3, 400, 3 do sim:particle(q).glued = true end -- a third of the heavy ones, by index
-  local obs = {
+  -- (observers of contact events keep a run on one thread: none where threads are asked for)
+  local obs = o.threads and {} or {
     traj = sim:observe("trajectory", {particles = {5, 450, 520}}),
     snap = sim:observe("snapshot", {species = light}),
     coll = sim:observe("collisions", {species = light}),
@@ -114,10 +115,16 @@ C.check(fp[3] > 0 and math.abs(fp[3] - fs[3]) < 1e-9 * fp[3] and math.abs(fp[1] 
         "third of the heavy layer glued, sorted and not", fp[3], fs[3], cos.heavy, cos.light)
 
 -- two threads, sorted: deterministic, and one thread's physics to round-off
-local two = run(1, {threads = 2})
+-- (a third of the heavy layer glued: the threads decide on rebuilds from a snapshot taken
+-- before a sort recounts the glued runs)
+local two, s2 = run(1, {threads = 2})
 local two_again = run(1, {threads = 2})
+local one_plain = run(0, {threads = 1})
+C.check(s2.threads_used == 2 and s2:stats().sorts > 10, "two threads used (%d), %d sorts",
+        s2.threads_used, s2:stats().sorts)
 C.check(largest_difference(two, two_again, 1, 6) == 0, "two threads, sorted, run twice: bit-identical")
-C.check(largest_difference(two, sorted, 1, 3) < 1e-12, "two threads against one, sorted: " ..
-        "positions within %.1e m", largest_difference(two, sorted, 1, 3))
+local d2 = largest_difference(two, one_plain, 1, 3)
+C.check(d2 > 0 and d2 < 1e-12, "two threads sorted against one thread never sorted: " ..
+        "positions within %.1e m (round-off)", d2)
 C.check(not pcall(bilayer.new, {dt = 1e-5, sort_every = -1}), "sort_every < 0 is refused")
 C.finish()

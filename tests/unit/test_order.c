@@ -24,7 +24,7 @@ static void check(int ok, const char *what) {
 
 /* What a particle carries, by index. */
 typedef struct {
-  double r[3], v[3], w[3], f[3], t[3], plate[2];
+  double r[3], v[3], w[3], f[3], t[3], e[3], plate[2], glue_dz, radius;
   int species, glued, plate_touch;
 } particle;
 
@@ -35,7 +35,9 @@ static particle *snapshot(bl_sim *sim) {
     const size_t i = bl_slot(p, q);
     bl_particle_get(sim, q, a[q].r, a[q].v, a[q].w);
     const double f[3] = {p->fx[i], p->fy[i], p->fz[i]}, t[3] = {p->tx[i], p->ty[i], p->tz[i]};
-    memcpy(a[q].f, f, sizeof f), memcpy(a[q].t, t, sizeof t);
+    const double e[3] = {p->ex[i], p->ey[i], p->ez[i]};
+    memcpy(a[q].f, f, sizeof f), memcpy(a[q].t, t, sizeof t), memcpy(a[q].e, e, sizeof e);
+    a[q].glue_dz = p->glue_dz[i], a[q].radius = bl_radius(p, i);
     a[q].plate[0] = p->px[i], a[q].plate[1] = p->py[i], a[q].plate_touch = p->plate_touch[i];
     a[q].species = bl_particle_species(sim, q), a[q].glued = bl_particle_glued(sim, q);
   }
@@ -132,13 +134,15 @@ int main(void) {
                                                 sim->p.z0[k] == sim->p.z[k];
   snprintf(what, sizeof what,
            "a build with a sort due: %zu particles moved to another slot; glued first, then "
-           "mobile, each by cell; id and slot inverse; the positions of the build noted (%zu)",
+           "mobile, each by cell; id and slot inverse; the positions of the build noted (%zu), "
+           "the packed copies in step",
            changed, noted);
-  check(built && sim->stats.sorts == sorts + 1 && changed > 0 && noted == n && in_cell_order(sim),
+  check(built && sim->stats.sorts == sorts + 1 && changed > 0 && noted == n && in_cell_order(sim) &&
+            bl_xyzr_stale(&sim->p) == n,
         what);
   check(before && after && !memcmp(before, after, n * sizeof *before),
-        "every particle by index: position, velocity, spin, force, torque, plate spring and "
-        "state, species, glue the same bits");
+        "every particle by index: position, velocity, spin, force, torque, dashpot estimate, "
+        "plate spring and state, species, glue and its height the same bits");
   int touching = 0;
   for (size_t k = 0; k < sim->nl.npairs; k++) touching += sim->nl.touch[k] != 0;
   snprintf(what, sizeof what, "the %d touching pairs' springs carried over to the same pairs",
