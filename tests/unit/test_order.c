@@ -95,6 +95,36 @@ static bl_sim *state_copy(bl_sim *sim, int sort) {
   return c;
 }
 
+/* Two species of different radii, sorted at every build: each particle's radius (which lives
+ * in the packed positions only) is its species' after the sorts. */
+static int radii_follow(void) {
+  bl_config cfg = {.dt = 1e-5, .gravity = 9.81, .seed = 3};
+  bl_sim *sim;
+  char err[256];
+  int s[3] = {0, 0, BL_PLATE}, ok = bl_sim_new(&cfg, &sim, err, sizeof err) == BL_OK;
+  const double radius[2] = {1.5e-3, 0.9e-3};
+  ok = ok && bl_species_add(sim, "big", 9.25e-5, radius[0], &s[0]) == BL_OK &&
+       bl_species_add(sim, "small", 2e-5, radius[1], &s[1]) == BL_OK;
+  for (int a = 0; ok && a < 2; a++)
+    for (int b = a; ok && b < 3; b++)
+      ok = bl_contact_from_restitution(sim, s[a], s[b], 0.5, 2e-4, 0.5, 2.0 / 7, 0) == BL_OK;
+  ok = ok && bl_sim_lattice(sim, s[0], 12, 12, 0.9) == BL_OK &&
+       bl_sim_scatter(sim, s[1], 300) == BL_OK && bl_plate_gamma(sim, 0.8, 50, 0) == BL_OK &&
+       bl_sim_set_sort_every(sim, 1) == BL_OK && bl_sim_run(sim, 2000, NULL) == BL_OK;
+  size_t wrong = 0, moved = 0;
+  for (size_t q = 0; ok && q < bl_particle_count(sim); q++)
+    wrong += bl_radius(&sim->p, bl_slot(&sim->p, q)) != radius[bl_particle_species(sim, q)],
+        moved += bl_slot(&sim->p, q) != q;
+  char what[160];
+  snprintf(what, sizeof what,
+           "two radii, %llu sorts: %zu particles elsewhere than their index, each with its "
+           "species' radius",
+           ok ? (unsigned long long)sim->stats.sorts : 0ULL, moved);
+  check(ok && sim->stats.sorts > 5 && moved > 100 && wrong == 0, what);
+  bl_sim_free(sim);
+  return 0;
+}
+
 int main(void) {
   bl_sim *sim = test_bilayer(LIGHT, 0, 0), *plain = test_bilayer(LIGHT, 0, 0);
   if (!sim || !plain) return 1;
@@ -173,5 +203,6 @@ int main(void) {
   check(ready && scale > 0 && worst <= 1e-12 * scale, what);
   bl_sim_free(copy[0]), bl_sim_free(copy[1]);
   bl_sim_free(sim), bl_sim_free(plain);
+  radii_follow();
   return fails != 0;
 }
