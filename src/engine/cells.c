@@ -248,6 +248,19 @@ static void carry_history(bl_nlist *nl, const bl_particles *p, size_t i, size_t 
   }
 }
 
+/* A build that failed once the old list was no longer meaningful (its rows half rewritten, or
+ * by the slots before a sort): an empty, consistent list instead, invalid, and the springs kept
+ * (by id) for the next build, which begins without keeping them from this one. */
+static bl_status list_failed(bl_sim *sim) {
+  bl_nlist *nl = &sim->nl;
+  const size_t n = sim->p.n;
+  memset(nl->first, 0, (n + 1) * sizeof *nl->first);
+  nl->npairs = 0, nl->valid = 0, nl->built_n = n;
+  nl->hist_pending = nl->had_old;
+  sim->forces_valid = 0;
+  return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+}
+
 bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
   bl_nlist *nl = &sim->nl;
   bl_particles *p = &sim->p;
@@ -308,11 +321,8 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
   }
   nl->npairs = 0, nl->failed = 0;
   return BL_OK;
-oom_sorted: /* the old list's rows are by the slots before the sort: invalid, as join leaves it */
-  memset(nl->first, 0, (p->n + 1) * sizeof *nl->first);
-  nl->npairs = 0, nl->valid = 0, nl->built_n = p->n;
-  nl->hist_pending = nl->had_old;
-  sim->forces_valid = 0;
+oom_sorted: /* the old list's rows are by the slots before the sort */
+  return list_failed(sim);
 oom:
   return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
 }
@@ -365,15 +375,8 @@ bl_status bl_nlist_build_join(bl_sim *sim, int nt) {
   nl->hist_pending = 0;
   sim->stats.rebuilds++;
   return BL_OK;
-oom:
-  /* the rows written so far are neither the old list nor the new one: an empty, consistent list
-   * instead, invalid, and the springs kept for the next build (which begins without keeping
-   * them from this one) */
-  memset(nl->first, 0, (p->n + 1) * sizeof *nl->first);
-  nl->npairs = 0, nl->valid = 0, nl->built_n = p->n;
-  nl->hist_pending = nl->had_old;
-  sim->forces_valid = 0;
-  return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+oom: /* the rows written so far are neither the old list nor the new one */
+  return list_failed(sim);
 }
 
 /* Thread t's rows into the list (where they were apart), their springs carried over, and the

@@ -190,13 +190,14 @@ bl_status bl_sim_prepare(bl_sim *sim) {
 
 static bl_status nonfinite(bl_sim *sim) {
   const bl_particles *p = &sim->p;
-  BL_FOR_IDS(p, q, i) /* (the first by index) */
-  if (!isfinite(p->x[i] + p->y[i] + p->z[i] + p->vx[i] + p->vy[i] + p->vz[i]))
-    return bl_fail(sim, BL_ENONFINITE,
-                   "particle %zu has a non-finite position or velocity at t = %.6g s (step "
-                   "%llu): dt too large for the contact stiffness, or particles placed on top of "
-                   "each other",
-                   q + 1, sim->time, (unsigned long long)sim->step);
+  BL_FOR_IDS(p, q, i) { /* (the first by index) */
+    if (!isfinite(p->x[i] + p->y[i] + p->z[i] + p->vx[i] + p->vy[i] + p->vz[i]))
+      return bl_fail(sim, BL_ENONFINITE,
+                     "particle %zu has a non-finite position or velocity at t = %.6g s (step "
+                     "%llu): dt too large for the contact stiffness, or particles placed on top "
+                     "of each other",
+                     q + 1, sim->time, (unsigned long long)sim->step);
+  }
   return bl_fail(sim, BL_ENONFINITE, "non-finite state at t = %.6g s", sim->time);
 }
 
