@@ -192,6 +192,7 @@ typedef struct {
   unsigned char *touch;
   const bl_law *laws;
   int dim, events;
+  int prefetch; /* a large system: batch_gather prefetches the partners' lines */
   double dt, shx[9], shy[9];
 } pair_view;
 
@@ -223,6 +224,7 @@ static pair_view pair_view_of(bl_sim *sim) {
                      .laws = sim->laws,
                      .dim = sim->laws_dim,
                      .events = sim->want_events > 0,
+                     .prefetch = p->n >= sim->prefetch_min,
                      .dt = sim->cfg.dt,
                      .shx = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx},
                      .shy = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly}};
@@ -440,16 +442,33 @@ typedef struct { /* pass 2's output */
   double state[BATCH], redo[BATCH]; /* (integers, as doubles) */
 } batch_out;
 
-static void batch_gather(const pair_view *restrict v, const uint32_t *restrict cand, size_t m,
-                         batch_in *restrict b) {
+/* Pass 1. The positions and radii come from the packed copies (bl_particles.xyzr, which the
+ * candidate test has just read: a line a particle where x, y, z and the radius were four).
+ * `prefetch` (a constant: the large systems' instance) asks, PREFETCH candidates ahead, for the
+ * lines of the partner's velocity, estimate and spin, which come from DRAM once the state
+ * exceeds the last-level cache: a partner's row of the cell grid lies thousands of particles
+ * away in storage. Measured (docs/benchmarks.md, eleventh round): 1.11 times the rate without
+ * at 3.4e5 particles, 0.93 at 9.4e4 and 0.95 at 8.5e3, hence the threshold (BL_PREFETCH_MIN
+ * particles). */
+enum { PREFETCH = 8 };
+static inline void prefetch_partner(const pair_view *v, size_t j) {
+  const double *const lines[9] = {v->vx, v->vy, v->vz, v->ex, v->ey, v->ez, v->wx, v->wy, v->wz};
+  for (int f = 0; f < 9; f++) __builtin_prefetch(lines[f] + j);
+}
+static inline __attribute__((always_inline)) void gather_batch(const pair_view *restrict v,
+                                                               const uint32_t *restrict cand,
+                                                               size_t m, batch_in *restrict b,
+                                                               const int prefetch) {
   for (size_t q = 0; q < m; q++) {
+    if (prefetch && q + PREFETCH < m) prefetch_partner(v, v->nbr[cand[q + PREFETCH]]);
     const size_t k = cand[q], i = v->own[k], j = v->nbr[k];
-    const double dx = v->x[j] + v->shx[v->image[k]] - v->x[i],
-                 dy = v->y[j] + v->shy[v->image[k]] - v->y[i], dz = v->z[j] - v->z[i];
-    const double s = v->xyzr[4 * i + 3] + v->xyzr[4 * j + 3], r2 = dx * dx + dy * dy + dz * dz;
+    const double *restrict hi = v->xyzr + 4 * i, *restrict hj = v->xyzr + 4 * j;
+    const double dx = hj[0] + v->shx[v->image[k]] - hi[0], dy = hj[1] + v->shy[v->image[k]] - hi[1],
+                 dz = hj[2] - hi[2];
+    const double s = hi[3] + hj[3], r2 = dx * dx + dy * dy + dz * dz;
     const bl_law *law = v->laws + v->sp[i] * v->dim + v->sp[j];
     b->dx[q] = dx, b->dy[q] = dy, b->dz[q] = dz, b->r2[q] = r2;
-    b->ri[q] = v->xyzr[4 * i + 3], b->rj[q] = v->xyzr[4 * j + 3];
+    b->ri[q] = hi[3], b->rj[q] = hj[3];
     b->vx[q] = v->vx[i] - v->vx[j], b->vy[q] = v->vy[i] - v->vy[j], b->vz[q] = v->vz[i] - v->vz[j];
     b->ex[q] = v->ex[i] - v->ex[j], b->ey[q] = v->ey[i] - v->ey[j], b->ez[q] = v->ez[i] - v->ez[j];
     b->wix[q] = v->wx[i], b->wiy[q] = v->wy[i], b->wiz[q] = v->wz[i];
@@ -460,6 +479,13 @@ static void batch_gather(const pair_view *restrict v, const uint32_t *restrict c
     b->sticking[q] = (v->touch[k] & SLIP_MASK) == STICKING ? 1 : 0;
     b->going_on[q] = v->touch[k] != APART && r2 < s * s && law->mu > 0 && law->kt > 0;
   }
+}
+static void batch_gather(const pair_view *restrict v, const uint32_t *restrict cand, size_t m,
+                         batch_in *restrict b) {
+  if (v->prefetch)
+    gather_batch(v, cand, m, b, 1);
+  else
+    gather_batch(v, cand, m, b, 0);
 }
 
 /* Pass 2: pair_one's path for a contact that goes on, with the linear law, for every lane

@@ -84,6 +84,7 @@ bl_status bl_sim_new(const bl_config *cfg, bl_sim **out, char *err, size_t errle
   sim->cfg = *cfg;
   sim->threads = 1;
   sim->thread_min = BL_THREAD_MIN;
+  sim->prefetch_min = BL_PREFETCH_MIN;
   sim->sort_every = BL_SORT_EVERY;
   sim->p.order_age = BL_ORDER_NEVER;
   bl_guards_default(&sim->guards);

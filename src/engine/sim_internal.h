@@ -68,6 +68,10 @@ typedef struct {
  * and vectorises); zeta is the Cundall-Strack spring of that pair. Indices are 32-bit (the
  * build refuses more than BL_NLIST_MAX particles) and the periodic image is one byte: the list
  * is most of the memory of a large system. */
+/* Particles from which the pair kernel's gather prefetches its partners' lines (pair_kernel.c):
+ * where the state outgrows the last-level cache (between 9.4e4 and 3.4e5 on the machine
+ * measured, docs/benchmarks.md). */
+#define BL_PREFETCH_MIN 131072
 #define BL_NLIST_MAX INT32_MAX /* (the vector candidate test gathers with signed 32-bit indices) */
 #define BL_IMAGE(ix, iy) ((unsigned char)((ix) + 1 + 3 * ((iy) + 1))) /* ix, iy in {-1, 0, 1} */
 /* A thread's rows in a build shared by a run's threads (bl_nlist_build_rows), in arrays of its
@@ -150,15 +154,17 @@ struct bl_sim {
   bl_nlist nl;
   bl_plate plate;
   gsl_rng *rng;
-  int forces_valid; /* forces match the current state */
-  int rotation;     /* some law has friction: spins are integrated */
-  int laws_linear;  /* every law is linear: the pair kernel without calls */
-  int pair_by_pair; /* tests only: the pair-by-pair kernel even where the laws are linear */
-  int threads;      /* OpenMP threads of the force loop and the integrator */
-  long thread_min;  /* mobile particles per thread below which a run takes one thread */
-  int sort_every;   /* list rebuilds between sorts of the storage order (0: never; order.c) */
-  bl_far *far;      /* per thread: the sums for the partners beyond its pair share */
-  size_t far_n;     /* the particles and threads they are sized for (threads.c) */
+  int forces_valid;    /* forces match the current state */
+  int rotation;        /* some law has friction: spins are integrated */
+  int laws_linear;     /* every law is linear: the pair kernel without calls */
+  int pair_by_pair;    /* tests only: the pair-by-pair kernel even where the laws are linear */
+  int threads;         /* OpenMP threads of the force loop and the integrator */
+  long thread_min;     /* mobile particles per thread below which a run takes one thread */
+  size_t prefetch_min; /* particles from which the pair kernel prefetches (BL_PREFETCH_MIN; the
+                        * tests lower it to run that path) */
+  int sort_every;      /* list rebuilds between sorts of the storage order (0: never; order.c) */
+  bl_far *far;         /* per thread: the sums for the partners beyond its pair share */
+  size_t far_n;        /* the particles and threads they are sized for (threads.c) */
   int far_threads;
   bl_stats stats;
   struct bl_observer **observers;

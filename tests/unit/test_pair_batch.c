@@ -18,14 +18,16 @@ static void check(int ok, const char *what) {
 
 typedef struct {
   int threads, clamp;
-  int glue;  /* 1: the heavy layer glued; 2: glued, then unglued, between runs */
-  int mixed; /* heavy-light frictionless, light-light without a tangential spring */
+  int glue;     /* 1: the heavy layer glued; 2: glued, then unglued, between runs */
+  int mixed;    /* heavy-light frictionless, light-light without a tangential spring */
+  int prefetch; /* the large systems' gather (prefetching), which this small one would not use */
 } scene;
 
 static bl_sim *bilayer(int pair_by_pair, scene sc) {
   bl_sim *sim = test_bilayer(60, sc.clamp, sc.mixed);
   if (!sim || bl_sim_set_threads(sim, sc.threads) != BL_OK) return bl_sim_free(sim), NULL;
   sim->pair_by_pair = pair_by_pair;
+  if (sc.prefetch) sim->prefetch_min = 0;
   return sim;
 }
 
@@ -58,12 +60,13 @@ static int alike(const bl_sim *a, const bl_sim *b) {
 static void compare(scene sc) {
   bl_sim *batched = bilayer(0, sc), *single = bilayer(1, sc);
   char what[160];
-  snprintf(what, sizeof what, "%d thread(s)%s%s%s: alike bit for bit", sc.threads,
+  snprintf(what, sizeof what, "%d thread(s)%s%s%s%s: alike bit for bit", sc.threads,
            sc.clamp ? ", clamped" : "",
            sc.glue == 1 ? ", heavy glued"
            : sc.glue    ? ", re-glued"
                         : "",
-           sc.mixed ? ", frictionless and spring-less pairs" : "");
+           sc.mixed ? ", frictionless and spring-less pairs" : "",
+           sc.prefetch ? ", prefetching" : "");
   const int ok = batched && single && run(batched, sc, 20000) && run(single, sc, 20000);
   check(ok && alike(batched, single), what);
   size_t touching = 0;
@@ -74,12 +77,14 @@ static void compare(scene sc) {
 }
 
 int main(void) {
-  compare((scene){1, 0, 0, 0});
-  compare((scene){2, 0, 0, 0});
-  compare((scene){3, 0, 0, 0});
-  compare((scene){1, 1, 0, 0});
-  compare((scene){1, 0, 0, 1});
-  compare((scene){3, 0, 1, 0});
-  compare((scene){2, 1, 2, 1});
+  compare((scene){1, 0, 0, 0, 0});
+  compare((scene){2, 0, 0, 0, 0});
+  compare((scene){3, 0, 0, 0, 0});
+  compare((scene){1, 1, 0, 0, 0});
+  compare((scene){1, 0, 0, 1, 0});
+  compare((scene){3, 0, 1, 0, 0});
+  compare((scene){2, 1, 2, 1, 0});
+  compare((scene){1, 0, 0, 0, 1});
+  compare((scene){2, 0, 1, 1, 1});
   return fails != 0;
 }
