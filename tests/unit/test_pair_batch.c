@@ -77,6 +77,10 @@ static void compare(scene sc) {
 }
 
 int main(void) {
+  /* the README's threshold: systems from 131072 particles on prefetch (docs/benchmarks.md) */
+  bl_sim *fresh = test_bilayer(10, 0, 0);
+  check(fresh && fresh->prefetch_min == 131072, "prefetching from 131072 particles by default");
+  bl_sim_free(fresh);
   compare((scene){1, 0, 0, 0, 0});
   compare((scene){2, 0, 0, 0, 0});
   compare((scene){3, 0, 0, 0, 0});
