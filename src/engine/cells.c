@@ -248,6 +248,10 @@ static void carry_history(bl_nlist *nl, const bl_particles *p, size_t i, size_t 
   }
 }
 
+static bl_status list_oom(bl_sim *sim) {
+  return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+}
+
 /* A build that failed once the old list was no longer meaningful (its rows half rewritten, or
  * by the slots before a sort): an empty, consistent list instead, invalid, and the springs kept
  * (by id) for the next build, which begins without keeping them from this one. */
@@ -258,7 +262,7 @@ static bl_status list_failed(bl_sim *sim) {
   nl->npairs = 0, nl->valid = 0, nl->built_n = n;
   nl->hist_pending = nl->had_old;
   sim->forces_valid = 0;
-  return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+  return list_oom(sim);
 }
 
 bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
@@ -323,8 +327,8 @@ bl_status bl_nlist_build_begin(bl_sim *sim, int nt) {
   return BL_OK;
 oom_sorted: /* the old list's rows are by the slots before the sort */
   return list_failed(sim);
-oom:
-  return bl_fail(sim, BL_ENOMEM, "out of memory building the neighbour list");
+oom: /* before the sort: the old list and its rows untouched */
+  return list_oom(sim);
 }
 
 /* Thread t's rows: first[i] for each of its particles i (an offset within its part where

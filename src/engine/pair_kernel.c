@@ -447,9 +447,9 @@ typedef struct { /* pass 2's output */
  * `prefetch` (a constant: the large systems' instance) asks, PREFETCH candidates ahead, for the
  * lines of the partner's velocity, estimate and spin, which come from DRAM once the state
  * exceeds the last-level cache: a partner's row of the cell grid lies thousands of particles
- * away in storage. Measured (docs/benchmarks.md, eleventh round): 1.11 times the rate without
- * at 3.4e5 particles, 0.93 at 9.4e4 and 0.95 at 8.5e3, hence the threshold (BL_PREFETCH_MIN
- * particles). */
+ * away in storage. Measured (docs/benchmarks.md, eleventh round): 1.05 - 1.11 times the rate
+ * without at 3.4e5 particles and 1.14 at 1e6, 0.93 at 9.4e4 and 0.95 at 8.5e3, hence the
+ * threshold (BL_PREFETCH_MIN particles). */
 enum { PREFETCH = 8 };
 static inline void prefetch_partner(const pair_view *v, size_t j) {
   const double *const lines[9] = {v->vx, v->vy, v->vz, v->ex, v->ey, v->ez, v->wx, v->wy, v->wz};

@@ -63,15 +63,16 @@ typedef struct {
   X(ey) X(ez) X(glue_dz) X(x0) X(y0) X(z0) X(px) X(py)
 // clang-format on
 
+/* Particles from which the pair kernel's gather prefetches its partners' lines (pair_kernel.c):
+ * where the state outgrows the last-level cache (between 9.4e4 and 3.4e5 on the machine
+ * measured, docs/benchmarks.md). */
+#define BL_PREFETCH_MIN 131072
+
 /* Verlet list in CSR form: pairs (i, nbr[k]) for k in [first[i], first[i+1]), owned by the
  * mobile partner of lower index (own[k] = i, so that the candidate test runs over the flat list
  * and vectorises); zeta is the Cundall-Strack spring of that pair. Indices are 32-bit (the
  * build refuses more than BL_NLIST_MAX particles) and the periodic image is one byte: the list
  * is most of the memory of a large system. */
-/* Particles from which the pair kernel's gather prefetches its partners' lines (pair_kernel.c):
- * where the state outgrows the last-level cache (between 9.4e4 and 3.4e5 on the machine
- * measured, docs/benchmarks.md). */
-#define BL_PREFETCH_MIN 131072
 #define BL_NLIST_MAX INT32_MAX /* (the vector candidate test gathers with signed 32-bit indices) */
 #define BL_IMAGE(ix, iy) ((unsigned char)((ix) + 1 + 3 * ((iy) + 1))) /* ix, iy in {-1, 0, 1} */
 /* A thread's rows in a build shared by a run's threads (bl_nlist_build_rows), in arrays of its
