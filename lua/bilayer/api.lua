@@ -102,7 +102,7 @@ bilayer.api = {
     {"restore", "method", "sim:restore(path)", "Loads a checkpoint into a simulation built the same way."},
     {"guards", "method", "sim:guards{overlap=0.5, speed=10, height=1, action=\"stop\", checkpoint=}",
      "Sets the physical guards checked every 64 steps; returns the settings and warnings."},
-    {"stats", "method", "sim:stats()", "List rebuilds, pair checks, listed pairs, sorts of the storage order."},
+    {"stats", "method", "sim:stats()", "List rebuilds, pair checks, listed pairs, sorts of the storage order, and threaded_steps: the steps run by more than one thread (a run takes one where each would get fewer than thread_min mobile particles)."},
     {"get_species", "method", "sim:get_species(name)", "The species of that name."},
     {"all_species", "method", "sim:all_species()", "Every species, in the order they were made."},
     {"close", "method", "sim:close()", "Ends the output and frees the simulation."},

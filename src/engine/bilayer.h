@@ -233,10 +233,11 @@ size_t bl_sim_pairs_brute(bl_sim *sim, double margin, size_t *pairs, size_t cap)
 
 /* ---- statistics of the run ---- */
 typedef struct {
-  uint64_t rebuilds;    /* Verlet-list rebuilds */
-  uint64_t pair_checks; /* candidate pairs visited in force loops */
-  size_t list_pairs;    /* pairs in the current list */
-  uint64_t sorts;       /* sorts of the storage order (bl_sim_set_sort_every) */
+  uint64_t rebuilds;       /* Verlet-list rebuilds */
+  uint64_t pair_checks;    /* candidate pairs visited in force loops */
+  size_t list_pairs;       /* pairs in the current list */
+  uint64_t sorts;          /* sorts of the storage order (bl_sim_set_sort_every) */
+  uint64_t threaded_steps; /* steps run by a team of more than one thread */
 } bl_stats;
 void bl_sim_stats(const bl_sim *sim, bl_stats *st);
 

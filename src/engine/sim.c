@@ -212,6 +212,9 @@ typedef struct {
   double plate_z[2], plate_vz[2]; /* the plate at the end of step s, in slot s % 2: the master
                                    * writes the next slot while others may still read this one */
   int stop; /* an interrupt seen before the first barrier: the step completes, then the run stops */
+  int team; /* the threads the run asked for its team (OpenMP may give fewer) */
+  int regroup; /* the scene wants another team (step_after): it ends after this step, and the run
+                * goes on with a new one */
   double worst[BL_MAX_THREADS];
 } run_shared;
 
@@ -265,13 +268,22 @@ static bl_status step_rebuild(bl_sim *sim, run_shared *sh, int t, int nt) {
 }
 
 /* After a step, on the master thread (Lua lives there): events, observers, the caller's hooks
- * (output frames). */
-static bl_status step_after(bl_sim *sim) {
+ * (output frames). A callback may change the scene (glue or add a particle, change a law, the
+ * box or the thread count: whatever makes forces_valid 0): the run then goes on from the state
+ * as a new sim:run would start from it, prepared anew (the runs of mobile and glued particles,
+ * the laws' kernel, the threads' sums, the list and the forces), so that a run whose observer
+ * glues a particle at step s is the run stopped at s, the particle glued, and run on, bit for
+ * bit; where the new scene wants another number of threads than the team's (or an observer of
+ * contact events, which are recorded in order, was attached), the team ends after this step
+ * (sh->regroup) and bl_sim_run starts one of the right size. */
+static bl_status step_after(bl_sim *sim, run_shared *sh) {
   if (sim->nevents) bl_observers_events(sim);
   bl_status st = BL_OK;
   if (sim->nobservers) st = bl_observers_sample(sim);
   for (int k = 0; st == BL_OK && k < sim->nhooks; k++)
     st = sim->hooks[k].after_step(sim->hooks[k].user, sim);
+  if (st == BL_OK && !sim->forces_valid) st = bl_sim_prepare(sim);
+  sh->regroup = st == BL_OK && bl_sim_threads_used(sim) != sh->team;
   return st;
 }
 
@@ -344,49 +356,60 @@ static bl_status sim_step(bl_sim *sim, run_shared *sh, int t, int nt, uint64_t s
   if (!step_after_needed(sim)) return BL_OK; /* nothing reads it: no barrier either */
 #pragma omp barrier
 #pragma omp master
-  sh->st = step_after(sim);
+  sh->st = step_after(sim, sh);
 #pragma omp barrier
   return sh->st;
 }
 
+/* Steps [*k, nsteps) of a run on a team of nt threads, until the last, an interrupt, an error
+ * or a scene that wants another team (sh->regroup); *k counts the steps done. */
+static bl_status run_team(bl_sim *sim, run_shared *sh, int nt, uint64_t step0, uint64_t nsteps,
+                          uint64_t *k) {
+  bl_status st = BL_OK;
+  const uint64_t k0 = *k;
+  sh->team = nt, sh->regroup = 0;
+  if (nt <= 1) {
+    int stop = 0, kicked = 0;
+    while (*k < nsteps && !stop && !sh->regroup) {
+      if ((st = sim_step(sim, sh, 0, 1, step0 + *k, *k + 1 == nsteps, &stop, &kicked)) != BL_OK)
+        break;
+      ++*k;
+    }
+    return st;
+  }
+#pragma omp parallel num_threads(nt)
+  {
+    /* the shares follow the team OpenMP gave (fewer threads than asked where its limits say
+     * so: OMP_THREAD_LIMIT), so that no share is left without a thread */
+    const int t = bl_thread_id(), team = bl_thread_team();
+    int stop = 0, kicked = 0;
+    for (uint64_t j = k0; j < nsteps; j++) {
+      const bl_status s = sim_step(sim, sh, t, team, step0 + j, j + 1 == nsteps, &stop, &kicked);
+      if (s != BL_OK) { /* every thread has the same status, read after the same barrier */
+        if (t == 0) st = s;
+        break;
+      }
+      if (t == 0) *k = j + 1, sim->stats.threaded_steps += team > 1;
+      /* as every thread read them after the step's last barrier (regroup: written only in the
+       * next step's step_after, which no thread reaches before all have read this one) */
+      if (stop || sh->regroup) break;
+    }
+  }
+  return st;
+}
+
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
-  run_shared sh = {bl_sim_prepare(sim), BL_OK, {0, 0, 0}, {0, 0}, {0, 0}, 0, {0}};
+  run_shared sh = {bl_sim_prepare(sim), BL_OK, {0, 0, 0}, {0, 0}, {0, 0}, 0, 1, 0, {0}};
   if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
   /* the hooks see the state a run starts from: an output's first frame is the initial state */
   for (int h = 0; sh.st == BL_OK && h < sim->nhooks; h++)
     sh.st = sim->hooks[h].after_step(sim->hooks[h].user, sim);
-  const int nt = bl_sim_threads_used(sim);
+  if (sh.st == BL_OK && !sim->forces_valid) sh.st = bl_sim_prepare(sim); /* (as step_after) */
   const uint64_t step0 = sim->step;
   bl_status st = sh.st;
-  if (st == BL_OK && nsteps > 0) {
-    if (nt <= 1) {
-      int stop = 0, kicked = 0;
-      while (k < nsteps && !stop) {
-        if ((st = sim_step(sim, &sh, 0, 1, step0 + k, k + 1 == nsteps, &stop, &kicked)) != BL_OK)
-          break;
-        k++;
-      }
-    } else {
-#pragma omp parallel num_threads(nt)
-      {
-        /* the shares follow the team OpenMP gave (fewer threads than asked where its limits
-         * say so: OMP_THREAD_LIMIT), so that no share is left without a thread */
-        const int t = bl_thread_id(), team = bl_thread_team();
-        int stop = 0, kicked = 0;
-        for (uint64_t j = 0; j < nsteps; j++) {
-          const bl_status s =
-              sim_step(sim, &sh, t, team, step0 + j, j + 1 == nsteps, &stop, &kicked);
-          if (s != BL_OK) { /* every thread has the same status, read after the same barrier */
-            if (t == 0) st = s;
-            break;
-          }
-          if (t == 0) k = j + 1;
-          if (stop) break; /* as every thread read it after the step's first barrier */
-        }
-      }
-    }
-  }
+  while (st == BL_OK && k < nsteps && !sh.stop)
+    st = run_team(sim, &sh, bl_sim_threads_used(sim), step0, nsteps, &k);
   /* a step that failed before its pair loop did not complete; one that failed after it did */
   if (st == BL_OK && k && !bl_state_finite(sim)) st = nonfinite(sim);
   if (st == BL_OK && sh.stop)

@@ -350,11 +350,12 @@ static int lsim_stats(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
   bl_stats st;
   bl_sim_stats(sim, &st);
-  lua_createtable(L, 0, 4);
+  lua_createtable(L, 0, 5);
   set_number(L, "rebuilds", (double)st.rebuilds);
   set_number(L, "sorts", (double)st.sorts);
   set_number(L, "pair_checks", (double)st.pair_checks);
   set_number(L, "list_pairs", (double)st.list_pairs);
+  set_number(L, "threaded_steps", (double)st.threaded_steps);
   return 1;
 }
 
