@@ -108,6 +108,10 @@ add_test(NAME checkpoint.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/re
 # SIGINT stops a two-thread run with nothing attached (its master runs ahead to the next plate)
 add_test(NAME checkpoint.interrupt_threads COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/threads.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 add_test(NAME checkpoint.interrupt_plain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/plain.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
+# runs ended early (a callback's false, a caught error) are replayed to where they ended
+add_test(NAME checkpoint.resume_early_runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/early.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
+# a refused resume leaves the output as it was; the resume then made right continues it
+add_test(NAME checkpoint.resume_refused COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/refused.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # the prompt on a pseudo-terminal: values, multi-line, help, Tab, Ctrl-C, post-mortem, history
 add_test(NAME prompt.workbench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prompt/run.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR})
 # help(), Tab completion and docs/api.md come from lua/bilayer/api.lua: it matches the bindings

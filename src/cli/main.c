@@ -337,6 +337,8 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   char *text = bl_checkpoint_meta(ck, "scenario", &step);
   char *file = bl_checkpoint_meta(ck, "scenario_file", NULL);
   char *params = bl_checkpoint_meta(ck, "parameters", NULL);
+  char *early = bl_checkpoint_meta(ck, "early_runs", NULL); /* (lua_run.c) */
+  char *dir = bl_checkpoint_meta(ck, "directory", NULL);    /* (lua_output.c) */
   int status = EXIT_ERROR;
   char **args = NULL;
   if (!text || !*text) {
@@ -362,12 +364,19 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   lua_setfield(L, -2, "_resume");
   lua_pushinteger(L, (lua_Integer)step);
   lua_setfield(L, -2, "_resume_step");
+  lua_pushstring(L, early ? early : "");
+  lua_setfield(L, -2, "_resume_early");
+  lua_pushstring(L, dir ? dir : "");
+  lua_setfield(L, -2, "_resume_directory");
   lua_pop(L, 1);
   fprintf(stderr, "bilayer: resuming %s from %s (step %llu)\n", file && *file ? file : "?", ck,
           step);
   int ok = run_text(L, text, strlen(text), file && *file ? file : ck);
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
-  if (lua_getfield(L, -1, "_resume") != LUA_TNIL) {
+  /* the checkpoint never reached (a script that failed meanwhile did so on the replay's state:
+   * this is why); one refused by the restore has said why */
+  lua_getfield(L, -1, "_resume_tried");
+  if (!lua_toboolean(L, -1) && lua_getfield(L, -2, "_resume") != LUA_TNIL) {
     fprintf(stderr,
             "bilayer: resume: the scenario ended before reaching step %llu of the "
             "checkpoint (other parameters?)\n",
@@ -376,7 +385,7 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   }
   status = exit_status(ok);
 done:
-  free(args), free(text), free(file), free(params);
+  free(args), free(text), free(file), free(params), free(early), free(dir);
   return status;
 }
 

@@ -7,10 +7,12 @@
  * (Fig. 1); given several files, F and T_g against the parameter that differs (Figs. 3, 4). */
 #include "bilayer_io.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define GAMMA "\xce\x93" /* UTF-8, which the cairo terminals draw */
 #define GAMMA_LABEL                                                                                \
@@ -674,6 +676,21 @@ static void draw_all(plotter *p, char (*groups)[64], int ng) {
   top_view(p);
 }
 
+/* Whether the figures PREFIX_*.png can be written: the folder of PREFIX is there and writable;
+ * else one line saying why (gnuplot would print a block per figure and fail at the end). */
+static int prefix_writable(const char *prefix) {
+  const char *slash = strrchr(prefix, '/');
+  char dir[1024];
+  if (!slash)
+    snprintf(dir, sizeof dir, ".");
+  else
+    snprintf(dir, sizeof dir, "%.*s", slash == prefix ? 1 : (int)(slash - prefix), prefix);
+  if (access(dir, W_OK | X_OK) == 0) return 1;
+  fprintf(stderr, "bilayer: plot: cannot write the figures %s_*.png: folder '%s': %s\n", prefix,
+          dir, strerror(errno));
+  return 0;
+}
+
 int bl_plot_command(int argc, char **argv) {
   int nfiles = 0;
   while (2 + nfiles < argc && is_h5(argv[2 + nfiles])) nfiles++;
@@ -682,6 +699,7 @@ int bl_plot_command(int argc, char **argv) {
     return 2;
   }
   const char *given = argc == 3 + nfiles ? argv[2 + nfiles] : NULL;
+  if (given && !prefix_writable(given)) return 1;
   int status = 0;
   for (int f = 0; f < nfiles; f++) {
     const char *file = argv[2 + f];

@@ -363,6 +363,7 @@ bl_guards *bl_sim_guards(bl_sim *sim);
 /* ---- what checkpoints carry besides the state (src/io/ writes them: bilayer_io.h) ---- */
 /* Text saved with every checkpoint (the scenario, its file and parameters, for resuming). */
 bl_status bl_sim_set_meta(bl_sim *sim, const char *key, const char *value);
+const char *bl_sim_meta(const bl_sim *sim, const char *key); /* NULL where none */
 /* Moves the clock to a later step without integrating (replaying a scenario up to a checkpoint). */
 void bl_sim_skip_to(bl_sim *sim, uint64_t step);
 

@@ -130,6 +130,12 @@ bl_status bl_sim_set_meta(bl_sim *sim, const char *key, const char *value) {
   return BL_OK;
 }
 
+const char *bl_sim_meta(const bl_sim *sim, const char *key) {
+  for (int k = 0; k < BL_META_MAX && sim->meta_key[k]; k++)
+    if (!strcmp(sim->meta_key[k], key)) return sim->meta_value[k];
+  return NULL;
+}
+
 void bl_sim_skip_to(bl_sim *sim, uint64_t step) {
   if (step <= sim->step) return;
   sim->step = step;

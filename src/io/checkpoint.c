@@ -515,7 +515,8 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
     return BL_EINVAL;
   bl_xyzr_sync(&sim->p, 0, sim->p.n);
   sim->forces_valid = 1;
-  return BL_OK;
+  /* the output is changed only now that the state is the checkpoint's */
+  return bl_sim_output(sim) ? bl_output_resume_commit(bl_sim_output(sim)) : BL_OK;
 }
 
 char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step) {

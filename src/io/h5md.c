@@ -29,6 +29,13 @@ struct bl_output {
   double interval, flush, next_frame, last_flush_wall;
   double *buf;
   char started[32];
+  /* A resumed run's output before its checkpoint is restored (bl_output_reopen): nothing is
+   * written, the attributes given meanwhile are kept here, and bl_output_resume_commit cuts the
+   * frames and writes them; a resume refused before that leaves the file as it was. */
+  int pending;
+  uint64_t resume_step;
+  char *held_key[8], *held_value[8];
+  int nheld;
 };
 
 static double wall(void) {
@@ -289,21 +296,11 @@ static hsize_t cut_frames(hid_t g, uint64_t step) {
   return keep;
 }
 
-bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
-                           double flush, bl_output **out) {
-  *out = NULL;
-  FILE *probe = fopen(path, "r");
-  if (!probe) return bl_output_open(sim, path, 0, interval, flush, out);
-  fclose(probe);
-  if (bl_sim_output(sim)) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
-  if (!(interval > 0) || !(flush > 0))
-    return bl_fail(sim, BL_EINVAL, "output: interval and flush must be positive");
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  bl_output *o = calloc(1, sizeof *o);
-  if (!o) return bl_fail(sim, BL_ENOMEM, "out of memory");
-  o->sim = sim;
-  snprintf(o->path, sizeof o->path, "%s", path);
-  o->file = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+/* Opens the existing output read-write, its species' groups and their frames up to `step`
+ * (those after it cut off: they come again); 0 where the file is not this run's output. */
+static int continue_file(bl_output *o, uint64_t step) {
+  bl_sim *sim = o->sim;
+  o->file = H5Fopen(o->path, H5F_ACC_RDWR, H5P_DEFAULT);
   o->nsp = sim->nspecies;
   o->sp = calloc((size_t)o->nsp + 1, sizeof *o->sp);
   o->buf = malloc(3 * (sim->p.n + 1) * sizeof *o->buf);
@@ -336,14 +333,82 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
     for (int s = 0; o->sp && s < o->nsp; s++)
       if (o->sp[s].group > 0) H5Gclose(o->sp[s].group);
     if (o->file >= 0) H5Fclose(o->file);
-    free(o->buf), free(o->sp), free(o);
-    return bl_fail(sim, BL_EIO, "output: cannot continue '%s' (not this run's output?)", path);
+    free(o->buf), free(o->sp);
+    o->file = -1, o->sp = NULL, o->buf = NULL, o->nsp = 0;
   }
+  return ok;
+}
+
+/* Whether path is an output that this run could continue: its species' groups there, each
+ * with its time series and as many particles (read only: nothing is changed). */
+static int continuable(const bl_sim *sim, const char *path) {
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t parts = f >= 0 ? H5Gopen2(f, "particles", H5P_DEFAULT) : -1;
+  int ok = parts >= 0;
+  for (int s = 0; ok && s < sim->nspecies; s++) {
+    char name[3 * BL_NAME_MAX];
+    snprintf(name, sizeof name, "%s/position/step", sim->species[s].name);
+    ok = H5Lexists(parts, sim->species[s].name, H5P_DEFAULT) > 0 &&
+         H5Lexists(parts, name, H5P_DEFAULT) > 0;
+    snprintf(name, sizeof name, "%s/position/value", sim->species[s].name);
+    hid_t d = ok ? H5Dopen2(parts, name, H5P_DEFAULT) : -1, sp = d >= 0 ? H5Dget_space(d) : -1;
+    hsize_t dims[3] = {0, 0, 0};
+    size_t n = 0;
+    for (size_t i = 0; i < sim->p.n; i++) n += sim->p.species[i] == s;
+    ok = sp >= 0 && H5Sget_simple_extent_ndims(sp) == 3 &&
+         H5Sget_simple_extent_dims(sp, dims, NULL) == 3 && dims[1] == n;
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+  }
+  if (parts >= 0) H5Gclose(parts);
+  if (f >= 0) H5Fclose(f);
+  return ok;
+}
+
+bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
+                           double flush, bl_output **out) {
+  *out = NULL;
+  FILE *probe = fopen(path, "r");
+  if (!probe) /* (a new file would hold the frames from the checkpoint on, apart from the rest) */
+    return bl_fail(sim, BL_EIO, "resume: the output '%s' to continue is not here", path);
+  fclose(probe);
+  if (bl_sim_output(sim)) return bl_fail(sim, BL_EINVAL, "output: this simulation has one already");
+  if (!(interval > 0) || !(flush > 0))
+    return bl_fail(sim, BL_EINVAL, "output: interval and flush must be positive");
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  if (!continuable(sim, path))
+    return bl_fail(sim, BL_EIO,
+                   "resume: the output '%s' holds another scene than this one (other parameters, "
+                   "or another run's file of that name?): left as it is",
+                   path);
+  bl_output *o = calloc(1, sizeof *o);
+  if (!o) return bl_fail(sim, BL_ENOMEM, "out of memory");
+  o->sim = sim;
+  snprintf(o->path, sizeof o->path, "%s", path);
+  o->file = -1, o->pending = 1, o->resume_step = step;
   o->interval = interval, o->flush = flush, o->next_frame = sim->time;
   o->last_flush_wall = wall();
   now_iso(o->started, sizeof o->started);
-  *out = o;
-  return install(o); /* the frames cut off are gone from the file at once */
+  bl_status st = bl_sim_add_hook(sim, (bl_hook){output_tick, output_close_hook, o});
+  if (st != BL_OK)
+    free(o);
+  else
+    *out = o;
+  return st;
+}
+
+bl_status bl_output_resume_commit(bl_output *o) {
+  if (!o->pending) return BL_OK;
+  if (!continue_file(o, o->resume_step))
+    return bl_fail(o->sim, BL_EIO, "output: cannot continue '%s' (not this run's output?)",
+                   o->path);
+  o->pending = 0;
+  for (int k = 0; k < o->nheld; k++) {
+    bl_output_attr(o, o->held_key[k], o->held_value[k]);
+    free(o->held_key[k]), free(o->held_value[k]);
+  }
+  o->nheld = 0;
+  return flush_structure(o); /* (the frames cut off are gone from the file now) */
 }
 
 bl_output *bl_sim_output(const bl_sim *sim) { return bl_sim_hook_user(sim, output_tick); }
@@ -351,6 +416,17 @@ double bl_output_next_frame(const bl_output *o) { return o->next_frame; }
 void bl_output_set_next_frame(bl_output *o, double t) { o->next_frame = t; }
 
 bl_status bl_output_attr(bl_output *o, const char *key, const char *value) {
+  if (o->pending) { /* (kept for bl_output_resume_commit, the last value of a key winning) */
+    int k = 0;
+    while (k < o->nheld && strcmp(o->held_key[k], key)) k++;
+    if (k == 8) return bl_fail(o->sim, BL_EINVAL, "output: too many attributes before a resume");
+    char *v = strdup(value), *name = k < o->nheld ? o->held_key[k] : strdup(key);
+    if (!v || !name) return free(v), bl_fail(o->sim, BL_ENOMEM, "out of memory");
+    if (k < o->nheld) free(o->held_value[k]);
+    o->held_key[k] = name, o->held_value[k] = v;
+    if (k == o->nheld) o->nheld++;
+    return BL_OK;
+  }
   hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);
   attr_string(par, key, value);
   H5Gclose(par);
@@ -537,6 +613,7 @@ static void write_xdmf(const bl_output *o, int legacy) {
 }
 
 bl_status bl_output_flush(bl_output *o) {
+  if (o->pending) return BL_OK; /* (a resume not yet restored: the file as it was) */
   write_observers(o);
   char now[32];
   now_iso(now, sizeof now);
@@ -558,6 +635,7 @@ bl_status bl_output_flush(bl_output *o) {
 static bl_status output_tick(void *user, bl_sim *sim) {
   bl_output *o = user;
   bl_status st = BL_OK;
+  if (o->pending) return BL_OK;
   if (sim->time + 1e-6 * sim->cfg.dt >= o->next_frame) {
     size_t n = 0;
     for (int s = 0; s < o->nsp; s++) n += o->sp[s].count;
@@ -577,6 +655,11 @@ static bl_status output_tick(void *user, bl_sim *sim) {
 
 /* The output's end: results, last flush, file closed; the hook is already gone. */
 static bl_status output_end(bl_output *o) {
+  if (o->pending) { /* a resume that never restored its checkpoint: the file untouched */
+    for (int k = 0; k < o->nheld; k++) free(o->held_key[k]), free(o->held_value[k]);
+    free(o);
+    return BL_OK;
+  }
   bl_status st = bl_output_flush(o);
   for (int s = 0; s < o->nsp; s++) H5Gclose(o->sp[s].group);
   if (H5Fclose(o->file) < 0 && st == BL_OK) st = bl_fail(o->sim, BL_EIO, "output: close failed");

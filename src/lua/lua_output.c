@@ -5,6 +5,8 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
 /* The scenario's text, for provenance; empty when run interactively. The text that ran (set by
  * the command, also when resuming) when there is one, else the file's. */
@@ -73,11 +75,36 @@ int lsim_output(lua_State *L) {
   double interval = lopt_number(L, 2, "interval", 0.01), flush = lopt_number(L, 2, "flush", 10);
   bl_output *out;
   uint64_t resume_step;
-  bl_status st =
-      lresume_pending(L, &resume_step)
-          ? bl_output_reopen(sim, file, resume_step, interval, flush, &out)
-          : bl_output_open(sim, file, lopt_boolean(L, 2, "overwrite", 0), interval, flush, &out);
+  const int resuming = lresume_pending(L, &resume_step);
+  FILE *probe = resuming ? fopen(file, "r") : NULL;
+  if (probe) fclose(probe);
+  if (resuming) { /* a refusal here says why itself (main.c adds nothing) */
+    lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+    lua_pushboolean(L, 1), lua_setfield(L, -2, "_resume_tried");
+    lua_pop(L, 1);
+  }
+  if (resuming && !probe) { /* (a new file would hold the frames from the checkpoint on alone) */
+    lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+    lua_getfield(L, -1, "_resume_directory");
+    const char *dir = lua_tostring(L, -1);
+    char cwd[4096];
+    if (!dir || !*dir || (getcwd(cwd, sizeof cwd) && !strcmp(cwd, dir)))
+      return luaL_error(L, "resume: the output '%s' to continue is not here (other parameters?)",
+                        file);
+    return luaL_error(L,
+                      "resume: the output '%s' to continue is not here: resume in the directory "
+                      "the run was started in (%s)",
+                      file, dir);
+  }
+  bl_status st = resuming ? bl_output_reopen(sim, file, resume_step, interval, flush, &out)
+                          : bl_output_open(sim, file, lopt_boolean(L, 2, "overwrite", 0), interval,
+                                           flush, &out);
   if (st != BL_OK) return lsim_fail(L, sim);
+  if (resuming) { /* (opened: whether the checkpoint is reached is main.c's to say again) */
+    lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+    lua_pushnil(L), lua_setfield(L, -2, "_resume_tried");
+    lua_pop(L, 1);
+  }
   snprintf(ls->output_path, sizeof ls->output_path, "%s", file);
   lprovenance_scenario(L);
   bl_output_attr(out, "scenario", lua_tostring(L, -1));

@@ -208,19 +208,60 @@ static void parse_options(lua_State *L, lsim *s, run_opts *o, char *ckbuf, size_
 
 /* ---- resume ---- */
 
-/* bilayer resume: runs that ended before the checkpoint are skipped (the clock moves on; returns
- * 1), the run during which it was written restores it and goes on from there. */
-static int resume_pending_run(lua_State *L, bl_sim *sim, const run_opts *o, run_state *rs) {
+/* The runs that ended before their last step (a callback returned false, an error or an
+ * interrupt that the script caught), which a replay cannot know from the script: one line
+ * "index start end" each (the sim's sim:run calls counted from 0, steps), in the checkpoints'
+ * metadata "early_runs". */
+#define EARLY_RUNS "early_runs"
+static void note_early_end(lua_State *L, bl_sim *sim, uint64_t index, uint64_t start,
+                           uint64_t end) {
+  const char *old = bl_sim_meta(sim, EARLY_RUNS);
+  lua_pushfstring(L, "%s%I %I %I\n", old ? old : "", (lua_Integer)index, (lua_Integer)start,
+                  (lua_Integer)end);
+  if (bl_sim_set_meta(sim, EARLY_RUNS, lua_tostring(L, -1)) != BL_OK) lsim_fail(L, sim);
+  lua_pop(L, 1);
+}
+
+/* Where the checkpoint's run `index` ended early: 1 and its start and end steps. */
+static int early_end(lua_State *L, uint64_t index, uint64_t *start, uint64_t *end) {
+  const char *log = module_string(L, "_resume_early");
+  for (const char *line = log; line && *line;
+       line = strchr(line, '\n') ? strchr(line, '\n') + 1 : "") {
+    unsigned long long k, a, b;
+    if (sscanf(line, "%llu %llu %llu", &k, &a, &b) == 3 && k == index)
+      return *start = a, *end = b, 1;
+  }
+  return 0;
+}
+
+/* bilayer resume: runs that ended before the checkpoint are skipped (the clock moves on to where
+ * each ended: its last step, or where the checkpoint says it stopped early; returns 1), the run
+ * during which it was written restores it and goes on from there. */
+static int resume_pending_run(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
+  bl_sim *sim = s->sim;
   uint64_t resume_step;
   if (!lresume_pending(L, &resume_step)) return 0;
-  uint64_t start = bl_sim_step(sim);
+  uint64_t start = bl_sim_step(sim), early_start, early_stop;
   if (resume_step < start) luaL_error(L, "resume: the checkpoint is older than this run");
+  if (early_end(L, s->runs - 1, &early_start, &early_stop)) {
+    if (early_start != start || early_stop > start + o->total || early_stop > resume_step)
+      luaL_error(L,
+                 "resume: this run starts at step %I, the checkpoint's run %I at step %I "
+                 "(other parameters?)",
+                 (lua_Integer)start, (lua_Integer)s->runs, (lua_Integer)early_start);
+    bl_sim_skip_to(sim, early_stop);
+    rs->done = early_stop - start;
+    return 1;
+  }
   if (start + o->total < resume_step) {
     bl_sim_skip_to(sim, start + o->total);
     rs->done = o->total;
     return 1;
   }
   const char *ck = module_string(L, "_resume");
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY); /* (main.c: a refusal says why itself) */
+  lua_pushboolean(L, 1), lua_setfield(L, -2, "_resume_tried");
+  lua_pop(L, 1);
   bl_sim_skip_to(sim, resume_step);
   if (bl_sim_resume(sim, ck) != BL_OK) lsim_fail(L, sim);
   fprintf(stderr, "bilayer: resumed at t = %.6g s (step %llu) from %s\n", bl_sim_time(sim),
@@ -357,14 +398,23 @@ static void report_warnings(lua_State *L, lsim *s) {
 }
 
 /* Counts s as running until sim:run returns or raises (a to-be-closed value): sim:close from a
- * callback is refused meanwhile (lsim_close). */
+ * callback is refused meanwhile (lsim_close); and notes a run that ended before its last step
+ * (note_early_end). */
+typedef struct {
+  lsim *s;
+  uint64_t index, start, total;
+} running_run;
 static int running_end(lua_State *L) {
-  (*(lsim **)lua_touserdata(L, 1))->running--;
+  running_run *r = lua_touserdata(L, 1);
+  r->s->running--;
+  const uint64_t now = r->s->sim ? bl_sim_step(r->s->sim) : 0;
+  if (r->s->sim && now < r->start + r->total) note_early_end(L, r->s->sim, r->index, r->start, now);
   return 0;
 }
 
-static void running_begin(lua_State *L, lsim *s) {
-  *(lsim **)lua_newuserdatauv(L, sizeof s, 0) = s; /* s lives: the sim is argument 1 */
+static void running_begin(lua_State *L, lsim *s, uint64_t total) {
+  running_run *r = lua_newuserdatauv(L, sizeof *r, 0); /* s lives: the sim is argument 1 */
+  *r = (running_run){s, s->runs++, bl_sim_step(s->sim), total};
   if (luaL_newmetatable(L, "bilayer.running"))
     lua_pushcfunction(L, running_end), lua_setfield(L, -2, "__close");
   lua_setmetatable(L, -2);
@@ -383,9 +433,9 @@ int lsim_run(lua_State *L) {
   run_state rs = {0, 0, now, 0, now, 0};
   s->L = L;
   s->motion_err[0] = 0;
-  running_begin(L, s);
+  running_begin(L, s, o.total);
   bl_interrupt_clear();
-  if (!resume_pending_run(L, s->sim, &o, &rs)) run_loop(L, s, &o, &rs);
+  if (!resume_pending_run(L, s, &o, &rs)) run_loop(L, s, &o, &rs);
   report_warnings(L, s);
   lua_pushinteger(L, (lua_Integer)rs.done);
   lua_pushinteger(L, (lua_Integer)rs.ran);

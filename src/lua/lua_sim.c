@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 /* A new, empty simulation handle on the stack (its bl_sim is set by the caller). */
 static lsim *lsim_push(lua_State *L) {
@@ -39,9 +40,15 @@ static int lsim_restore(lua_State *L) {
   return 0;
 }
 
+/* sim:checkpoint(path). While bilayer resume replays the script up to its checkpoint, the runs
+ * before it are skipped and the state is not the run's: nothing is written (the checkpoint
+ * being resumed holds the later state; writing this one would overwrite it with the replay's). */
 static int lsim_checkpoint(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  if (bl_sim_checkpoint(sim, luaL_checkstring(L, 2)) != BL_OK) return lsim_fail(L, sim);
+  const char *path = luaL_checkstring(L, 2);
+  uint64_t step;
+  if (lresume_pending(L, &step)) return 0;
+  if (bl_sim_checkpoint(sim, path) != BL_OK) return lsim_fail(L, sim);
   return 0;
 }
 
@@ -102,6 +109,8 @@ static int lbilayer_new(lua_State *L) {
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   lua_getfield(L, -1, "_script");
   bl_sim_set_meta(s->sim, "scenario_file", lua_isstring(L, -1) ? lua_tostring(L, -1) : "");
+  char cwd[4096]; /* (named by bilayer resume where the output is not found) */
+  bl_sim_set_meta(s->sim, "directory", getcwd(cwd, sizeof cwd) ? cwd : "");
   lua_pop(L, 4);
   lview_auto(L, -1);
   return 1;

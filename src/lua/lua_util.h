@@ -25,7 +25,8 @@ typedef struct {
   double ramp_time;            /* seconds over which plate changes act; < 0: one plate period */
   unsigned long warnings_seen; /* guard warnings already reported */
   char output_path[1024];      /* sim:output's file ("" without one): names the checkpoint */
-  int running; /* sim:run calls under way (a callback may not close the simulation) */
+  int running;   /* sim:run calls under way (a callback may not close the simulation) */
+  uint64_t runs; /* sim:run calls so far (bilayer resume matches them with the checkpoint's) */
 } lsim;
 
 /* A handle to something inside a simulation: the sim userdata is its user value. */

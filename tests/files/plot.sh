@@ -31,5 +31,11 @@ check $? "a PDF for every PNG ($(grep -c '\.png$' list.txt) of each)"
 check $? "plot A.h5 A.h5 exits 0"
 grep -q "no command-line parameter differs between the files: no sweep figures" err.txt
 check $? "  and says why there is no sweep: $(tail -1 err.txt)"
+# a PREFIX in a folder that is not there: one line naming it, exit 1, nothing on stdout (gnuplot
+# had printed a block per figure, and the figures' bytes went to stdout)
+"$bilayer" plot ../data/tiny.h5 nowhere/x > out.txt 2> err.txt
+st=$?
+[ $st = 1 ] && [ ! -s out.txt ] && [ "$(wc -l < err.txt)" = 1 ] && grep -q "folder 'nowhere': No such file or directory" err.txt
+check $? "plot into a folder not there: exit $st, one line: $(head -c 200 err.txt), stdout $(wc -c < out.txt) bytes"
 echo "$fails failed"
 [ "$fails" = 0 ]

@@ -22,8 +22,14 @@ echo "resumed:       $resumed"
 h5diff full.h5 cut.h5 /particles || fail "particle frames differ"
 h5diff full.h5 cut.h5 /observables || fail "observer results differ"
 # a checkpoint beyond the script's runs (time shortened on the command line)
-"$bilayer" resume first.ck.h5 die=0 tag=short time=0.05 > /dev/null 2> short.err && fail "resume past a changed scenario passed"
+# (and its output, which the resume would continue, left as it was)
+before=$(md5sum < cut.h5)
+"$bilayer" resume first.ck.h5 die=0 tag=cut time=0.05 > /dev/null 2> short.err && fail "resume past a changed scenario passed"
 grep -q "ended before reaching step 20000" short.err || fail "short resume: $(cat short.err)"
+[ "$(md5sum < cut.h5)" = "$before" ] || fail "the refused resume changed the output"
+# another output name: the output to continue is not there
+"$bilayer" resume first.ck.h5 die=0 tag=short > /dev/null 2> short.err && fail "resume into another output passed"
+grep -q "the output 'short.h5' to continue is not here (other parameters?)" short.err || fail "another output: $(cat short.err)"
 if "$bilayer" resume ramp.lua > /dev/null 2> bad.err; then fail "resume of a non-checkpoint passed"; fi
 grep -q "not a checkpoint" bad.err || fail "resume of a Lua file: $(cat bad.err)"
 echo "ok: bit-identical after resume (state, observers, output file)"
