@@ -10,7 +10,7 @@
 #include <math.h>
 
 #define BL_NAME_MAX 32
-#define BL_ERR_MAX 256
+#define BL_ERR_MAX 1536    /* (a message may name a path of 1024 bytes) */
 #define BL_MAX_THREADS 256 /* a run's threads (bl_sim_set_threads, checkpoints, sim.c's table) */
 
 typedef struct {

@@ -219,6 +219,31 @@ static bl_status install(bl_output *o) {
   return flush_structure(o);
 }
 
+/* ParaView's side file of output `path` (legacy: the XDMF 2 one). */
+static void side_path(const char *path, int legacy, char *out, size_t cap) {
+  size_t len = strlen(path);
+  if (len > 3 && !strcmp(path + len - 3, ".h5")) len -= 3;
+  snprintf(out, cap, "%.*s%s", (int)len, path, legacy ? ".xdmf2.xmf" : ".xmf");
+}
+
+/* The side files made (empty: each flush writes them) when the output is, so that a name the
+ * .h5 fits but not their longer suffixes is refused at once, not at the first flush. */
+static bl_status make_side_files(bl_sim *sim, const char *path) {
+  char side[2][1100];
+  for (int legacy = 0; legacy < 2; legacy++) {
+    side_path(path, legacy, side[legacy], sizeof side[legacy]);
+    FILE *f = fopen(side[legacy], "w");
+    if (!f) {
+      const int why = errno;
+      if (legacy) remove(side[0]);
+      return bl_fail(sim, BL_EIO, "output: cannot create ParaView's side file '%s': %s",
+                     side[legacy], strerror(why));
+    }
+    fclose(f);
+  }
+  return BL_OK;
+}
+
 bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
                          double flush, bl_output **out) {
   *out = NULL;
@@ -239,10 +264,17 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   if (!o) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->sim = sim;
   snprintf(o->path, sizeof o->path, "%s", path);
+  errno = 0;
   o->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (o->file < 0) {
+    const int why = errno;
     free(o);
-    return bl_fail(sim, BL_EIO, "output: cannot create '%s'", path);
+    return bl_fail(sim, BL_EIO, "output: cannot create '%s'%s%s", path, why ? ": " : "",
+                   why ? strerror(why) : "");
+  }
+  if (make_side_files(sim, path) != BL_OK) { /* (nothing left on disk) */
+    H5Fclose(o->file), remove(path), free(o);
+    return BL_EIO;
   }
   o->interval = interval, o->flush = flush, o->next_frame = sim->time;
   o->last_flush_wall = wall();
@@ -589,13 +621,13 @@ static double *frame_times(const bl_output *o, int s) {
  * velocity, spin, id, species, mass and radius, at the frames' times in seconds. Written to
  * PATH.xmf for ParaView's default (Xdmf3) reader, and to PATH.xdmf2.xmf for its legacy "XDMF
  * Reader". */
-static void write_xdmf(const bl_output *o, int legacy) {
+static bl_status write_xdmf(const bl_output *o, int legacy) {
   char path[1100];
-  size_t len = strlen(o->path);
-  if (len > 3 && !strcmp(o->path + len - 3, ".h5")) len -= 3;
-  snprintf(path, sizeof path, "%.*s%s", (int)len, o->path, legacy ? ".xdmf2.xmf" : ".xmf");
+  side_path(o->path, legacy, path, sizeof path);
   FILE *f = fopen(path, "w");
-  if (!f) return;
+  if (!f) /* (a name the .h5 fits but not its side file's longer suffix, 255 bytes at most) */
+    return bl_fail(o->sim, BL_EIO, "output: cannot write ParaView's side file '%s': %s", path,
+                   strerror(errno));
   const char *base = strrchr(o->path, '/') ? strrchr(o->path, '/') + 1 : o->path;
   fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n");
   for (int s = 0; s < o->nsp; s++) {
@@ -609,7 +641,9 @@ static void write_xdmf(const bl_output *o, int legacy) {
     free(times);
   }
   fprintf(f, " </Domain>\n</Xdmf>\n");
-  fclose(f);
+  if (fclose(f) != 0)
+    return bl_fail(o->sim, BL_EIO, "output: writing '%s' failed: %s", path, strerror(errno));
+  return BL_OK;
 }
 
 bl_status bl_output_flush(bl_output *o) {
@@ -624,9 +658,9 @@ bl_status bl_output_flush(bl_output *o) {
   double f = bl_plate_frequency(o->sim); /* bilayer plot averages over one period */
   attr_doubles(par, "plate_frequency", &f, 1);
   H5Gclose(par);
-  write_xdmf(o, 0);
-  write_xdmf(o, 1);
+  const bl_status side = write_xdmf(o, 0) == BL_OK ? write_xdmf(o, 1) : BL_EIO;
   o->last_flush_wall = wall();
+  if (side != BL_OK) return side;
   if (H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0)
     return bl_fail(o->sim, BL_EIO, "output: flushing '%s' failed", o->path);
   return BL_OK;
