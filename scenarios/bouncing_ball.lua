@@ -1,5 +1,8 @@
 -- bouncing_ball.lua: one sphere on the vibrated plate; prints its height and the plate's once
--- per plate period. Above Gamma = pi (1 - e)/(1 + e) it settles into period-1 bouncing.
+-- per plate period. Above Gamma = pi (1 - e)/(1 + e) (0.55 at e = 0.7) the ball can leave the
+-- plate once a period (period-1 bouncing); as Gamma grows that motion doubles its period and
+-- turns chaotic (the bouncing-ball map): at the default Gamma = 2 the height printed once a
+-- period wanders from period to period (between about 1.5 and 4.4 mm over 25 s).
 --   bilayer scenario bouncing_ball.lua [gamma=2] [f=50] [e=0.7] [time=0.2]
 local gamma, f, e = param("gamma", 2), param("frequency", 50), param("e_n", 0.7)
 local time = param("time", 0.2)

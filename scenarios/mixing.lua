@@ -6,16 +6,16 @@ local c = param("coverage", 0.2)
 local g0 = param("gamma_start", 2)
 local g1 = param("gamma_end", 3)
 local f = param("frequency", 50)
-local time = param("time", 20)       -- seconds of the ramp (it starts after `settle`)
+local time = param("time", 20)       -- seconds of the whole run: `settle`, then the ramp
 local settle = param("settle", 1)    -- seconds at gamma_start first
 local every = param("every", 0.5)    -- seconds between printed lines
 local seed = param("seed", 1)
 
 local sim, heavy, light, plate = bilayer.baseline{coverage = c, gamma = g0, frequency = f, seed = seed}
 bilayer.default_output(sim, "mixing")
-print(string.format("mixing: %d heavy + %d light, Gamma %.2f -> %.2f over %g s at f = %g Hz",
-                    heavy:count(), light:count(), g0, g1, time, f))
 settle = math.min(settle, time / 2)
+print(string.format("mixing: %d heavy + %d light, Gamma %.2f for %g s, then -> %.2f over %g s " ..
+                    "at f = %g Hz", heavy:count(), light:count(), g0, settle, g1, time - settle, f))
 local mixing = sim:observe("mixing", {species = heavy, partner = light, interval = 0.01})
 sim:run{time = settle}
 plate:ramp{gamma = g1, time = time - settle}

@@ -97,7 +97,8 @@ function bilayer.check_params()
   if #unknown == 0 then return end
   table.sort(unknown)
   local known = #order > 0 and table.concat(order, ", ") or "none"
-  error(string.format("%s: unknown parameter '%s' (this scenario declares: %s)", script(),
+  error(string.format("%s: unknown parameter '%s' (this scenario declares: %s, before its " ..
+                      "first sim:run, where parameters are checked)", script(),
                       table.concat(unknown, "', '"), known), 0)
 end
 

@@ -8,6 +8,7 @@
 
 #include <lualib.h>
 #include <signal.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -300,12 +301,20 @@ static int export_command(int argc, char **argv) {
   for (int k = 2; k < argc; k++) {
     if (!strcmp(argv[k], "--overwrite"))
       overwrite = 1;
-    else if (argv[k][0] == '-' || nfiles == 2)
-      return usage(stderr), EXIT_USAGE;
+    else if (argv[k][0] == '-')
+      return fprintf(stderr, "bilayer: export: unknown option '%s' (--overwrite is the one)\n",
+                     argv[k]),
+             EXIT_USAGE;
+    else if (nfiles == 2)
+      return fprintf(stderr,
+                     "bilayer: export: one FILE.h5 and one OUT.dump at most (got '%s' too)\n",
+                     argv[k]),
+             EXIT_USAGE;
     else
       files[nfiles++] = argv[k];
   }
-  if (!nfiles) return usage(stderr), EXIT_USAGE;
+  if (!nfiles)
+    return fprintf(stderr, "usage: bilayer export FILE.h5 [OUT.dump] [--overwrite]\n"), EXIT_USAGE;
   char out[4096], err[1024];
   size_t n = strlen(files[0]);
   if (n > 3 && !strcmp(files[0] + n - 3, ".h5")) n -= 3;
@@ -334,6 +343,11 @@ static int resume_command(lua_State *L, int argc, char **argv) {
     return fprintf(stderr, "usage: bilayer resume CHECKPOINT.h5 [name=value ...]\n"), EXIT_USAGE;
   const char *ck = argv[2];
   unsigned long long step = 0;
+  FILE *probe = fopen(ck, "rb");
+  if (!probe)
+    return fprintf(stderr, "bilayer: resume: cannot open '%s': %s\n", ck, strerror(errno)),
+           EXIT_ERROR;
+  fclose(probe);
   char *text = bl_checkpoint_meta(ck, "scenario", &step);
   char *file = bl_checkpoint_meta(ck, "scenario_file", NULL);
   char *params = bl_checkpoint_meta(ck, "parameters", NULL);
@@ -443,6 +457,8 @@ int main(int argc, char **argv) {
   const char *script = NULL;
   char buf[4096];
   int first_param = 2;
+  if (argc > 2 && argv[2][0] == '-') /* (a misspelt --view) */
+    return fprintf(stderr, "bilayer: unknown option '%s' (try --help)\n", argv[2]), EXIT_USAGE;
   if (argc > 2 && !strchr(argv[2], '='))
     script = resolve(argv[2], buf, sizeof buf), first_param = 3;
   if (!script && !interactive)

@@ -695,7 +695,12 @@ int bl_plot_command(int argc, char **argv) {
   int nfiles = 0;
   while (2 + nfiles < argc && is_h5(argv[2 + nfiles])) nfiles++;
   if (nfiles < 1 || argc > 2 + nfiles + 1) {
-    fprintf(stderr, "usage: bilayer plot FILE.h5 [PREFIX] | bilayer plot A.h5 B.h5 ... [PREFIX]\n");
+    const char *use = "bilayer plot FILE.h5 [PREFIX] | bilayer plot A.h5 B.h5 ... [PREFIX]";
+    if (2 + nfiles < argc) /* (say which argument: a file without .h5, one too many) */
+      fprintf(stderr, "bilayer: plot: '%s' is not a FILE.h5%s (usage: %s)\n", argv[2 + nfiles],
+              nfiles ? " nor the last argument (PREFIX)" : "", use);
+    else
+      fprintf(stderr, "usage: %s\n", use);
     return 2;
   }
   const char *given = argc == 3 + nfiles ? argv[2 + nfiles] : NULL;

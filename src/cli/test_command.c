@@ -22,7 +22,17 @@
 
 enum { SKIP_STATUS = 77, MAX_TESTS = 4096, MAX_PARAMS = 200 };
 
-typedef enum { PENDING, RUNNING, PASSED, FAILED, SKIPPED, TIMED_OUT, CRASHED } test_state;
+typedef enum {
+  PENDING,
+  RUNNING,
+  PASSED,
+  FAILED,
+  SKIPPED,
+  TIMED_OUT,
+  CRASHED,
+  STOPPED /* by the user's Ctrl-C (or SIGTERM) to bilayer test, not by the time limit */
+} test_state;
+#define NSTATES 8
 
 typedef struct {
   char *path;         /* absolute */
@@ -185,8 +195,8 @@ static int remove_entry(const char *path, const struct stat *st, int type, struc
 }
 
 static const char *state_word(const test_case *t) {
-  static const char *const words[] = {"pending", "running", "ok",   "FAIL",
-                                      "skip",    "TIMEOUT", "CRASH"};
+  static const char *const words[NSTATES] = {"pending", "running", "ok",    "FAIL",
+                                             "skip",    "TIMEOUT", "CRASH", "STOPPED"};
   return words[t->state];
 }
 
@@ -206,9 +216,18 @@ static void show_log(const test_case *t, FILE *out, int max, int skip_line_only)
   fclose(f);
 }
 
+static volatile sig_atomic_t stop_all;
+
 static void finished(test_case *t, int status) {
   t->wall = now() - t->start;
-  if (t->killed)
+  /* (a Ctrl-C at the terminal reaches the tests too: they exit 130 or by the signal) */
+  const int by_user =
+      stop_all &&
+      (t->killed || (WIFEXITED(status) && WEXITSTATUS(status) == 130) ||
+       (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)));
+  if (by_user)
+    t->state = STOPPED;
+  else if (t->killed)
     t->state = TIMED_OUT;
   else if (WIFSIGNALED(status))
     t->state = CRASHED, t->code = WTERMSIG(status);
@@ -221,6 +240,7 @@ static void finished(test_case *t, int status) {
   printf("%-7s %s (%.1f s)", state_word(t), t->name ? t->name : t->path, t->wall);
   if (t->state == CRASHED) printf(": crashed by signal %d (%s)", t->code, strsignal(t->code));
   if (t->state == TIMED_OUT) printf(": stopped at the time limit");
+  if (t->state == STOPPED) printf(": interrupted");
   if (t->state == FAILED) printf(": exit status %d", t->code);
   printf("\n");
   if (t->state == SKIPPED) show_log(t, stdout, 0, 1);
@@ -231,7 +251,6 @@ static void finished(test_case *t, int status) {
   fflush(stdout);
 }
 
-static volatile sig_atomic_t stop_all;
 static void on_stop(int sig) { stop_all = sig; }
 
 /* Kills tests past the time limit: SIGTERM (they save and say where), SIGKILL 5 s later. */
@@ -295,7 +314,7 @@ static void xml_log(FILE *f, const test_case *t) {
   fclose(in);
 }
 
-static int write_junit(const test_run *r, const int count[7], double wall) {
+static int write_junit(const test_run *r, const int count[NSTATES], double wall) {
   FILE *f = fopen(r->junit, "w");
   if (!f)
     return fprintf(stderr, "bilayer test: cannot write '%s': %s\n", r->junit, strerror(errno)), 0;
@@ -303,7 +322,8 @@ static int write_junit(const test_run *r, const int count[7], double wall) {
   fprintf(f,
           "<testsuite name=\"bilayer\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" skipped=\"%d\" "
           "time=\"%.3f\">\n",
-          r->n, count[FAILED], count[TIMED_OUT] + count[CRASHED], count[SKIPPED], wall);
+          r->n, count[FAILED], count[TIMED_OUT] + count[CRASHED] + count[STOPPED], count[SKIPPED],
+          wall);
   for (size_t k = 0; k < r->n; k++) {
     const test_case *t = &r->t[k];
     fprintf(f, "  <testcase classname=\"bilayer\" name=\"");
@@ -312,8 +332,9 @@ static int write_junit(const test_run *r, const int count[7], double wall) {
     if (t->state == FAILED) fprintf(f, "<failure message=\"exit status %d\">", t->code);
     if (t->state == TIMED_OUT) fprintf(f, "<error message=\"timed out after %g s\">", r->timeout);
     if (t->state == CRASHED) fprintf(f, "<error message=\"crashed by signal %d\">", t->code);
+    if (t->state == STOPPED) fprintf(f, "<error message=\"interrupted\">");
     if (t->state == SKIPPED) fprintf(f, "<skipped/>");
-    if (t->state == FAILED || t->state == TIMED_OUT || t->state == CRASHED) {
+    if (t->state == FAILED || t->state == TIMED_OUT || t->state == CRASHED || t->state == STOPPED) {
       xml_log(f, t);
       fprintf(f, t->state == FAILED ? "</failure>" : "</error>");
     }
@@ -341,14 +362,16 @@ int bl_test_command(int argc, char **argv) {
   }
   double t0 = now();
   run_all(&r);
-  int count[7] = {0};
+  int count[NSTATES] = {0};
   for (size_t k = 0; k < r.n; k++) count[r.t[k].state]++;
-  int bad = count[FAILED] + count[TIMED_OUT] + count[CRASHED] + count[RUNNING] + count[PENDING];
+  int bad = count[FAILED] + count[TIMED_OUT] + count[CRASHED] + count[STOPPED] + count[RUNNING] +
+            count[PENDING];
   double wall = now() - t0;
   printf("%d passed, %d failed", count[PASSED], bad);
   if (count[SKIPPED]) printf(", %d skipped", count[SKIPPED]);
   if (count[TIMED_OUT]) printf(" (%d timed out)", count[TIMED_OUT]);
   if (count[CRASHED]) printf(" (%d crashed)", count[CRASHED]);
+  if (count[STOPPED]) printf(" (%d interrupted)", count[STOPPED]);
   printf(" in %.1f s\n", wall);
   if (r.junit && !write_junit(&r, count, wall)) bad++;
   for (size_t k = 0; k < r.n; k++) /* the folders of failed tests stay, to look into */

@@ -86,12 +86,14 @@ typedef struct {
 static int function_trampoline(void *user, bl_sim *sim) {
   lfunction_observer *f = user;
   lua_State *L = f->owner->L;
-  (void)sim;
   if (!L) return 1;
   lua_rawgeti(L, LUA_REGISTRYINDEX, f->ref);
   lua_pushvalue(L, 1); /* we run inside sim:run, whose first argument is the sim */
-  if (lua_pcall(L, 1, 0, 0) != LUA_OK) {
-    snprintf(f->owner->motion_err, sizeof f->owner->motion_err, "%s", lua_tostring(L, -1));
+  if (lua_pcall(L, 1, 0, 0) != LUA_OK) { /* (the message names its own line: sim:run's is not
+                                            * added, lua_run.c) */
+    snprintf(f->owner->motion_err, sizeof f->owner->motion_err,
+             "%s, in the observer function at t = %.6g s (step %llu)", lua_tostring(L, -1),
+             bl_sim_time(sim), (unsigned long long)bl_sim_step(sim));
     lua_pop(L, 1);
     return 1;
   }

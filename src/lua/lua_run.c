@@ -146,8 +146,11 @@ static void parse_callback(lua_State *L, bl_sim *sim, run_opts *o) {
                     "callback= too");
     return;
   }
-  luaL_argexpected(L, lua_isfunction(L, -1), 2, "callback to be a function");
+  if (!lua_isfunction(L, -1))
+    luaL_error(L, "sim:run: callback must be a function (got %s)", luaL_typename(L, -1));
   o->fn = lua_gettop(L);
+  if (lopt_has(L, 2, "every") && lopt_has(L, 2, "interval"))
+    luaL_error(L, "sim:run: give every= (steps) or interval= (seconds), not both");
   if (lopt_has(L, 2, "every")) {
     lua_Integer e = lopt_integer(L, 2, "every", 0);
     if (e < 1) luaL_error(L, "sim:run: every must be >= 1 step");
@@ -172,7 +175,9 @@ static void parse_checkpoint(lua_State *L, lsim *s, run_opts *o, char *buf, size
     return;
   }
   int t = lua_gettop(L);
-  luaL_argexpected(L, type == LUA_TTABLE, 2, "checkpoint = {file=, interval=, wall=} or false");
+  if (type != LUA_TTABLE)
+    luaL_error(L, "sim:run: checkpoint must be {file=, interval=, wall=} or false (got %s)",
+               type == LUA_TBOOLEAN ? "true" : luaL_typename(L, -1));
   static const char *const keys[] = {"file", "interval", "wall", NULL};
   lopt_only(L, t, "sim:run checkpoint", keys);
   if (lua_getfield(L, t, "file") != LUA_TSTRING) luaL_error(L, "sim:run: checkpoint needs file=");
@@ -346,6 +351,14 @@ static void guard_stopped(lua_State *L, bl_sim *sim) {
   luaL_error(L, "%s; saving %s failed: %s", msg, path, bl_sim_error(sim));
 }
 
+/* Whether an error message begins with a place, "chunk:line: " (a Lua error's). */
+static int has_location(const char *msg) {
+  const char *end = strstr(msg, ": "), *p = end;
+  if (!end) return 0;
+  while (p > msg && p[-1] >= '0' && p[-1] <= '9') p--;
+  return p < end && p > msg + 1 && p[-1] == ':';
+}
+
 static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
   bl_sim *sim = s->sim;
   if (o->thermo_every) thermo_header(sim), thermo_line(sim);
@@ -365,8 +378,11 @@ static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
     }
     if (st != BL_OK) {
       progress_clear(rs);
-      if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0])
-        luaL_error(L, "%s", s->motion_err);
+      if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0]) {
+        if (!has_location(s->motion_err)) luaL_error(L, "%s", s->motion_err);
+        lua_pushstring(L, s->motion_err); /* (one place: where the error was) */
+        lua_error(L);
+      }
       if (st == BL_EGUARD) guard_stopped(L, sim);
       lsim_fail(L, sim);
     }

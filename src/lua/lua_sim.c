@@ -455,11 +455,19 @@ static const luaL_Reg methods[] = {{"species", lsim_species},
                                    {"plate", lsim_plate},
                                    {NULL, NULL}};
 
-static const luaL_Reg meta[] = {{"__index", lsim_index},
-                                {"__gc", lsim_gc},
-                                {"__close", lsim_close},
-                                {"__tostring", lsim_tostring},
-                                {NULL, NULL}};
+/* sim.x = v: the simulation's fields are read only (one message naming the field, where Lua
+ * said "attempt to index a bilayer.sim value"). */
+static int lsim_newindex(lua_State *L) {
+  lsim_sim(L, 1);
+  return luaL_error(L,
+                    "sim.%s cannot be set: the simulation's fields are read only (methods set "
+                    "things: sim:plate{}, sim:particle(i).velocity = ..., docs/api.md)",
+                    luaL_checkstring(L, 2));
+}
+
+static const luaL_Reg meta[] = {
+    {"__index", lsim_index}, {"__newindex", lsim_newindex}, {"__gc", lsim_gc},
+    {"__close", lsim_close}, {"__tostring", lsim_tostring}, {NULL, NULL}};
 
 /* bilayer.clock(): wall-clock seconds (monotonic), for timing runs; os.clock() counts the CPU
  * time of every thread. */

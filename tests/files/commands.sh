@@ -60,7 +60,7 @@ frames=$(grep -c TIMESTEP kept.dump) # 30 steps of 1e-5 s, a frame every 1e-4 s:
 if [ "$frames" = 4 ]; then echo "ok    kept.dump now holds the $frames frames"
 else echo "FAIL  kept.dump holds $frames frames, not 4"; fails=$((fails + 1)); fi
 "$bilayer" export tiny.h5 --force > /dev/null 2> usage.txt
-if [ $? = 2 ] && head -1 usage.txt | grep -q "^usage:"; then echo "ok    export --force is a usage error"
+if [ $? = 2 ] && grep -q "unknown option '--force' (--overwrite is the one)" usage.txt; then echo "ok    export --force is a usage error naming the option"
 else echo "FAIL  export --force: $(cat usage.txt)"; fails=$((fails + 1)); fi
 if "$bilayer" --help | grep -q -- "export FILE.h5 \[OUT.dump\] \[--overwrite\]"; then
   echo "ok    --help shows --overwrite"

@@ -33,6 +33,19 @@ assert len(s.findall('testcase')) == 5
 grep -q "^1 passed, 0 failed in" out.txt || fail "parameters summary"
 "$bilayer" test --timeout x > out.txt 2>&1; [ $? = 2 ] || fail "a bad option is a usage error"
 "$bilayer" test empty_dir_that_does_not_exist > out.txt 2>&1; [ $? = 1 ] || fail "a missing folder"
+# Ctrl-C (SIGINT to the runner): the running test is stopped and said to be interrupted, not
+# timed out (it had been reported as TIMEOUT "stopped at the time limit"); status 130
+mkdir slow && cp "$cases/slow.lua" slow/slow_test.lua
+"$bilayer" test slow --timeout 60 > out.txt 2>&1 &
+runner=$!
+sleep 1.5
+kill -INT $runner
+wait $runner
+st=$?
+[ $st = 130 ] || fail "status $st after Ctrl-C (want 130)"
+grep -q "^STOPPED .*slow_test.lua.*: interrupted" out.txt || fail "the interrupted test"
+grep -q "^0 passed, 1 failed (1 interrupted) in " out.txt || fail "the summary after Ctrl-C"
+grep -q TIMEOUT out.txt && fail "an interrupted test reported as timed out"
 # the folders kept for the failed cases, named in the report, are this test's to remove
 grep -o "its folder: [^)]*" out.txt suite.out 2>/dev/null | sed 's/.*its folder: //' | xargs -r rm -rf
 echo "ok: bilayer test"
