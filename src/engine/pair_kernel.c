@@ -192,7 +192,8 @@ typedef struct {
   unsigned char *touch;
   const bl_law *laws;
   int dim, events;
-  int prefetch; /* a large system: batch_gather prefetches the partners' lines */
+  int prefetch;           /* a large system: batch_gather prefetches the partners' lines */
+  const double *force[6]; /* fx, fy, fz, tx, ty, tz: what pass 3 adds to (prefetched only) */
   double dt, shx[9], shy[9];
 } pair_view;
 
@@ -225,6 +226,7 @@ static pair_view pair_view_of(bl_sim *sim) {
                      .dim = sim->laws_dim,
                      .events = sim->want_events > 0,
                      .prefetch = p->n >= sim->prefetch_min,
+                     .force = {p->fx, p->fy, p->fz, p->tx, p->ty, p->tz},
                      .dt = sim->cfg.dt,
                      .shx = {-lx, 0, lx, -lx, 0, lx, -lx, 0, lx},
                      .shy = {-ly, -ly, -ly, 0, 0, 0, ly, ly, ly}};
@@ -449,18 +451,27 @@ typedef struct { /* pass 2's output */
  * exceeds the last-level cache: a partner's row of the cell grid lies thousands of particles
  * away in storage. Measured (docs/benchmarks.md, eleventh round): 1.05 - 1.11 times the rate
  * without at 3.4e5 particles and 1.14 at 1e6, 0.93 at 9.4e4 and 0.95 at 8.5e3, hence the
- * threshold (BL_PREFETCH_MIN particles). */
+ * threshold (BL_PREFETCH_MIN particles). The twelfth round's profile at 1e6 found the stalls
+ * left in the partner's species (the law's row) and the list entry's spring (zeta: a candidate is
+ * one entry in five, too sparse for the hardware's prefetcher), and in pass 3 the partner's
+ * force and torque sums: these are asked for too (the sums for writing). The first two took the
+ * gather from 26.9 % to 22.8 % of the time; the rates, 1.02 - 1.04 times at 3.4e5 and 1e6
+ * (docs/benchmarks.md), lie within this machine's noise. */
 enum { PREFETCH = 8 };
-static inline void prefetch_partner(const pair_view *v, size_t j) {
+static inline void prefetch_partner(const pair_view *v, size_t k) {
+  const size_t j = v->nbr[k];
   const double *const lines[9] = {v->vx, v->vy, v->vz, v->ex, v->ey, v->ez, v->wx, v->wy, v->wz};
   for (int f = 0; f < 9; f++) __builtin_prefetch(lines[f] + j);
+  __builtin_prefetch(v->sp + j);
+  for (int f = 0; f < 6; f++) __builtin_prefetch(v->force[f] + j, 1);
+  __builtin_prefetch(v->zx + k), __builtin_prefetch(v->zy + k), __builtin_prefetch(v->zz + k);
 }
 static inline __attribute__((always_inline)) void gather_batch(const pair_view *restrict v,
                                                                const uint32_t *restrict cand,
                                                                size_t m, batch_in *restrict b,
                                                                const int prefetch) {
   for (size_t q = 0; q < m; q++) {
-    if (prefetch && q + PREFETCH < m) prefetch_partner(v, v->nbr[cand[q + PREFETCH]]);
+    if (prefetch && q + PREFETCH < m) prefetch_partner(v, cand[q + PREFETCH]);
     const size_t k = cand[q], i = v->own[k], j = v->nbr[k];
     const double *restrict hi = v->xyzr + 4 * i, *restrict hj = v->xyzr + 4 * j;
     const double dx = hj[0] + v->shx[v->image[k]] - hi[0], dy = hj[1] + v->shy[v->image[k]] - hi[1],
