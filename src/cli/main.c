@@ -388,8 +388,8 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   int ok = run_text(L, text, strlen(text), file && *file ? file : ck);
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   /* the checkpoint never reached (a script that failed meanwhile did so on the replay's state:
-   * this is why); one refused by the restore has said why */
-  lua_getfield(L, -1, "_resume_tried");
+   * this is why); a refusal has said why (lresume_refused) */
+  lua_getfield(L, -1, "_resume_refused");
   if (!lua_toboolean(L, -1) && lua_getfield(L, -2, "_resume") != LUA_TNIL) {
     fprintf(stderr,
             "bilayer: resume: the scenario ended before reaching step %llu of the "

@@ -285,11 +285,13 @@ static bl_status step_rebuild(bl_sim *sim, run_shared *sh, int t, int nt) {
 static bl_status step_after(bl_sim *sim, run_shared *sh) {
   if (sim->nevents) bl_observers_events(sim);
   bl_status st = BL_OK;
+  const int events = sim->want_events;
   if (sim->nobservers) st = bl_observers_sample(sim);
   for (int k = 0; st == BL_OK && k < sim->nhooks; k++)
     st = sim->hooks[k].after_step(sim->hooks[k].user, sim);
+  const int changed = !sim->forces_valid || sim->want_events != events; /* (most steps: no) */
   if (st == BL_OK && !sim->forces_valid) st = bl_sim_prepare(sim);
-  sh->regroup = st == BL_OK && bl_sim_threads_used(sim) != sh->team;
+  sh->regroup = st == BL_OK && changed && bl_sim_threads_used(sim) != sh->team;
   return st;
 }
 
@@ -406,7 +408,7 @@ static bl_status run_team(bl_sim *sim, run_shared *sh, int nt, uint64_t step0, u
 
 bl_status bl_sim_run(bl_sim *sim, uint64_t nsteps, uint64_t *done) {
   uint64_t k = 0;
-  run_shared sh = {bl_sim_prepare(sim), BL_OK, {0, 0, 0}, {0, 0}, {0, 0}, 0, 1, 0, {0}};
+  run_shared sh = {.st = bl_sim_prepare(sim), .plate_st = BL_OK, .team = 1};
   if (sh.st == BL_OK && sim->nobservers && sim->step == 0) sh.st = bl_observers_sample(sim);
   /* the hooks see the state a run starts from: an output's first frame is the initial state */
   for (int h = 0; sh.st == BL_OK && h < sim->nhooks; h++)

@@ -24,9 +24,10 @@ typedef struct bl_output bl_output;
 bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double interval,
                          double flush, bl_output **out);
 /* A resumed run's output: the existing file continued, its frames after `step` cut off (an
- * error where there is none, or it is not this run's output: another directory's). Nothing in an existing file changes until the checkpoint is
- * restored (bl_sim_resume calls bl_output_resume_commit): a resume refused before that (another
- * scene, a damaged checkpoint) leaves the output as it was. */
+ * error where there is none, or it is not this run's output: another directory's). Nothing in
+ * the file changes until the checkpoint is restored (bl_sim_resume calls
+ * bl_output_resume_commit): a resume refused before that (another scene, a damaged checkpoint)
+ * leaves the output as it was. */
 bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
                            double flush, bl_output **out);
 bl_status bl_output_resume_commit(bl_output *o);

@@ -397,6 +397,13 @@ static int continuable(const bl_sim *sim, const char *path) {
   return ok;
 }
 
+static bl_status not_this_run(bl_sim *sim, const char *path) {
+  return bl_fail(sim, BL_EIO,
+                 "resume: the output '%s' holds another scene than this one (other parameters, "
+                 "or another run's file of that name?): left as it is",
+                 path);
+}
+
 bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double interval,
                            double flush, bl_output **out) {
   *out = NULL;
@@ -408,11 +415,7 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
   if (!(interval > 0) || !(flush > 0))
     return bl_fail(sim, BL_EINVAL, "output: interval and flush must be positive");
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  if (!continuable(sim, path))
-    return bl_fail(sim, BL_EIO,
-                   "resume: the output '%s' holds another scene than this one (other parameters, "
-                   "or another run's file of that name?): left as it is",
-                   path);
+  if (!continuable(sim, path)) return not_this_run(sim, path);
   bl_output *o = calloc(1, sizeof *o);
   if (!o) return bl_fail(sim, BL_ENOMEM, "out of memory");
   o->sim = sim;
@@ -431,9 +434,7 @@ bl_status bl_output_reopen(bl_sim *sim, const char *path, uint64_t step, double 
 
 bl_status bl_output_resume_commit(bl_output *o) {
   if (!o->pending) return BL_OK;
-  if (!continue_file(o, o->resume_step))
-    return bl_fail(o->sim, BL_EIO, "output: cannot continue '%s' (not this run's output?)",
-                   o->path);
+  if (!continue_file(o, o->resume_step)) return not_this_run(o->sim, o->path);
   o->pending = 0;
   for (int k = 0; k < o->nheld; k++) {
     bl_output_attr(o, o->held_key[k], o->held_value[k]);

@@ -89,11 +89,11 @@ static int function_trampoline(void *user, bl_sim *sim) {
   if (!L) return 1;
   lua_rawgeti(L, LUA_REGISTRYINDEX, f->ref);
   lua_pushvalue(L, 1); /* we run inside sim:run, whose first argument is the sim */
-  if (lua_pcall(L, 1, 0, 0) != LUA_OK) { /* (the message names its own line: sim:run's is not
-                                            * added, lua_run.c) */
+  if (lua_pcall(L, 1, 0, 0) != LUA_OK) { /* raised again as a callback's error is (lua_run.c) */
     snprintf(f->owner->motion_err, sizeof f->owner->motion_err,
              "%s, in the observer function at t = %.6g s (step %llu)", lua_tostring(L, -1),
              bl_sim_time(sim), (unsigned long long)bl_sim_step(sim));
+    f->owner->motion_err_placed = 1;
     lua_pop(L, 1);
     return 1;
   }

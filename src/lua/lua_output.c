@@ -63,6 +63,12 @@ int lresume_pending(lua_State *L, uint64_t *step) {
   return pending;
 }
 
+void lresume_refused(lua_State *L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  lua_pushboolean(L, 1), lua_setfield(L, -2, "_resume_refused");
+  lua_pop(L, 1);
+}
+
 int lsim_output(lua_State *L) {
   lsim *ls = lsim_check(L, 1);
   bl_sim *sim = ls->sim;
@@ -78,12 +84,8 @@ int lsim_output(lua_State *L) {
   const int resuming = lresume_pending(L, &resume_step);
   FILE *probe = resuming ? fopen(file, "r") : NULL;
   if (probe) fclose(probe);
-  if (resuming) { /* a refusal here says why itself (main.c adds nothing) */
-    lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
-    lua_pushboolean(L, 1), lua_setfield(L, -2, "_resume_tried");
-    lua_pop(L, 1);
-  }
   if (resuming && !probe) { /* (a new file would hold the frames from the checkpoint on alone) */
+    lresume_refused(L);
     lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
     lua_getfield(L, -1, "_resume_directory");
     const char *dir = lua_tostring(L, -1);
@@ -99,11 +101,9 @@ int lsim_output(lua_State *L) {
   bl_status st = resuming ? bl_output_reopen(sim, file, resume_step, interval, flush, &out)
                           : bl_output_open(sim, file, lopt_boolean(L, 2, "overwrite", 0), interval,
                                            flush, &out);
-  if (st != BL_OK) return lsim_fail(L, sim);
-  if (resuming) { /* (opened: whether the checkpoint is reached is main.c's to say again) */
-    lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
-    lua_pushnil(L), lua_setfield(L, -2, "_resume_tried");
-    lua_pop(L, 1);
+  if (st != BL_OK) {
+    if (resuming) lresume_refused(L);
+    return lsim_fail(L, sim);
   }
   snprintf(ls->output_path, sizeof ls->output_path, "%s", file);
   lprovenance_scenario(L);

@@ -13,6 +13,7 @@ static int motion_eval(lsim *s, double t, double *z, double *vz) {
   lua_pushnumber(L, t);
   if (lua_pcall(L, 1, 2, 0) != LUA_OK) {
     snprintf(s->motion_err, sizeof s->motion_err, "plate motion: %s", lua_tostring(L, -1));
+    s->motion_err_placed = 0;
     lua_pop(L, 1);
     return 1;
   }
@@ -23,6 +24,7 @@ static int motion_eval(lsim *s, double t, double *z, double *vz) {
   if (!ok) {
     snprintf(s->motion_err, sizeof s->motion_err,
              "plate motion: the function must return the height z (a number) at t = %g", t);
+    s->motion_err_placed = 0;
     return 1;
   }
   return 0;

@@ -264,11 +264,8 @@ static int resume_pending_run(lua_State *L, lsim *s, const run_opts *o, run_stat
     return 1;
   }
   const char *ck = module_string(L, "_resume");
-  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY); /* (main.c: a refusal says why itself) */
-  lua_pushboolean(L, 1), lua_setfield(L, -2, "_resume_tried");
-  lua_pop(L, 1);
   bl_sim_skip_to(sim, resume_step);
-  if (bl_sim_resume(sim, ck) != BL_OK) lsim_fail(L, sim);
+  if (bl_sim_resume(sim, ck) != BL_OK) lresume_refused(L), lsim_fail(L, sim);
   fprintf(stderr, "bilayer: resumed at t = %.6g s (step %llu) from %s\n", bl_sim_time(sim),
           (unsigned long long)bl_sim_step(sim), ck);
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
@@ -351,14 +348,6 @@ static void guard_stopped(lua_State *L, bl_sim *sim) {
   luaL_error(L, "%s; saving %s failed: %s", msg, path, bl_sim_error(sim));
 }
 
-/* Whether an error message begins with a place, "chunk:line: " (a Lua error's). */
-static int has_location(const char *msg) {
-  const char *end = strstr(msg, ": "), *p = end;
-  if (!end) return 0;
-  while (p > msg && p[-1] >= '0' && p[-1] <= '9') p--;
-  return p < end && p > msg + 1 && p[-1] == ':';
-}
-
 static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
   bl_sim *sim = s->sim;
   if (o->thermo_every) thermo_header(sim), thermo_line(sim);
@@ -379,8 +368,8 @@ static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
     if (st != BL_OK) {
       progress_clear(rs);
       if ((st == BL_EMOTION || st == BL_EOBSERVER) && s->motion_err[0]) {
-        if (!has_location(s->motion_err)) luaL_error(L, "%s", s->motion_err);
-        lua_pushstring(L, s->motion_err); /* (one place: where the error was) */
+        if (!s->motion_err_placed) luaL_error(L, "%s", s->motion_err); /* (at sim:run's line) */
+        lua_pushstring(L, s->motion_err); /* (an observer function's: one place, its own) */
         lua_error(L);
       }
       if (st == BL_EGUARD) guard_stopped(L, sim);

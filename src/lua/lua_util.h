@@ -22,7 +22,8 @@ typedef struct {
   lua_State *L;   /* the state running sim:run, for the plate-motion trampoline */
   int motion_ref; /* LUA_NOREF when the plate is not scripted */
   char motion_err[256];
-  double ramp_time;            /* seconds over which plate changes act; < 0: one plate period */
+  int motion_err_placed; /* motion_err is a Lua error's that names its place: raised as it is */
+  double ramp_time;      /* seconds over which plate changes act; < 0: one plate period */
   unsigned long warnings_seen; /* guard warnings already reported */
   char output_path[1024];      /* sim:output's file ("" without one): names the checkpoint */
   int running;   /* sim:run calls under way (a callback may not close the simulation) */
@@ -64,6 +65,9 @@ void lprovenance_scenario(lua_State *L);
 void lprovenance_params(lua_State *L);
 /* bilayer resume: 1 (and the checkpoint's step) while the script is replayed up to it. */
 int lresume_pending(lua_State *L, uint64_t *step);
+/* bilayer resume refused (another scene, the output not there): the error raised next says why,
+ * and main.c adds nothing. */
+void lresume_refused(lua_State *L);
 void lprocess_register(lua_State *L); /* bilayer.spawn, wait, executable into the table on top */
 void ltable_register(lua_State *L);   /* bilayer.write_table (HDF5 results tables) */
 int lplate_push(lua_State *L, int sim_idx);
