@@ -25,7 +25,7 @@ bilayer.api = {
     {"observer_types", "function", "bilayer.observer_types()",
      "The observer types with their options (name, kind, default, range, doc), from their declarations."},
     {"param", "function", "param(name, default)",
-     "The command-line value name=value of a scenario parameter, converted to the default's type, else the default. Declare every parameter before the first sim:run."},
+     "The command-line value name=value of a scenario parameter, converted to the default's type, else the default; without a default the parameter is required (its value the text given). Declare every parameter before the first sim:run."},
     {"measure_layers", "function", "bilayer.measure_layers(sim, {species...}, {time=, transient=, interval=})",
      "Runs time seconds with a velocity observer per species (the first transient seconds unmeasured) and prints F, its error, T_g and the mean height of each."},
     {"mean_height", "function", "bilayer.mean_height(sim, species)", "Mean height of a species' centres, m."},

@@ -13,18 +13,29 @@ local function script()
   return (s and s ~= "") and s or "bilayer"
 end
 
+-- A refused parameter: an error, or, where a sweep only asks whether its tasks' parameters
+-- would be taken (BILAYER_PARAMS_ONLY, bilayer.sweep's planning), the message and exit status 3,
+-- which tells a refusal from the other ways a scenario can fail.
+local function refuse(message)
+  if os.getenv("BILAYER_PARAMS_ONLY") == "1" then
+    io.stderr:write(message, "\n")
+    os.exit(3, true)
+  end
+  error(message, 0)
+end
+
 local function convert(name, text, default)
   local kind = type(default)
   if kind == "number" then
     local v = tonumber(text)
     if not v then
-      error(string.format("%s: parameter %s=%s: expected a number", script(), name, text), 0)
+      refuse(string.format("%s: parameter %s=%s: expected a number", script(), name, text))
     end
     return v
   elseif kind == "boolean" then
     if text == "true" or text == "1" then return true end
     if text == "false" or text == "0" then return false end
-    error(string.format("%s: parameter %s=%s: expected true or false", script(), name, text), 0)
+    refuse(string.format("%s: parameter %s=%s: expected true or false", script(), name, text))
   end
   return text
 end
@@ -45,7 +56,7 @@ local function given_value(name)
     local v = bilayer._params[k]
     if canonical(k) == name then
       if found then
-        error(string.format("%s: parameter %s given twice (as %s= and %s=)", script(), name, as, k), 0)
+        refuse(string.format("%s: parameter %s given twice (as %s= and %s=)", script(), name, as, k))
       end
       found, as = v, k
     end
@@ -70,6 +81,7 @@ end
 
 --- param("coverage", 0.2): the command-line value of coverage (or of an alias, c=) if given,
 --- else 0.2. A scenario may declare an alias too: param("c", 0.2) answers coverage= as well.
+--- Without a default (param("name")) the parameter is required, its value the text given.
 function bilayer.param(name, default)
   if type(name) ~= "string" then error("param: the name must be a string", 2) end
   name = canonical(name)
@@ -83,6 +95,10 @@ function bilayer.param(name, default)
   end
   declared[name] = true
   local given, as = given_value(name)
+  if given == nil and default == nil then -- no default: the parameter must be given
+    refuse(string.format("%s: parameter '%s' is required (param(\"%s\") has no default): give " ..
+                         "%s=VALUE on the command line", script(), name, name, name))
+  end
   if given == nil then return default end
   return convert(as, given, default) -- messages name the parameter as it was typed
 end
@@ -94,12 +110,20 @@ function bilayer.check_params()
   for name in pairs(bilayer._params or {}) do
     if not declared[canonical(name)] then unknown[#unknown + 1] = name end
   end
-  if #unknown == 0 then return end
+  if #unknown == 0 then
+    -- a sweep asks whether its tasks' parameters would be taken (bilayer.sweep's planning):
+    -- they would, and nothing is run
+    if os.getenv("BILAYER_PARAMS_ONLY") == "1" then
+      io.stdout:write("bilayer: parameters taken\n")
+      os.exit(0, true)
+    end
+    return
+  end
   table.sort(unknown)
   local known = #order > 0 and table.concat(order, ", ") or "none"
-  error(string.format("%s: unknown parameter '%s' (this scenario declares: %s, before its " ..
-                      "first sim:run, where parameters are checked)", script(),
-                      table.concat(unknown, "', '"), known), 0)
+  refuse(string.format("%s: unknown parameter '%s' (this scenario declares: %s, before its " ..
+                       "first sim:run, where parameters are checked)", script(),
+                       table.concat(unknown, "', '"), known))
 end
 
 --- The names and values of the parameters declared so far, for printing.

@@ -380,6 +380,37 @@ local sweep_options = {scenario = "string", points = "table", product = "table",
                        jobs = "count", args = "table", stem = "function", cost = "function",
                        seeds = "count", first_seed = "seed", seed = "string", name = "string"}
 
+-- Whether the scenario takes task t's parameters: it is run with them, in this folder (where the
+-- tasks run: it may read files here) and its output, if it takes one, in a folder of its own,
+-- until its first sim:run checks them (BILAYER_PARAMS_ONLY: it then exits, having run nothing);
+-- a refusal is exit status 3 and the scenario's message, raised here, before any task is
+-- started. Other failures are left to the tasks, whose logs show them.
+local function check_task_params(t, scenario, o, takes_output)
+  local tmp = os.tmpname()
+  os.remove(tmp)
+  quiet_mkdir(tmp)
+  local args = point_args(scenario, t.point, o.args, takes_output and (tmp .. "/check.h5"))
+  local words = {}
+  for k, a in ipairs(args) do words[k] = shell_quote(a) end
+  local p = io.popen("env -u BILAYER_SUMMARY -u BILAYER_SWEEP_PLAN BILAYER_PARAMS_ONLY=1 " ..
+                     shell_quote(bilayer.executable()) .. " " .. table.concat(words, " ") ..
+                     " 2>&1 >/dev/null")
+  local text = p:read("a")
+  local _, _, code = p:close()
+  os.execute("rm -rf " .. shell_quote(tmp))
+  if code ~= 3 then return end
+  local message = text:gsub("%s+$", ""):match("([^\n]*)$")
+  local hint = ""
+  if o.seeds and message:find("'" .. t.seed_name .. "'", 1, true) then
+    hint = string.format(" (seeds= sets the parameter '%s' of every task; seed= names the " ..
+                         "scenario's own seed parameter)", t.seed_name)
+  end
+  bilayer.raise(string.format("bilayer.sweep: the scenario refuses the parameters of task %s " ..
+                              "(%s): %s%s; no task was started", t.stem,
+                              table.concat(point_args(scenario, t.point, o.args), " ", 3),
+                              message, hint))
+end
+
 --- bilayer._sweep_manifest(o): the tasks of a sweep (o as bilayer.sweep's), written to
 --- DIR/manifest.lua. Task k (0-based) is point floor(k / seeds) with seed first_seed +
 --- k % seeds, so that the same id always runs the same numbers.
@@ -392,7 +423,6 @@ function bilayer._sweep_manifest(o)
   local scenario = resolve_scenario(o.scenario)
   local text = read_all(scenario) or ""
   local dir = absolute(o.dir)
-  quiet_mkdir(dir)
   -- output= only for scenarios that take it (the layer scenarios' default_output)
   local takes_output = text:find("default_output", 1, true) or text:find('param("output"', 1, true)
   local seeds, seed_name = o.seeds or 1, o.seed or "seed"
@@ -416,6 +446,21 @@ function bilayer._sweep_manifest(o)
                                  bilayer.version}
     end
   end
+  -- every set of parameter names is tried once, on its first task, before the manifest is
+  -- written (a misspelt name, seeds= on a scenario without that parameter: every task would fail)
+  local tried = {}
+  for _, t in ipairs(tasks) do
+    local names = {}
+    for name in pairs(t.point) do names[#names + 1] = name end
+    table.sort(names)
+    local key = table.concat(names, " ")
+    if not tried[key] then
+      tried[key] = true
+      check_task_params({stem = t.stem, point = t.point, seed_name = seed_name}, scenario, o,
+                        takes_output)
+    end
+  end
+  quiet_mkdir(dir)
   local manifest = {name = o.name or dir:match("([^/]+)$"), dir = dir, scenario = scenario,
                     scenario_text = text, args = o.args or {}, seeds = seeds,
                     version = bilayer.version, tasks = tasks, jobs = o.jobs,

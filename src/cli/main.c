@@ -197,6 +197,14 @@ static int set_params(lua_State *L, int argc, char **argv, const char *script) {
       continue;
     }
     lua_pushlstring(L, argv[k], (size_t)(eq - argv[k]));
+    if (lua_rawget(L, -2) != LUA_TNIL) { /* a later one would silently win */
+      const int len = (int)(eq - argv[k]);
+      fprintf(stderr, "bilayer: parameter '%.*s' given twice (%.*s=%s, then %s)\n", len, argv[k],
+              len, argv[k], lua_tostring(L, -1), argv[k]);
+      return 0;
+    }
+    lua_pop(L, 1);
+    lua_pushlstring(L, argv[k], (size_t)(eq - argv[k]));
     lua_pushstring(L, eq + 1);
     lua_settable(L, -3);
   }

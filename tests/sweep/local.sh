@@ -29,6 +29,30 @@ cmp -s any/task0000.done task0000.before || fail "a finished task ran again afte
 grep -q "task0000" any3.out && grep -q "\[1/1\] task0001" any3.out || fail "not only task0001 ran: $(cat any3.out)"
 ok "bouncing_ball.lua swept; a failed task exits 1 and is named; reruns skip what is done"
 
+# parameters the scenario would refuse are refused before any task starts, in one line naming
+# the scenario's message; before, every task started and failed on them ("unknown parameter")
+cat >refused.lua <<LUA
+local which = param("which", "seeds")
+if which == "seeds" then -- bouncing_ball.lua has no seed parameter
+  bilayer.sweep{scenario = "bouncing_ball.lua", product = {e_n = {0.5, 0.9}}, seeds = 2, dir = "rs"}
+else -- a misspelt parameter
+  bilayer.sweep{scenario = "bouncing_ball.lua", product = {e_m = {0.5, 0.9}}, dir = "rs"}
+end
+LUA
+for which in seeds typo; do
+  "$bilayer" scenario refused.lua which=$which >/dev/null 2>err.txt && fail "$which: the sweep ran"
+  [ "$(wc -l <err.txt)" = 1 ] && grep -q "refuses the parameters of task task0000" err.txt ||
+    fail "$which: $(cat err.txt)"
+  [ ! -e rs ] || fail "$which: the refused sweep left its folder: $(ls rs)"
+  "$bilayer" sweep refused.lua which=$which --on local >/dev/null 2>err.txt && fail "$which: planned"
+  grep -q "refuses the parameters" err.txt || fail "$which, planning: $(cat err.txt)"
+done
+grep -q "unknown parameter 'e_m'" err.txt || fail "the typo is not named: $(cat err.txt)"
+"$bilayer" scenario refused.lua >/dev/null 2>err.txt
+grep -q "unknown parameter 'seed'.*seeds= sets the parameter 'seed' of every task" err.txt ||
+  fail "no hint for seeds=: $(cat err.txt)"
+ok "a sweep with parameters its scenario refuses (seeds=, a typo) is refused before any task"
+
 # seeds from the task id: task k of a product with 2 seeds runs seed 1 + k % 2
 "$bilayer" sweep "$here/study.lua" dir=st time=0.15 >st.out 2>&1 || fail "study: $(tail st.out)"
 for k in 0 1 2 3; do
@@ -103,7 +127,11 @@ ok "a scenario without output= checkpoints each task to DIR/STEM.ck.h5; stopped 
 "$bilayer" sweep any.lua --jobs 0 2>err.txt >/dev/null
 [ $? = 2 ] && grep -q "integer >= 1" err.txt || fail "--jobs 0: $(cat err.txt)"
 "$bilayer" sweep status nowhere 2>err.txt
-[ $? = 1 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "nowhere' holds no study.lua" err.txt ||
+[ $? = 1 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "no folder 'nowhere'" err.txt ||
+  fail "status of no folder: $(cat err.txt)"
+mkdir -p empty
+"$bilayer" sweep status empty 2>err.txt
+[ $? = 1 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "empty' holds no study.lua" err.txt ||
   fail "status of no sweep: $(cat err.txt)"
 "$bilayer" sweep task st 9 2>err.txt
 [ $? = 1 ] && grep -q "no array task 9" err.txt || fail "task 9: $(cat err.txt)"
