@@ -315,6 +315,8 @@ local sweep_failures = {}
 --- sweep asked for, and the failures of its sweeps as an error (a non-zero status).
 function bilayer._finish()
   bilayer.check_params()
+  local checks = bilayer._test_checks -- a test's checks, which it did not finish itself
+  if checks and not checks.finished then checks.finish() end
   local path = os.getenv("BILAYER_SUMMARY")
   if path and path ~= "" then bilayer.save_table(path, summary_table) end
   if #sweep_failures > 0 then

@@ -1,7 +1,8 @@
 -- SPDX-License-Identifier: GPL-3.0-or-later
 -- test.lua: checks for scenario-based tests, `require "bilayer.test"`. Each check prints one
 -- line with the measured value and, when it fails, the test file's line; finish() ends the test
--- with a summary (an error when a check failed), skip(reason) ends it as skipped. `bilayer test`
+-- with a summary (an error when a check failed; a test that ends without it is finished at its
+-- end), skip(reason) ends it as skipped. `bilayer test`
 -- runs such files (*_test.lua), each in its own process.
 local bilayer = ...
 
@@ -87,11 +88,24 @@ end
 
 --- finish(): the summary line; an error naming the failed checks' lines when any failed.
 function M.finish()
+  M.finished = true
   if M.failures > 0 then
+    local lines, times = {}, {} -- each line once, with how many of its checks failed
+    for _, at in ipairs(M.failed) do
+      if not times[at] then lines[#lines + 1] = at end
+      times[at] = (times[at] or 0) + 1
+    end
+    for k, at in ipairs(lines) do
+      if times[at] > 1 then lines[k] = string.format("%s, %d times", at, times[at]) end
+    end
     error(string.format("%d of %d check(s) failed (at %s)", M.failures, M.checks,
-                        table.concat(M.failed, ", ")), 0)
+                        table.concat(lines, "; ")), 0)
   end
   print(string.format("all %d checks passed", M.checks))
 end
+
+-- A test that ends without finish() is finished at its end (bilayer._finish): before, one
+-- that forgot it passed whatever its checks found.
+bilayer._test_checks = M
 
 return M -- require "bilayer.test" (its checks stay out of the bilayer table)

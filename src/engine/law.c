@@ -197,7 +197,9 @@ bl_status bl_laws_check(bl_sim *sim) {
                        bl_species_name(sim, bb));
       const bl_law *l = bl_law_at(sim, a, bb);
       double t = l->type->resolve(l, vmax);
-      if (sim->cfg.dt > t / 10)
+      /* (t is recovered from the law's coefficients, rounded: a dt of exactly t_n/10 as given
+       * could come out a few ulps above it and be refused with both printed equal) */
+      if (sim->cfg.dt > t / 10 * (1 + 1e-9))
         return bl_fail(sim, BL_EDT,
                        "dt = %g s is larger than t_n/10 = %g s for the contact '%s'-'%s': "
                        "use dt <= %g",

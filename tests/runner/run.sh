@@ -28,6 +28,13 @@ a = s.attrib
 assert (a['tests'], a['failures'], a['errors'], a['skipped']) == ('5', '1', '2', '1'), a
 assert len(s.findall('testcase')) == 5
 " || fail "JUnit XML"
+# a test that forgets T.finish() is finished at its end: a failed check fails it (it passed)
+grep -v 'finish()' "$cases/fail.lua" > unfinished_test.lua
+"$bilayer" test unfinished_test.lua > out.txt 2>&1 && fail "a failed check without T.finish() passed"
+grep -q "^0 passed, 1 failed in" out.txt && grep -q "1 of 1 check(s) failed (at .*unfinished_test.lua:3)" out.txt ||
+  fail "the unfinished test's summary"
+grep -v 'finish()' "$cases/pass.lua" > unfinished_test.lua
+"$bilayer" test unfinished_test.lua > out.txt 2>&1 || fail "a passing test without T.finish() failed"
 # files given explicitly run whatever their name; name=value reaches every test
 "$bilayer" test "$cases/params.lua" c=0.4 > out.txt 2>&1 || fail "parameters"
 grep -q "^1 passed, 0 failed in" out.txt || fail "parameters summary"
