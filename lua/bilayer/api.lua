@@ -79,7 +79,7 @@ bilayer.api = {
      "A triangular layer resting on the plate; sizes the box when it is the first; returns the count placed."},
     {"scatter", "method", "sim:scatter(species, {count=} or {coverage=})",
      "Particles at random, non-overlapping, at rest, one diameter above everything else."},
-    {"add", "method", "sim:add(species, {x, y, z}, {vx, vy, vz})", "Adds one particle; returns its index."},
+    {"add", "method", "sim:add(species, {x, y, z}, {vx, vy, vz})", "Adds one particle; returns its index. The box is periodic in x and y: a position outside it is the same as its image inside (refused where that overlaps a particle), and is wrapped into the box at the first step."},
     {"particle", "method", "sim:particle(i)", "Particle i (1-based): position, velocity, spin, glued, species, index."},
     {"glue", "method", "sim:glue(i)", "Particle i moves rigidly with the plate (not integrated)."},
     {"unglue", "method", "sim:unglue(i)", "Particle i is free again."},

@@ -316,7 +316,7 @@ local sweep_failures = {}
 function bilayer._finish()
   bilayer.check_params()
   local checks = bilayer._test_checks -- a test's checks, which it did not finish itself
-  if checks and not checks.finished then checks.finish() end
+  if checks and checks.checks > 0 and not checks.finished then checks.finish() end
   local path = os.getenv("BILAYER_SUMMARY")
   if path and path ~= "" then bilayer.save_table(path, summary_table) end
   if #sweep_failures > 0 then
