@@ -182,8 +182,17 @@ static int set_view(lua_State *L, const char *value) {
   return 1;
 }
 
-/* Puts name=value arguments into bilayer._params and the script's arg table. */
-static int set_params(lua_State *L, int argc, char **argv, const char *script) {
+/* Where argv[k]'s name (len bytes) was given before it, among argv[from..k); -1: nowhere. */
+static int given_before(char **argv, int from, int k, size_t len) {
+  for (int q = from; q < k; q++)
+    if (!strncmp(argv[q], argv[k], len) && argv[q][len] == '=') return q;
+  return -1;
+}
+
+/* Puts name=value arguments into bilayer._params and the script's arg table. The first `saved`
+ * (a checkpoint's, at bilayer resume) may be overridden by a later one; a name given twice
+ * otherwise is refused (the later won silently). */
+static int set_params(lua_State *L, int argc, char **argv, const char *script, int saved) {
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   lua_newtable(L);
   for (int k = 0; k < argc; k++) {
@@ -196,14 +205,13 @@ static int set_params(lua_State *L, int argc, char **argv, const char *script) {
       if (!set_view(L, argv[k] + 5)) return 0;
       continue;
     }
-    lua_pushlstring(L, argv[k], (size_t)(eq - argv[k]));
-    if (lua_rawget(L, -2) != LUA_TNIL) { /* a later one would silently win */
-      const int len = (int)(eq - argv[k]);
-      fprintf(stderr, "bilayer: parameter '%.*s' given twice (%.*s=%s, then %s)\n", len, argv[k],
-              len, argv[k], lua_tostring(L, -1), argv[k]);
+    const size_t len = (size_t)(eq - argv[k]);
+    const int before = given_before(argv, k < saved ? 0 : saved, k, len);
+    if (before >= 0) {
+      fprintf(stderr, "bilayer: parameter '%.*s' given twice (%s, then %s)\n", (int)len, argv[k],
+              argv[before], argv[k]);
       return 0;
     }
-    lua_pop(L, 1);
     lua_pushlstring(L, argv[k], (size_t)(eq - argv[k]));
     lua_pushstring(L, eq + 1);
     lua_settable(L, -3);
@@ -343,6 +351,22 @@ static void install_signals(void) {
   sigaction(SIGTERM, &sa, NULL);
 }
 
+/* A scenario ran to its end: its runs' checkpoints are marked finished (a resume of one would
+ * run the rest again, to the same end, without a word). */
+static void mark_finished(lua_State *L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  if (lua_getfield(L, -1, "_checkpoints") == LUA_TTABLE) {
+    lua_pushnil(L);
+    while (lua_next(L, -2)) {
+      lua_pop(L, 1);
+      const char *path = lua_tostring(L, -1);
+      if (bl_checkpoint_mark_finished(path) != BL_OK)
+        fprintf(stderr, "bilayer: warning: could not mark the checkpoint '%s' finished\n", path);
+    }
+  }
+  lua_pop(L, 2);
+}
+
 /* bilayer resume CHECKPOINT.h5 [name=value ...]: the checkpointed scenario runs again with its
  * parameters (those given here override them); its runs before the checkpoint are skipped, and
  * the one during which it was written restores the state and continues (lua_run.c). */
@@ -361,6 +385,7 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   char *params = bl_checkpoint_meta(ck, "parameters", NULL);
   char *early = bl_checkpoint_meta(ck, "early_runs", NULL); /* (lua_run.c) */
   char *dir = bl_checkpoint_meta(ck, "directory", NULL);    /* (lua_output.c) */
+  char *finished = bl_checkpoint_meta(ck, BL_CHECKPOINT_FINISHED, NULL);
   int status = EXIT_ERROR;
   char **args = NULL;
   if (!text || !*text) {
@@ -376,8 +401,9 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   for (char *save = NULL, *line = params ? strtok_r(params, "\n", &save) : NULL; line;
        line = strtok_r(NULL, "\n", &save))
     args[n++] = line;
+  const int saved = n;
   for (int k = 3; k < argc; k++) args[n++] = argv[k]; /* later ones win */
-  if (!set_params(L, n, args, file && *file ? file : ck)) {
+  if (!set_params(L, n, args, file && *file ? file : ck, saved)) {
     status = EXIT_USAGE;
     goto done;
   }
@@ -405,9 +431,16 @@ static int resume_command(lua_State *L, int argc, char **argv) {
             step);
     ok = 0;
   }
+  if (ok && finished) /* said, since resuming a finished run is likely a mistake */
+    fprintf(stderr,
+            "bilayer: resume: note: the run that wrote '%s' (at step %llu) had gone on to the "
+            "end of %s before: its rest ran again, to the same end, rewriting its outputs' "
+            "later frames with the same values\n",
+            ck, step, file && *file ? file : "its scenario");
+  if (ok) mark_finished(L), bl_checkpoint_mark_finished(ck); /* (this one too, if not rewritten) */
   status = exit_status(ok);
 done:
-  free(args), free(text), free(file), free(params), free(early), free(dir);
+  free(args), free(text), free(file), free(params), free(early), free(dir), free(finished);
   return status;
 }
 
@@ -481,11 +514,12 @@ int main(int argc, char **argv) {
   running = L;
   interactive_run = interactive;
   if (!open_state(L)) return lua_close(L), EXIT_ERROR;
-  if (!set_params(L, argc - first_param, argv + first_param, script) ||
+  if (!set_params(L, argc - first_param, argv + first_param, script, 0) ||
       (view && !set_view(L, view)))
     return lua_close(L), EXIT_USAGE;
   int ok = 1;
   if (script) ok = run_file(L, script);
+  if (ok && script && !interactive) mark_finished(L); /* (at the prompt it goes on) */
   int status = exit_status(ok);
   if (interactive) { /* after an error too: the objects are there to look at (post-mortem) */
     if (!ok) fprintf(stderr, "bilayer: the scenario stopped; its objects are at hand\n");

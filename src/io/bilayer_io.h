@@ -16,6 +16,10 @@ bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errle
 bl_status bl_sim_resume(bl_sim *sim, const char *path);
 /* A checkpoint's saved text for key (malloc'ed, NULL when absent), and its step. */
 char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step);
+/* Marks a checkpoint as one whose scenario then ran to its end (metadata "finished"): bilayer
+ * resume then says so instead of running the rest again. */
+#define BL_CHECKPOINT_FINISHED "finished"
+bl_status bl_checkpoint_mark_finished(const char *path);
 
 /* ---- HDF5 output (H5MD 1.1 layout, see docs/output.md) ---- */
 typedef struct bl_output bl_output;

@@ -519,6 +519,18 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   return bl_sim_output(sim) ? bl_output_resume_commit(bl_sim_output(sim)) : BL_OK;
 }
 
+bl_status bl_checkpoint_mark_finished(const char *path) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+  if (f < 0) return BL_EIO;
+  hid_t r = H5Gopen2(f, "resume", H5P_DEFAULT);
+  int ok = r >= 0;
+  if (ok && H5Aexists(r, BL_CHECKPOINT_FINISHED) <= 0) attr_text(r, BL_CHECKPOINT_FINISHED, "1");
+  if (r >= 0) H5Gclose(r);
+  ok &= H5Fclose(f) >= 0;
+  return ok ? BL_OK : BL_EIO;
+}
+
 char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step) {
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);

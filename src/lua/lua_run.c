@@ -335,6 +335,21 @@ static uint64_t next_chunk(const run_opts *o, uint64_t done) {
   return chunk;
 }
 
+/* The run's own checkpoints (periodic), listed in bilayer._checkpoints (path -> true): the
+ * bilayer command marks them finished when the scenario has run to its end (main.c). */
+static void note_checkpoint(lua_State *L, const char *path) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
+  if (lua_getfield(L, -1, "_checkpoints") != LUA_TTABLE) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, -3, "_checkpoints");
+  }
+  lua_pushboolean(L, 1);
+  lua_setfield(L, -2, path);
+  lua_pop(L, 2);
+}
+
 static int is_due(uint64_t period, uint64_t done) { return period && done % period == 0; }
 
 /* A guard stopped the run between steps: the state is saved for inspection (the guard's
@@ -379,6 +394,7 @@ static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
     int wall_due = o->ck_wall > 0 && now - rs->last_ck >= o->ck_wall;
     if (o->ck_file && (is_due(o->ck_every, rs->done) || wall_due)) {
       if (bl_sim_checkpoint(sim, o->ck_file) != BL_OK) lsim_fail(L, sim);
+      note_checkpoint(L, o->ck_file);
       rs->last_ck = now;
     }
     if (is_due(o->thermo_every, rs->done)) progress_clear(rs), thermo_line(sim);

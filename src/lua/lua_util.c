@@ -32,7 +32,14 @@ int lopt_has(lua_State *L, int idx, const char *key) {
   return t != LUA_TNIL;
 }
 
+/* The value at the top, as the messages show it: a number or a string itself (steps = 10.5 is
+ * "got 10.5", not "got number"), else its type (as bilayer.check_options does). */
 static void field_error(lua_State *L, const char *key, const char *want) {
+  const int t = lua_type(L, -1);
+  if (t == LUA_TNUMBER)
+    luaL_error(L, "option '%s' must be %s (got %s)", key, want, luaL_tolstring(L, -1, NULL));
+  if (t == LUA_TSTRING)
+    luaL_error(L, "option '%s' must be %s (got string \"%s\")", key, want, lua_tostring(L, -1));
   luaL_error(L, "option '%s' must be %s (got %s)", key, want, luaL_typename(L, -1));
 }
 

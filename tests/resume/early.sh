@@ -17,5 +17,13 @@ for where in during between; do
   [ -n "$want" ] && [ "$want" = "$got" ] || fail "checkpoint $where: resumed '$got', never stopped '$want'"
   grep -q 'first run stopped at t = 0.030' resumed.txt || fail "$where: the replay's first run: $(cat resumed.txt)"
   grep -q 'second run ended at t = 0.090' resumed.txt || fail "$where: the replay's second run: $(cat resumed.txt)"
+  # the run's own checkpoint (during) is marked finished with the scenario's end, and the
+  # resume says its rest ran again; sim:checkpoint's (between) is the script's to name
+  if [ $where = during ]; then
+    grep -q "note: the run that wrote 'early.ck.h5' (at step [0-9]*) had gone on to the end" resumed.txt ||
+      fail "no note that the run had finished: $(cat resumed.txt)"
+  else
+    grep -q "had gone on to the end" resumed.txt && fail "between: a note for sim:checkpoint's file"
+  fi
   echo "ok: checkpoint $where runs: $got (the same bits as never stopped)"
 done

@@ -36,6 +36,7 @@ check() {
   tag=$1
   resumed=$("$bilayer" resume "$tag.ck.h5" $2 2> "$tag.resume.err") || fail "$tag: resume: $(cat "$tag.resume.err")"
   at=$(grep -o "resumed at t = [0-9.e-]* s (step [0-9]*)" "$tag.resume.err")
+  grep -q "had gone on to the end" "$tag.resume.err" && fail "$tag: the stopped run's checkpoint was marked finished"
   echo "$tag: $(head -c 200 "$tag.err" | tr '\n' ' ' | sed 's/.*interrupted/interrupted/; s/;.*//'); $at"
   [ "$full" = "$resumed" ] || fail "$tag: final state or results differ: $resumed"
   h5diff -q full.h5 "$tag.h5" /particles || fail "$tag: particle frames differ"
