@@ -132,3 +132,16 @@ function bilayer.params_declared()
   for _, name in ipairs(order) do out[#out + 1] = name end
   return out
 end
+
+-- require of a module that is nowhere: one line naming the module and where it was looked for
+-- (Lua's own message lists every file tried, one a line: 15 lines for one typo).
+local lua_require = require
+function _G.require(name)
+  local found, value, where = pcall(lua_require, name)
+  if found then return value, where end
+  if type(value) == "string" and value:find("^module '.-' not found:") then
+    error(string.format("module '%s' not found (package.path: %s; LUA_PATH sets it)",
+                        tostring(name), package.path), 2)
+  end
+  error(value, 0) -- the module's own error, where it happened
+end

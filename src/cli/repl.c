@@ -189,8 +189,8 @@ static int one_statement(lua_State *L, const char *history, int *quit) {
     add_history(text);
     if (history) append_history(1, history);
   }
-  if (st != LUA_OK) {
-    fprintf(stderr, "%s\n", lua_tostring(L, -1));
+  if (st != LUA_OK) { /* a syntax error: marked as the program's, as a runtime error is */
+    fprintf(stderr, "bilayer: %s\n", lua_tostring(L, -1));
     lua_settop(L, top);
     return 1;
   }
