@@ -25,8 +25,10 @@ int main(int argc, char **argv) {
   for (size_t i = 0; i < N; i++) a[i] = 1, b[i] = 2, c[i] = 3;
   double best[3] = {1e30, 1e30, 1e30}, sink = 0;
   for (int r = 0; r < rounds; r++) {
-    double t0 = now(), s = 0;
-    for (size_t i = 0; i < N; i++) s += b[i];
+    double t0 = now(), s = 0, part[8] = {0};
+    for (size_t i = 0; i < N; i += 8) /* eight sums: one would be bound by the add's latency */
+      for (int q = 0; q < 8; q++) part[q] += b[i + (size_t)q];
+    for (int q = 0; q < 8; q++) s += part[q];
     double t1 = now();
     for (size_t i = 0; i < N; i++) a[i] = b[i];
     double t2 = now();

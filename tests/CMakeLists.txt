@@ -110,6 +110,8 @@ add_test(NAME checkpoint.interrupt_threads COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/r
 add_test(NAME checkpoint.interrupt_plain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/plain.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # runs ended early (a callback's false, a caught error) are replayed to where they ended
 add_test(NAME checkpoint.resume_early_runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/early.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
+# a periodic checkpoint at a callback's step: the resume runs that callback (its ramp, its stop)
+add_test(NAME checkpoint.resume_callback_step COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/callback_step.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # a refused resume leaves the output as it was; the resume then made right continues it
 add_test(NAME checkpoint.resume_refused COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume/refused.sh $<TARGET_FILE:bilayer> ${CMAKE_CURRENT_SOURCE_DIR}/resume)
 # the prompt on a pseudo-terminal: values, multi-line, help, Tab, Ctrl-C, post-mortem, history

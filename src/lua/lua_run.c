@@ -239,6 +239,14 @@ static int early_end(lua_State *L, uint64_t index, uint64_t *start, uint64_t *en
   return 0;
 }
 
+/* A periodic checkpoint falls on a step where the run's callback is due too (a wall-time one on
+ * a multiple of 1000 steps: a callback's every= or interval= often is), and is written before
+ * the callback runs: "callback_due" in its metadata says that the resumed run owes that step's
+ * callback (a checkpoint written on an interrupt, by sim:checkpoint or a guard comes after it,
+ * or from within it). */
+#define CALLBACK_DUE "callback_due"
+static int callback(lua_State *L, lsim *s, const run_opts *o);
+
 /* bilayer resume: runs that ended before the checkpoint are skipped (the clock moves on to where
  * each ended: its last step, or where the checkpoint says it stopped early; returns 1), the run
  * during which it was written restores it and goes on from there. */
@@ -266,13 +274,18 @@ static int resume_pending_run(lua_State *L, lsim *s, const run_opts *o, run_stat
   const char *ck = module_string(L, "_resume");
   bl_sim_skip_to(sim, resume_step);
   if (bl_sim_resume(sim, ck) != BL_OK) lresume_refused(L), lsim_fail(L, sim);
+  char *due = bl_checkpoint_meta(ck, CALLBACK_DUE, NULL); /* (ck lives while _resume is set) */
+  const int owed = due && !strcmp(due, "1");
+  free(due);
   fprintf(stderr, "bilayer: resumed at t = %.6g s (step %llu) from %s\n", bl_sim_time(sim),
           (unsigned long long)bl_sim_step(sim), ck);
   lua_getfield(L, LUA_REGISTRYINDEX, BL_MODULE_KEY);
   lua_pushnil(L), lua_setfield(L, -2, "_resume");
   lua_pop(L, 1);
   rs->done = resume_step - start;
-  return 0;
+  /* the callback the run never stopped ran after writing the checkpoint; its false ends the
+   * run here, as it did there */
+  return owed && o->fn && !callback(L, s, o);
 }
 
 /* ---- interruption ---- */
@@ -393,7 +406,12 @@ static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
     double now = wall_now();
     int wall_due = o->ck_wall > 0 && now - rs->last_ck >= o->ck_wall;
     if (o->ck_file && (is_due(o->ck_every, rs->done) || wall_due)) {
-      if (bl_sim_checkpoint(sim, o->ck_file) != BL_OK) lsim_fail(L, sim);
+      /* written before this step's callback runs: a resume runs it (resume_pending_run) */
+      const int due = o->fn && is_due(o->every, rs->done);
+      if (due && bl_sim_set_meta(sim, CALLBACK_DUE, "1") != BL_OK) lsim_fail(L, sim);
+      const bl_status written = bl_sim_checkpoint(sim, o->ck_file);
+      if (due) bl_sim_set_meta(sim, CALLBACK_DUE, "0"); /* (other checkpoints: none pending) */
+      if (written != BL_OK) lsim_fail(L, sim);
       note_checkpoint(L, o->ck_file);
       rs->last_ck = now;
     }

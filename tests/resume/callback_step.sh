@@ -1,0 +1,20 @@
+#!/bin/sh
+# callback_step.sh: checkpoints written at a callback's step (callback_step.lua): the resumed run
+# calls that step's callback, as the run never stopped did after writing the checkpoint, and
+# ends with its bits, a callback's stop at that step included.
+#   tests/resume/callback_step.sh BILAYER_BINARY TESTS_DIR
+bilayer=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+here=$(cd "$2" && pwd)
+cd "$(mktemp -d)" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+for stop in 0 800; do
+  rm -f cs.ck.h5
+  "$bilayer" scenario "$here/callback_step.lua" stop=$stop > full.txt 2>&1 || fail "stop=$stop: the run: $(cat full.txt)"
+  want=$(grep '^final' full.txt)
+  # the first run's last checkpoint: step 1600 (its end) or 800 (where its callback stopped it)
+  "$bilayer" resume cs.ck.h5 > resumed.txt 2>&1 || fail "stop=$stop: the resume: $(cat resumed.txt)"
+  got=$(grep '^final' resumed.txt)
+  [ -n "$want" ] && [ "$want" = "$got" ] || fail "stop=$stop: resumed '$got', never stopped '$want'"
+  echo "ok: stop=$stop: $got"
+done
+echo "ok: checkpoints at a callback's step resume with that callback"
