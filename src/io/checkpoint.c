@@ -56,7 +56,13 @@ static int write_run(hid_t f, bl_sim *sim) {
   int ok = g >= 0 && bl_observers_state(sim, g, 0, err, sizeof err);
   if (g >= 0) H5Gclose(g);
   if (!ok) return 0;
-  hid_t r = H5Gcreate2(f, "resume", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  /* the scenario's text and the record of early runs may outgrow the 64 KB that an attribute
+   * kept in the object header may hold (a scenario of 82 kB was lost: "not a checkpoint with a
+   * scenario in it"): the group keeps its attributes in dense storage, which has no such limit */
+  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_attr_phase_change(gcpl, 0, 0);
+  hid_t r = H5Gcreate2(f, "resume", H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
   if (r < 0) return 0;
   double next = bl_sim_output(sim) ? bl_output_next_frame(bl_sim_output(sim)) : -1;
   ok = put(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1);
@@ -224,7 +230,10 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
   if (bl_sim_output(sim) && bl_output_flush(bl_sim_output(sim)) != BL_OK) return BL_EIO;
   char tmp[1100];
   snprintf(tmp, sizeof tmp, "%s.tmp", path); /* written aside, then renamed: never half a file */
-  hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);   /* (1.8's format: dense attributes, see write_run) */
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
   if (f < 0) return bl_fail(sim, BL_EIO, "checkpoint: cannot create '%s'", tmp);
   int ok =
       write_setup(f, sim) && write_particles(f, &sim->p) && write_list(f, sim) && write_run(f, sim);

@@ -265,7 +265,10 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   o->sim = sim;
   snprintf(o->path, sizeof o->path, "%s", path);
   errno = 0;
-  o->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS); /* (1.8's format: dense attributes, below) */
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  o->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
   if (o->file < 0) {
     const int why = errno;
     free(o);
@@ -281,7 +284,12 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   o->buf = malloc(3 * (sim->p.n + 1) * sizeof *o->buf);
   write_h5md_header(o);
   now_iso(o->started, sizeof o->started);
-  hid_t par = H5Gcreate2(o->file, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  /* the scenario's text, an attribute here, may outgrow the 64 KB an object header holds: the
+   * group keeps its attributes in dense storage, which has no such limit */
+  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_attr_phase_change(gcpl, 0, 0);
+  hid_t par = H5Gcreate2(o->file, "parameters", H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
   attr_string(par, "program_version", BL_VERSION);
   attr_string(par, "start_time", o->started);
   double seed = (double)sim->cfg.seed, dt = sim->cfg.dt, g = sim->cfg.gravity;

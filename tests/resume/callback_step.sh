@@ -18,3 +18,14 @@ for stop in 0 800; do
   echo "ok: stop=$stop: $got"
 done
 echo "ok: checkpoints at a callback's step resume with that callback"
+# a scenario of more than 64 KB (its text is the checkpoint's and the output's provenance, where
+# an attribute of that size was lost: "not a checkpoint with a scenario in it")
+awk 'BEGIN { for (i = 0; i < 1400; i++) printf "-- a line of padding, %05d, that makes the scenario long\n", i }' > long.lua
+cat "$here/callback_step.lua" >> long.lua
+[ "$(wc -c < long.lua)" -gt 70000 ] || fail "long.lua is short"
+rm -f cs.ck.h5
+"$bilayer" scenario long.lua output=long.h5 > full.txt 2>&1 || fail "long: the run: $(cat full.txt)"
+"$bilayer" resume cs.ck.h5 > resumed.txt 2>&1 || fail "long: the resume: $(cat resumed.txt)"
+[ "$(grep '^final' full.txt)" = "$(grep '^final' resumed.txt)" ] || fail "long: resumed elsewhere"
+h5dump -a /parameters/scenario long.h5 | grep -q "padding, 01399" || fail "long: the output lost the scenario's text"
+echo "ok: a scenario of $(wc -c < long.lua) bytes: checkpoint and output keep its text; resumed"
