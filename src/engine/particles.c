@@ -38,8 +38,10 @@ static size_t field_stride(size_t cap) {
  * in the heap after each growth: 10 B a particle more at 1e6 particles). */
 static int grow_doubles(bl_particles *p, size_t cap) {
   const size_t stride = field_stride(cap), fields = BL_NFIELDS * stride;
-  char *block = calloc(1, fields + 32 + cap * 4 * sizeof(double));
+  const size_t bytes = fields + 32 + cap * 4 * sizeof(double);
+  char *block = calloc(1, bytes);
   if (!block) return 0;
+  bl_advise_huge(block, bytes);
   size_t f = 0;
 #define MOVE(name)                                                                                 \
   {                                                                                                \

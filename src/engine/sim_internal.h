@@ -200,6 +200,8 @@ bl_status bl_laws_check(bl_sim *sim);
 /* particles.c */
 bl_status bl_particles_reserve(bl_particles *p, size_t cap);
 void bl_particles_free(bl_particles *p);
+/* Asks the kernel for huge pages under an array of `bytes` (4 MB or more: memory.c). */
+void bl_advise_huge(void *p, size_t bytes);
 /* Recomputes the mobile and glued runs if a particle was added or glued since. */
 bl_status bl_particles_runs(bl_particles *p);
 /* Loops over the mobile (or glued) particles: for each i in the runs. */
