@@ -12,7 +12,9 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path);
 /* A new simulation from a checkpoint (observers and scripted plate motions are not saved). */
 bl_status bl_sim_restore(const char *path, bl_sim **out, char *err, size_t errlen);
 /* The checkpoint's state into sim, which a scenario built again with the same species, particles,
- * box and dt and the same observers (bilayer resume); observers' accumulators included. */
+ * box and dt and the same observers (bilayer resume); observers' accumulators included. A scene
+ * or observers other than the checkpoint's: BL_EINVAL, the difference named (callers say who
+ * asked: "resume:", "sim:restore:"). */
 bl_status bl_sim_resume(bl_sim *sim, const char *path);
 /* A checkpoint's saved text for key (malloc'ed, NULL when absent), and its step. */
 char *bl_checkpoint_meta(const char *path, const char *key, unsigned long long *step);

@@ -468,10 +468,10 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   char err[512];
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT); /* (once: opening is not cheap) */
-  if (f < 0) return bl_fail(sim, BL_EIO, "resume: cannot open checkpoint '%s'", path);
+  if (f < 0) return bl_fail(sim, BL_EIO, "cannot open checkpoint '%s'", path);
   if (restore_from(f, path, &saved, err, sizeof err) != BL_OK) {
     H5Fclose(f);
-    return bl_fail(sim, BL_EIO, "resume: %s", err);
+    return bl_fail(sim, BL_EIO, "%s", err);
   }
   const char *why = NULL;
   if (saved->nspecies != sim->nspecies)
@@ -490,10 +490,8 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   if (why) {
     H5Fclose(f);
     bl_sim_free(saved);
-    return bl_fail(sim, BL_EINVAL,
-                   "resume: the scenario built %s than the checkpoint '%s' holds "
-                   "(other parameters?)",
-                   why, path);
+    return bl_fail(sim, BL_EINVAL, "this simulation has %s than the checkpoint '%s' holds", why,
+                   path);
   }
   bl_particles tp = sim->p;
   sim->p = saved->p, saved->p = tp;
@@ -517,8 +515,7 @@ bl_status bl_sim_resume(bl_sim *sim, const char *path) {
   if (r >= 0) H5Gclose(r);
   if (g >= 0) H5Gclose(g);
   H5Fclose(f);
-  if (!ok)
-    return bl_fail(sim, BL_EINVAL, "resume: %s", g < 0 ? "no observers in the checkpoint" : err);
+  if (!ok) return bl_fail(sim, BL_EINVAL, "%s", g < 0 ? "no observers in the checkpoint" : err);
   if (bl_laws_check(sim) != BL_OK || bl_particles_runs(&sim->p) != BL_OK ||
       bl_threads_prepare(sim) != BL_OK)
     return BL_EINVAL;

@@ -273,7 +273,12 @@ static int resume_pending_run(lua_State *L, lsim *s, const run_opts *o, run_stat
   }
   const char *ck = module_string(L, "_resume");
   bl_sim_skip_to(sim, resume_step);
-  if (bl_sim_resume(sim, ck) != BL_OK) lresume_refused(L), lsim_fail(L, sim);
+  const bl_status restored = bl_sim_resume(sim, ck);
+  if (restored != BL_OK) {
+    lresume_refused(L);
+    luaL_error(L, "resume: %s%s", bl_sim_error(sim),
+               restored == BL_EINVAL ? " (other parameters?)" : "");
+  }
   char *due = bl_checkpoint_meta(ck, CALLBACK_DUE, NULL); /* (ck lives while _resume is set) */
   const int owed = due && !strcmp(due, "1");
   free(due);

@@ -36,7 +36,8 @@ static int lbilayer_restore(lua_State *L) {
  * scene (species, particles, box, dt) and the same observers; their accumulators are loaded. */
 static int lsim_restore(lua_State *L) {
   bl_sim *sim = lsim_sim(L, 1);
-  if (bl_sim_resume(sim, luaL_checkstring(L, 2)) != BL_OK) return lsim_fail(L, sim);
+  if (bl_sim_resume(sim, luaL_checkstring(L, 2)) != BL_OK)
+    return luaL_error(L, "sim:restore: %s", bl_sim_error(sim));
   return 0;
 }
 
