@@ -634,7 +634,21 @@ static void sweep_figure(plotter *p, char **files, int n, const char *param, cha
 /* Figs. 3 and 4: F and T_g of each velocity observer against the swept parameter. Files that
  * differ in no parameter have nothing to sweep: said, and not an error. */
 static int sweep(char **files, int n, const char *prefix) {
-  char param[80];
+  char param[80], first[1024] = "", other[1024];
+  bl_h5_read_attr_string(files[0], "/parameters", "scenario_file", first, sizeof first);
+  for (int k = 1; k < n; k++) { /* a sweep is of one scenario: glued.h5 mixing.h5 is none */
+    other[0] = 0;
+    bl_h5_read_attr_string(files[k], "/parameters", "scenario_file", other, sizeof other);
+    const char *a = strrchr(first, '/') ? strrchr(first, '/') + 1 : first;
+    const char *b = strrchr(other, '/') ? strrchr(other, '/') + 1 : other;
+    if (strcmp(a, b)) {
+      fprintf(stderr,
+              "bilayer: plot: '%s' and '%s' come from different scenarios (%s, %s): no sweep "
+              "figures\n",
+              files[0], files[k], *a ? a : "?", *b ? b : "?");
+      return 0;
+    }
+  }
   if (!swept_parameter(files, n, param, sizeof param)) {
     fprintf(stderr, "bilayer: plot: no command-line parameter differs between the files: no "
                     "sweep figures\n");

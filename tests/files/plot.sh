@@ -31,6 +31,15 @@ check $? "a PDF for every PNG ($(grep -c '\.png$' list.txt) of each)"
 check $? "plot A.h5 A.h5 exits 0"
 grep -q "no command-line parameter differs between the files: no sweep figures" err.txt
 check $? "  and says why there is no sweep: $(tail -1 err.txt)"
+# files of two scenarios are no sweep (glued.h5 mixing.h5 drew a one-point "sweep" against a
+# parameter one of them alone has, with gnuplot's warnings): said, each file's figures drawn
+(cd .. && sed 's/tiny\.h5/other.h5/; s/nx = 8, ny = 8/nx = 8, ny = 8, c = 0.3/' data/tiny.lua > data/other.lua &&
+  "$bilayer" scenario data/other.lua > /dev/null) || echo "FAIL  other.lua did not run"
+"$bilayer" plot ../data/tiny.h5 ../data/other.h5 > /dev/null 2> err.txt
+check $? "plot of two scenarios' files exits 0"
+grep -q "come from different scenarios (tiny.lua, other.lua): no sweep figures" err.txt &&
+  ! grep -qi "warning" err.txt
+check $? "  and says they are no sweep: $(tail -1 err.txt)"
 # a PREFIX in a folder that is not there: one line naming it, exit 1, nothing on stdout (gnuplot
 # had printed a block per figure, and the figures' bytes went to stdout)
 "$bilayer" plot ../data/tiny.h5 nowhere/x > out.txt 2> err.txt
