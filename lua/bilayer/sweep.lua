@@ -481,6 +481,9 @@ end
 --- (summary nil when it failed). Failed tasks do not stop the others; the script that called
 --- the sweep then ends with an error naming them.
 function bilayer.sweep(o)
+  -- a sweep's scenario that runs a sweep itself, asked only whether it takes its parameters
+  -- (check_task_params): answered here, before its own tasks would run
+  if os.getenv("BILAYER_PARAMS_ONLY") == "1" then bilayer.check_params() end
   local manifest = bilayer._sweep_manifest(o)
   local plan = plan_file()
   if plan then append_plan(plan, manifest) end
