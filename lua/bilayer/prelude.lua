@@ -46,19 +46,21 @@ bilayer.aliases = {c = "coverage", f = "frequency", e = "e_n", tn = "t_n",
                    e_heavy_heavy = "e_hh"}
 local function canonical(name) return bilayer.aliases[name] or name end
 
---- The command-line text given for a canonical name, under it or an alias (both: an error).
+--- The command-line text given for a canonical name, under it or an alias (both: an error, but
+--- where bilayer resume's command line overrides a name the checkpoint saved under the other).
 local function given_value(name)
   local found, as
   local keys = {}
   for k in pairs(bilayer._params or {}) do keys[#keys + 1] = k end
   table.sort(keys) -- a stable message when both are given
+  local overrides = bilayer._param_overrides or {}
   for _, k in ipairs(keys) do
     local v = bilayer._params[k]
     if canonical(k) == name then
-      if found then
+      if found and overrides[k] == overrides[as] then
         refuse(string.format("%s: parameter %s given twice (as %s= and %s=)", script(), name, as, k))
       end
-      found, as = v, k
+      if not found or overrides[k] then found, as = v, k end
     end
   end
   return found, as
@@ -137,11 +139,14 @@ end
 -- (Lua's own message lists every file tried, one a line: 15 lines for one typo).
 local lua_require = require
 function _G.require(name)
+  if type(name) ~= "string" then
+    error(string.format("bad argument #1 to 'require' (string expected, got %s)", type(name)), 2)
+  end
   local found, value, where = pcall(lua_require, name)
   if found then return value, where end
   if type(value) == "string" and value:find("^module '.-' not found:") then
-    error(string.format("module '%s' not found (package.path: %s; LUA_PATH sets it)",
-                        tostring(name), package.path), 2)
+    error(string.format("module '%s' not found (package.path: %s; package.cpath: %s; LUA_PATH " ..
+                        "and LUA_CPATH set them)", name, package.path, package.cpath), 2)
   end
   error(value, 0) -- the module's own error, where it happened
 end

@@ -373,7 +373,9 @@ local function point_args(scenario, point, extra, output)
   for _, a in ipairs(extra or {}) do args[#args + 1] = a end
   if output then
     args[#args + 1] = "output=" .. output
-    args[#args + 1] = "overwrite=true"
+    local given = false -- (a reran task overwrites its output: args' overwrite= is the user's)
+    for _, a in ipairs(extra or {}) do given = given or tostring(a):find("^overwrite=") ~= nil end
+    if not given then args[#args + 1] = "overwrite=true" end
   end
   return args
 end
@@ -386,7 +388,8 @@ local sweep_options = {scenario = "string", points = "table", product = "table",
 -- tasks run: it may read files here) and its output, if it takes one, in a folder of its own,
 -- until its first sim:run checks them (BILAYER_PARAMS_ONLY: it then exits, having run nothing);
 -- a refusal is exit status 3 and the scenario's message, raised here, before any task is
--- started. Other failures are left to the tasks, whose logs show them.
+-- started (2: the command line refused, as a name given twice). Other failures are left to the
+-- tasks, whose logs show them.
 local function check_task_params(t, scenario, o, takes_output)
   local tmp = os.tmpname()
   os.remove(tmp)
@@ -400,7 +403,7 @@ local function check_task_params(t, scenario, o, takes_output)
   local text = p:read("a")
   local _, _, code = p:close()
   os.execute("rm -rf " .. shell_quote(tmp))
-  if code ~= 3 then return end
+  if code ~= 3 and code ~= 2 then return end -- (2: the command line's, a name given twice)
   local message = text:gsub("%s+$", ""):match("([^\n]*)$")
   local hint = ""
   if o.seeds and message:find("'" .. t.seed_name .. "'", 1, true) then
@@ -428,6 +431,19 @@ function bilayer._sweep_manifest(o)
   -- output= only for scenarios that take it (the layer scenarios' default_output)
   local takes_output = text:find("default_output", 1, true) or text:find('param("output"', 1, true)
   local seeds, seed_name = o.seeds or 1, o.seed or "seed"
+  -- args= are every task's: a name the points (or seeds=, or the sweep's output=) set too
+  -- would be given twice
+  for _, a in ipairs(o.args or {}) do
+    local name = tostring(a):match("^([^=]+)=")
+    local set = name == "output" and takes_output or (o.seeds and name == seed_name)
+    for _, p in ipairs(points) do set = set or (type(p) == "table" and p[name] ~= nil) end
+    if set then
+      local who = name == "output" and "the sweep sets for each task" or
+                  (o.seeds and name == seed_name) and "seeds= sets" or "the points set"
+      bilayer.raise(string.format("bilayer.sweep: args gives %s=, which %s: give it once",
+                                  name, who))
+    end
+  end
   local first_seed = o.first_seed or 1
   local tasks = {}
   for k, p in ipairs(points) do
@@ -482,8 +498,9 @@ end
 --- the sweep then ends with an error naming them.
 function bilayer.sweep(o)
   -- a sweep's scenario that runs a sweep itself, asked only whether it takes its parameters
-  -- (check_task_params): answered here, before its own tasks would run
-  if os.getenv("BILAYER_PARAMS_ONLY") == "1" then bilayer.check_params() end
+  -- (check_task_params): it has refused none so far, and its own tasks are not run for the
+  -- question (checking the names here could refuse one it declares after this call)
+  if os.getenv("BILAYER_PARAMS_ONLY") == "1" then os.exit(0, true) end
   local manifest = bilayer._sweep_manifest(o)
   local plan = plan_file()
   if plan then append_plan(plan, manifest) end

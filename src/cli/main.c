@@ -217,6 +217,14 @@ static int set_params(lua_State *L, int argc, char **argv, const char *script, i
     lua_settable(L, -3);
   }
   lua_setfield(L, -2, "_params");
+  lua_newtable(L); /* the names given after the saved ones: they win over a saved alias too */
+  for (int k = saved; saved > 0 && k < argc; k++) {
+    const char *eq = strchr(argv[k], '=');
+    lua_pushlstring(L, argv[k], (size_t)(eq - argv[k]));
+    lua_pushboolean(L, 1);
+    lua_settable(L, -3);
+  }
+  lua_setfield(L, -2, "_param_overrides");
   lua_pushstring(L, script ? script : "");
   lua_setfield(L, -2, "_script");
   lua_pop(L, 1);
@@ -434,9 +442,10 @@ static int resume_command(lua_State *L, int argc, char **argv) {
   if (ok && finished) /* said, since resuming a finished run is likely a mistake */
     fprintf(stderr,
             "bilayer: resume: note: the run that wrote '%s' (at step %llu) had gone on to the "
-            "end of %s before: its rest ran again, to the same end, rewriting its outputs' "
-            "later frames with the same values\n",
-            ck, step, file && *file ? file : "its scenario");
+            "end of %s before: its rest ran again, %s\n",
+            ck, step, file && *file ? file : "its scenario",
+            argc > 3 ? "with the parameters given here"
+                     : "to the same end, rewriting its outputs' later frames with the same values");
   if (ok) mark_finished(L), bl_checkpoint_mark_finished(ck); /* (this one too, if not rewritten) */
   status = exit_status(ok);
 done:

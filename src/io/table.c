@@ -55,7 +55,13 @@ static int column(hid_t g, const bl_table_column *c, size_t nrows) {
 bl_status bl_table_write(const char *path, const bl_table_column *cols, int ncols, size_t nrows,
                          const char *const *attrs, int nattrs, char *err, size_t errlen) {
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* failures are reported here, in one sentence */
-  hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  /* the root's attributes hold the scenario's text, which may outgrow the 64 KB an object
+   * header holds: dense storage (HDF5 1.8's format), as the outputs and checkpoints do */
+  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE), fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_attr_phase_change(fcpl, 0, 0);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl);
+  H5Pclose(fcpl), H5Pclose(fapl);
   if (f < 0) return snprintf(err, errlen, "cannot create '%s'", path), BL_EIO;
   hid_t g = H5Gcreate2(f, "table", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   int ok = g >= 0;

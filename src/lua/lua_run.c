@@ -63,7 +63,8 @@ typedef struct {
 typedef struct {
   uint64_t done, ran; /* steps of this run (skipped ones of a resume included), steps integrated */
   double start, last_draw, last_ck;
-  int shown; /* the progress line is on the terminal */
+  int shown;                  /* the progress line is on the terminal */
+  uint64_t index, first_step; /* the sim's sim:run calls before this one; its first step */
 } run_state;
 
 static uint64_t steps_of(lua_State *L, bl_sim *sim, double t, const char *what) {
@@ -221,6 +222,12 @@ static void parse_options(lua_State *L, lsim *s, run_opts *o, char *ckbuf, size_
 static void note_early_end(lua_State *L, bl_sim *sim, uint64_t index, uint64_t start,
                            uint64_t end) {
   const char *old = bl_sim_meta(sim, EARLY_RUNS);
+  char line[80];
+  snprintf(line, sizeof line, "%llu %llu %llu\n", (unsigned long long)index,
+           (unsigned long long)start, (unsigned long long)end);
+  const size_t n = strlen(line), m = old ? strlen(old) : 0;
+  if (m >= n && !memcmp(old + m - n, line, n) && (m == n || old[m - n - 1] == '\n'))
+    return; /* (noted already: the interrupt path) */
   lua_pushfstring(L, "%s%I %I %I\n", old ? old : "", (lua_Integer)index, (lua_Integer)start,
                   (lua_Integer)end);
   if (bl_sim_set_meta(sim, EARLY_RUNS, lua_tostring(L, -1)) != BL_OK) lsim_fail(L, sim);
@@ -394,7 +401,9 @@ static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
       if (o->fn && is_due(o->every, rs->done)) {
         lua_sethook(L, NULL, 0, 0); /* the signal's stop hook is for code stuck in Lua */
         bl_interrupt_clear();
-        callback(L, s, o);
+        /* its false ends the run here: recorded before the checkpoint is written, so that a
+         * resume ends it here too (running_end would note it only after) */
+        if (!callback(L, s, o)) note_early_end(L, sim, rs->index, rs->first_step, bl_sim_step(sim));
       }
       interrupted(L, s, o, bl_sim_error(sim), 0);
     }
@@ -474,7 +483,8 @@ int lsim_run(lua_State *L) {
   parse_options(L, s, &o, ckbuf, sizeof ckbuf);
   check_params(L);
   double now = wall_now();
-  run_state rs = {0, 0, now, 0, now, 0};
+  run_state rs = {
+      .start = now, .last_ck = now, .index = s->runs, .first_step = bl_sim_step(s->sim)};
   s->L = L;
   s->motion_err[0] = 0;
   running_begin(L, s, o.total);

@@ -8,10 +8,11 @@
 -- behind, a run that did not stop where it had stopped).
 local stop = param("stop", 0)
 local output = param("output", "")
+local e_n = param("e_n", 0.7) -- (e= is its alias: a resume may override it by either name)
 local sim = bilayer.new{dt = 1e-5, box = {0.02, 0.02}, seed = 5}
 local a = sim:species{name = "a", mass = 22.9e-6, radius = 1.5e-3}
-sim:contact(a, a, {e = 0.7, tn = 1e-3})
-sim:contact(a, "plate", {e = 0.7, tn = 1e-3})
+sim:contact(a, a, {e = e_n, tn = 1e-3})
+sim:contact(a, "plate", {e = e_n, tn = 1e-3})
 sim:plate{gamma = 2, frequency = 50}
 sim:scatter(a, {count = 6})
 if output ~= "" then sim:output{file = output, interval = 0.002, overwrite = true} end

@@ -18,6 +18,14 @@ for stop in 0 800; do
   echo "ok: stop=$stop: $got"
 done
 echo "ok: checkpoints at a callback's step resume with that callback"
+# a parameter saved under an alias (e=) overridden under its name (e_n=): taken, not "given
+# twice"; the note says the rest ran with the parameters given
+rm -f cs.ck.h5
+"$bilayer" scenario "$here/callback_step.lua" e=0.7 > full.txt 2>&1 || fail "e=0.7: $(cat full.txt)"
+"$bilayer" resume cs.ck.h5 e_n=0.7 > resumed.txt 2>&1 || fail "resume e_n=0.7: $(cat resumed.txt)"
+[ "$(grep '^final' full.txt)" = "$(grep '^final' resumed.txt)" ] || fail "e_n=0.7: resumed elsewhere"
+grep -q "its rest ran again, with the parameters given here" resumed.txt || fail "the note: $(cat resumed.txt)"
+echo "ok: a saved alias overridden by its name"
 # a scenario of more than 64 KB (its text is the checkpoint's and the output's provenance, where
 # an attribute of that size was lost: "not a checkpoint with a scenario in it")
 awk 'BEGIN { for (i = 0; i < 1400; i++) printf "-- a line of padding, %05d, that makes the scenario long\n", i }' > long.lua

@@ -51,7 +51,15 @@ grep -q "unknown parameter 'e_m'" err.txt || fail "the typo is not named: $(cat 
 "$bilayer" scenario refused.lua >/dev/null 2>err.txt
 grep -q "unknown parameter 'seed'.*seeds= sets the parameter 'seed' of every task" err.txt ||
   fail "no hint for seeds=: $(cat err.txt)"
-ok "a sweep with parameters its scenario refuses (seeds=, a typo) is refused before any task"
+# args= that name a point's parameter: refused (every task failed: "given twice")
+cat >twice.lua <<LUA
+bilayer.sweep{scenario = "bouncing_ball.lua", product = {e_n = {0.5, 0.9}}, dir = "tw",
+              args = {"e_n=0.7"}}
+LUA
+"$bilayer" scenario twice.lua >/dev/null 2>err.txt && fail "args twice: the sweep ran"
+grep -q "args gives e_n=, which the points set: give it once" err.txt && [ ! -e tw ] ||
+  fail "args twice: $(cat err.txt)"
+ok "a sweep with parameters its scenario refuses (seeds=, a typo, args= twice) is refused before any task"
 
 # seeds from the task id: task k of a product with 2 seeds runs seed 1 + k % 2
 "$bilayer" sweep "$here/study.lua" dir=st time=0.15 >st.out 2>&1 || fail "study: $(tail st.out)"
