@@ -13,11 +13,14 @@ local function script()
   return (s and s ~= "") and s or "bilayer"
 end
 
--- A refused parameter: an error, or, where a sweep only asks whether its tasks' parameters
--- would be taken (BILAYER_PARAMS_ONLY, bilayer.sweep's planning), the message and exit status 3,
--- which tells a refusal from the other ways a scenario can fail.
+--- Whether this process only answers a sweep's question: would the scenario take these
+--- parameters (BILAYER_PARAMS_ONLY=1, bilayer.sweep's check before its tasks start)?
+function bilayer._params_only() return os.getenv("BILAYER_PARAMS_ONLY") == "1" end
+
+-- A refused parameter: an error, or, where a sweep only asks (bilayer._params_only), the message
+-- and exit status 3, which tells a refusal from the other ways a scenario can fail.
 local function refuse(message)
-  if os.getenv("BILAYER_PARAMS_ONLY") == "1" then
+  if bilayer._params_only() then
     io.stderr:write(message, "\n")
     os.exit(3, true)
   end
@@ -115,7 +118,7 @@ function bilayer.check_params()
   if #unknown == 0 then
     -- a sweep asks whether its tasks' parameters would be taken (bilayer.sweep's planning):
     -- they would, and nothing is run
-    if os.getenv("BILAYER_PARAMS_ONLY") == "1" then
+    if bilayer._params_only() then
       io.stdout:write("bilayer: parameters taken\n")
       os.exit(0, true)
     end

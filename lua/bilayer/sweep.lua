@@ -384,24 +384,26 @@ local sweep_options = {scenario = "string", points = "table", product = "table",
                        jobs = "count", args = "table", stem = "function", cost = "function",
                        seeds = "count", first_seed = "seed", seed = "string", name = "string"}
 
--- Whether the scenario takes task t's parameters: it is run with them, in this folder (where the
--- tasks run: it may read files here) and its output, if it takes one, in a folder of its own,
--- until its first sim:run checks them (BILAYER_PARAMS_ONLY: it then exits, having run nothing);
--- a refusal is exit status 3 and the scenario's message, raised here, before any task is
--- started (2: the command line refused, as a name given twice). Other failures are left to the
--- tasks, whose logs show them.
+-- Whether the scenario takes task t's parameters: it is run with them (bilayer.spawn, as the
+-- tasks are), in this folder (where the tasks run: it may read files here) and its output, if it
+-- takes one, and its log in a folder of its own, until its first sim:run checks them
+-- (bilayer._params_only: it then exits, having run nothing); a refusal is exit status 3 and the
+-- scenario's message, raised here, before any task is started (2: the command line refused, as
+-- a name given twice). Other failures are left to the tasks, whose logs show them.
 local function check_task_params(t, scenario, o, takes_output)
   local tmp = os.tmpname()
   os.remove(tmp)
   quiet_mkdir(tmp)
   local args = point_args(scenario, t.point, o.args, takes_output and (tmp .. "/check.h5"))
-  local words = {}
-  for k, a in ipairs(args) do words[k] = shell_quote(a) end
-  local p = io.popen("env -u BILAYER_SUMMARY -u BILAYER_SWEEP_PLAN BILAYER_PARAMS_ONLY=1 " ..
-                     shell_quote(bilayer.executable()) .. " " .. table.concat(words, " ") ..
-                     " 2>&1 >/dev/null")
-  local text = p:read("a")
-  local _, _, code = p:close()
+  local pid = bilayer.spawn(args, {log = tmp .. "/check.log", env = {BILAYER_PARAMS_ONLY = "1",
+                                   BILAYER_SUMMARY = "", BILAYER_SWEEP_PLAN = ""}})
+  local code
+  repeat -- (no other child runs while a manifest is made)
+    local waited, status = bilayer.wait()
+    if waited == nil and status == "interrupted" then bilayer.kill(pid, "INT") end
+    if waited == pid then code = status end
+  until code or (waited == nil and status ~= "interrupted")
+  local text = read_all(tmp .. "/check.log") or ""
   os.execute("rm -rf " .. shell_quote(tmp))
   if code ~= 3 and code ~= 2 then return end -- (2: the command line's, a name given twice)
   local message = text:gsub("%s+$", ""):match("([^\n]*)$")
@@ -500,7 +502,7 @@ function bilayer.sweep(o)
   -- a sweep's scenario that runs a sweep itself, asked only whether it takes its parameters
   -- (check_task_params): it has refused none so far, and its own tasks are not run for the
   -- question (checking the names here could refuse one it declares after this call)
-  if os.getenv("BILAYER_PARAMS_ONLY") == "1" then os.exit(0, true) end
+  if bilayer._params_only() then os.exit(0, true) end
   local manifest = bilayer._sweep_manifest(o)
   local plan = plan_file()
   if plan then append_plan(plan, manifest) end

@@ -41,12 +41,10 @@ function bilayer._load_study(dir)
   if bilayer._readable(dir .. "/manifest.lua") then
     return bilayer._study(dir, {bilayer._absolute(dir)}, 1)
   end
-  local here = io.open(dir .. "/.") -- (a folder opens for reading on Linux)
-  if not here then
+  if not bilayer._readable(dir .. "/.") then -- (a folder opens for reading on Linux)
     bilayer.raise("sweep: no folder '" .. dir .. "' (give the dir= of a sweep, where its " ..
                   "study.lua or manifest.lua is)")
   end
-  here:close()
   bilayer.raise("sweep: '" .. dir .. "' holds no study.lua or manifest.lua (not a sweep folder)")
 end
 

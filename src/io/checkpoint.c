@@ -40,15 +40,6 @@ static int get(hid_t g, const char *name, hid_t type, void *data, hsize_t n) {
   return ok;
 }
 
-static void attr_text(hid_t obj, const char *name, const char *value) {
-  hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, strlen(value) + 1);
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  if (a >= 0) H5Awrite(a, type, value), H5Aclose(a);
-  H5Sclose(space), H5Tclose(type);
-}
-
 /* The observers, the output's next frame and the scenario's text and parameters. */
 static int write_run(hid_t f, bl_sim *sim) {
   hid_t g = H5Gcreate2(f, "observers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -56,18 +47,12 @@ static int write_run(hid_t f, bl_sim *sim) {
   int ok = g >= 0 && bl_observers_state(sim, g, 0, err, sizeof err);
   if (g >= 0) H5Gclose(g);
   if (!ok) return 0;
-  /* the scenario's text and the record of early runs may outgrow the 64 KB that an attribute
-   * kept in the object header may hold (a scenario of 82 kB was lost: "not a checkpoint with a
-   * scenario in it"): the group keeps its attributes in dense storage, which has no such limit */
-  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-  H5Pset_attr_phase_change(gcpl, 0, 0);
-  hid_t r = H5Gcreate2(f, "resume", H5P_DEFAULT, gcpl, H5P_DEFAULT);
-  H5Pclose(gcpl);
+  hid_t r = bl_h5_group_dense(f, "resume"); /* (the scenario's text, the early runs: any size) */
   if (r < 0) return 0;
   double next = bl_sim_output(sim) ? bl_output_next_frame(bl_sim_output(sim)) : -1;
   ok = put(r, "output_next_frame", H5T_NATIVE_DOUBLE, &next, 1);
   for (int k = 0; k < BL_META_MAX; k++)
-    if (sim->meta_key[k]) attr_text(r, sim->meta_key[k], sim->meta_value[k]);
+    if (sim->meta_key[k]) bl_h5_attr_text(r, sim->meta_key[k], sim->meta_value[k]);
   H5Gclose(r);
   return ok;
 }
@@ -230,10 +215,7 @@ bl_status bl_sim_checkpoint(bl_sim *sim, const char *path) {
   if (bl_sim_output(sim) && bl_output_flush(bl_sim_output(sim)) != BL_OK) return BL_EIO;
   char tmp[1100];
   snprintf(tmp, sizeof tmp, "%s.tmp", path); /* written aside, then renamed: never half a file */
-  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);   /* (1.8's format: dense attributes, see write_run) */
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
-  hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
+  hid_t f = bl_h5_create(tmp, 0);
   if (f < 0) return bl_fail(sim, BL_EIO, "checkpoint: cannot create '%s'", tmp);
   int ok =
       write_setup(f, sim) && write_particles(f, &sim->p) && write_list(f, sim) && write_run(f, sim);
@@ -531,7 +513,7 @@ bl_status bl_checkpoint_mark_finished(const char *path) {
   if (f < 0) return BL_EIO;
   hid_t r = H5Gopen2(f, "resume", H5P_DEFAULT);
   int ok = r >= 0;
-  if (ok && H5Aexists(r, BL_CHECKPOINT_FINISHED) <= 0) attr_text(r, BL_CHECKPOINT_FINISHED, "1");
+  if (ok) ok = bl_h5_attr_text(r, BL_CHECKPOINT_FINISHED, "1");
   if (r >= 0) H5Gclose(r);
   ok &= H5Fclose(f) >= 0;
   return ok ? BL_OK : BL_EIO;

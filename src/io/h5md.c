@@ -51,15 +51,6 @@ static void now_iso(char *out, size_t len) {
   strftime(out, len, "%Y-%m-%dT%H:%M:%SZ", &tm);
 }
 
-static void attr_string(hid_t obj, const char *name, const char *value) {
-  hid_t type = H5Tcopy(H5T_C_S1), space = H5Screate(H5S_SCALAR);
-  H5Tset_size(type, strlen(value) + 1);
-  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
-  hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, type, value);
-  H5Aclose(a), H5Sclose(space), H5Tclose(type);
-}
-
 static void attr_doubles(hid_t obj, const char *name, const double *v, hsize_t n) {
   hid_t space = n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, NULL);
   if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
@@ -116,10 +107,10 @@ static void write_h5md_header(bl_output *o) {
   int version[2] = {1, 1};
   attr_ints(h, "version", version, 2);
   hid_t a = H5Gcreate2(h, "author", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  attr_string(a, "name", "bilayer user");
+  bl_h5_attr_text(a, "name", "bilayer user");
   H5Gclose(a);
   hid_t c = H5Gcreate2(h, "creator", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  attr_string(c, "name", "bilayer"), attr_string(c, "version", BL_VERSION);
+  bl_h5_attr_text(c, "name", "bilayer"), bl_h5_attr_text(c, "version", BL_VERSION);
   H5Gclose(c), H5Gclose(h);
 }
 
@@ -265,10 +256,7 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   o->sim = sim;
   snprintf(o->path, sizeof o->path, "%s", path);
   errno = 0;
-  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS); /* (1.8's format: dense attributes, below) */
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
-  o->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
+  o->file = bl_h5_create(path, 0);
   if (o->file < 0) {
     const int why = errno;
     free(o);
@@ -284,14 +272,9 @@ bl_status bl_output_open(bl_sim *sim, const char *path, int overwrite, double in
   o->buf = malloc(3 * (sim->p.n + 1) * sizeof *o->buf);
   write_h5md_header(o);
   now_iso(o->started, sizeof o->started);
-  /* the scenario's text, an attribute here, may outgrow the 64 KB an object header holds: the
-   * group keeps its attributes in dense storage, which has no such limit */
-  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-  H5Pset_attr_phase_change(gcpl, 0, 0);
-  hid_t par = H5Gcreate2(o->file, "parameters", H5P_DEFAULT, gcpl, H5P_DEFAULT);
-  H5Pclose(gcpl);
-  attr_string(par, "program_version", BL_VERSION);
-  attr_string(par, "start_time", o->started);
+  hid_t par = bl_h5_group_dense(o->file, "parameters"); /* (the scenario's text: any size) */
+  bl_h5_attr_text(par, "program_version", BL_VERSION);
+  bl_h5_attr_text(par, "start_time", o->started);
   double seed = (double)sim->cfg.seed, dt = sim->cfg.dt, g = sim->cfg.gravity;
   attr_doubles(par, "seed", &seed, 1), attr_doubles(par, "dt", &dt, 1);
   attr_doubles(par, "gravity", &g, 1);
@@ -469,7 +452,7 @@ bl_status bl_output_attr(bl_output *o, const char *key, const char *value) {
     return BL_OK;
   }
   hid_t par = H5Gopen2(o->file, "parameters", H5P_DEFAULT);
-  attr_string(par, key, value);
+  bl_h5_attr_text(par, key, value);
   H5Gclose(par);
   return BL_OK;
 }
@@ -542,8 +525,8 @@ static void write_observers(bl_output *o) {
       if (dst != g) H5Gclose(dst);
     }
     for (int a = 0; a < r.nscalars; a++) attr_doubles(g, r.scalars[a].name, &r.scalars[a].value, 1);
-    for (int a = 0; a < r.nattrs; a++) attr_string(g, r.attrs[a].name, r.attrs[a].value);
-    attr_string(g, "observer", sim->observers[k]->type->name);
+    for (int a = 0; a < r.nattrs; a++) bl_h5_attr_text(g, r.attrs[a].name, r.attrs[a].value);
+    bl_h5_attr_text(g, "observer", sim->observers[k]->type->name);
     H5Gclose(g);
     bl_result_free(&r); /* out of memory (r.failed): what fitted is written */
   }

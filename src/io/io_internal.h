@@ -27,4 +27,11 @@ size_t bl_h5_read_all(hid_t file, const char *path, double **out);
 /* Whether attribute a holds one element (H5Aread writes them all). */
 int bl_h5_attr_one(hid_t a);
 
+/* h5_write.c: a new file (truncating) in HDF5 1.8's format, its root's attributes in dense
+ * storage where dense_root; a group whose attributes are (no 64 KB limit: the scenario's text);
+ * a text attribute, replacing one of that name (1 on success). */
+hid_t bl_h5_create(const char *path, int dense_root);
+hid_t bl_h5_group_dense(hid_t parent, const char *name);
+int bl_h5_attr_text(hid_t obj, const char *name, const char *value);
+
 #endif

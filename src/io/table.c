@@ -3,21 +3,12 @@
  * doubles, text as fixed-length strings), the column order in /table's attribute "columns", and
  * provenance as string attributes of the root (bilayer sweep collect). */
 #include "bilayer_io.h"
+#include "io_internal.h"
 
 #include <hdf5.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int string_attr(hid_t obj, const char *key, const char *value) {
-  hid_t type = H5Tcopy(H5T_C_S1), space = H5Screate(H5S_SCALAR);
-  H5Tset_size(type, strlen(value) + 1);
-  hid_t a = H5Acreate2(obj, key, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  int ok = a >= 0 && H5Awrite(a, type, value) >= 0;
-  if (a >= 0) H5Aclose(a);
-  H5Sclose(space), H5Tclose(type);
-  return ok;
-}
 
 /* Text column: fixed-length strings as wide as the longest cell, packed into one buffer. */
 static int text_column(hid_t g, const bl_table_column *c, size_t nrows, hid_t space) {
@@ -55,13 +46,7 @@ static int column(hid_t g, const bl_table_column *c, size_t nrows) {
 bl_status bl_table_write(const char *path, const bl_table_column *cols, int ncols, size_t nrows,
                          const char *const *attrs, int nattrs, char *err, size_t errlen) {
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* failures are reported here, in one sentence */
-  /* the root's attributes hold the scenario's text, which may outgrow the 64 KB an object
-   * header holds: dense storage (HDF5 1.8's format), as the outputs and checkpoints do */
-  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE), fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_attr_phase_change(fcpl, 0, 0);
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
-  hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl);
-  H5Pclose(fcpl), H5Pclose(fapl);
+  hid_t f = bl_h5_create(path, 1);       /* (the root's attributes hold the scenario's text) */
   if (f < 0) return snprintf(err, errlen, "cannot create '%s'", path), BL_EIO;
   hid_t g = H5Gcreate2(f, "table", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   int ok = g >= 0;
@@ -74,9 +59,9 @@ bl_status bl_table_write(const char *path, const bl_table_column *cols, int ncol
   char *names = ok ? calloc(len, 1) : NULL;
   for (int k = 0; names && k < ncols; k++)
     strcat(names, cols[k].name), strcat(names, k + 1 < ncols ? "," : "");
-  if (ok) ok = names && string_attr(g, "columns", names);
+  if (ok) ok = names && bl_h5_attr_text(g, "columns", names);
   free(names);
-  for (int k = 0; ok && k + 1 < 2 * nattrs; k += 2) ok = string_attr(f, attrs[k], attrs[k + 1]);
+  for (int k = 0; ok && k + 1 < 2 * nattrs; k += 2) ok = bl_h5_attr_text(f, attrs[k], attrs[k + 1]);
   if (!ok && !*err) snprintf(err, errlen, "'%s': cannot write the table's attributes", path);
   if (g >= 0) H5Gclose(g);
   if (H5Fclose(f) < 0 && ok) ok = 0, snprintf(err, errlen, "'%s': cannot close", path);

@@ -219,15 +219,11 @@ static void parse_options(lua_State *L, lsim *s, run_opts *o, char *ckbuf, size_
  * "index start end" each (the sim's sim:run calls counted from 0, steps), in the checkpoints'
  * metadata "early_runs". */
 #define EARLY_RUNS "early_runs"
-static void note_early_end(lua_State *L, bl_sim *sim, uint64_t index, uint64_t start,
-                           uint64_t end) {
+static void note_early_end(lua_State *L, lsim *s, uint64_t index, uint64_t start, uint64_t end) {
+  if (s->early_noted == index + 1) return; /* (the interrupt path noted it before its checkpoint) */
+  s->early_noted = index + 1;
+  bl_sim *sim = s->sim;
   const char *old = bl_sim_meta(sim, EARLY_RUNS);
-  char line[80];
-  snprintf(line, sizeof line, "%llu %llu %llu\n", (unsigned long long)index,
-           (unsigned long long)start, (unsigned long long)end);
-  const size_t n = strlen(line), m = old ? strlen(old) : 0;
-  if (m >= n && !memcmp(old + m - n, line, n) && (m == n || old[m - n - 1] == '\n'))
-    return; /* (noted already: the interrupt path) */
   lua_pushfstring(L, "%s%I %I %I\n", old ? old : "", (lua_Integer)index, (lua_Integer)start,
                   (lua_Integer)end);
   if (bl_sim_set_meta(sim, EARLY_RUNS, lua_tostring(L, -1)) != BL_OK) lsim_fail(L, sim);
@@ -403,7 +399,7 @@ static void run_loop(lua_State *L, lsim *s, const run_opts *o, run_state *rs) {
         bl_interrupt_clear();
         /* its false ends the run here: recorded before the checkpoint is written, so that a
          * resume ends it here too (running_end would note it only after) */
-        if (!callback(L, s, o)) note_early_end(L, sim, rs->index, rs->first_step, bl_sim_step(sim));
+        if (!callback(L, s, o)) note_early_end(L, s, rs->index, rs->first_step, bl_sim_step(sim));
       }
       interrupted(L, s, o, bl_sim_error(sim), 0);
     }
@@ -461,7 +457,7 @@ static int running_end(lua_State *L) {
   running_run *r = lua_touserdata(L, 1);
   r->s->running--;
   const uint64_t now = r->s->sim ? bl_sim_step(r->s->sim) : 0;
-  if (r->s->sim && now < r->start + r->total) note_early_end(L, r->s->sim, r->index, r->start, now);
+  if (r->s->sim && now < r->start + r->total) note_early_end(L, r->s, r->index, r->start, now);
   return 0;
 }
 

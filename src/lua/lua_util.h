@@ -28,6 +28,7 @@ typedef struct {
   char output_path[1024];      /* sim:output's file ("" without one): names the checkpoint */
   int running;   /* sim:run calls under way (a callback may not close the simulation) */
   uint64_t runs; /* sim:run calls so far (bilayer resume matches them with the checkpoint's) */
+  uint64_t early_noted; /* 1 + the last run recorded as ended early (0: none; lua_run.c) */
 } lsim;
 
 /* A handle to something inside a simulation: the sim userdata is its user value. */
